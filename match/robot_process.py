@@ -22,7 +22,7 @@ from field.presets import preset as rule_preset
 from match.keys import Keys
 from match.messages import RobotHello, encode as encode_message
 from match.zenoh_session import open_session
-from robots.interface import CONTROL_DT, FrameError, decode_sensor_frame, encode
+from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame, encode
 from robots.runtime import RobotRuntime, TeamSendPolicy
 
 DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (DESIGN.md key space)
@@ -79,7 +79,8 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
     return RobotRuntime(player_number=args.number, team_number=args.team_number, sensing=sensing,
                         behaviour=SimpleBehaviour(args.players, rules=rules),
                         motion=EngineMotion(MotionEngine()), send_policy=policy,
-                        on_teammate=on_teammate, on_game=on_game)
+                        on_teammate=on_teammate, on_game=on_game,
+                        camera_phase=camera_phase(args.team, args.number))
 
 
 def robot_seed(match_seed: int, team: int, number: int) -> int:

@@ -17,6 +17,19 @@ from robots.nao.joints import NUM_JOINTS
 CONTROL_DT = 0.010          # s, 100 Hz motion cycle (DESIGN.md, Time)
 CAMERA_EVERY_TICKS = 3      # camera frame every 3rd tick: 33.3 Hz ("30 fps" of the seed)
 
+
+
+def camera_phase(team: int, number: int) -> int:
+    """The tick phase (0..CAMERA_EVERY_TICKS-1) of a robot's camera frames. Robots are
+    spread over the phases so that the world's cameras and the robots' localisation are
+    not all due on one tick: in lockstep every tick waits for its slowest part."""
+    return (number + team) % CAMERA_EVERY_TICKS
+
+
+def is_camera_tick(tick: int, team: int, number: int) -> bool:
+    return tick % CAMERA_EVERY_TICKS == camera_phase(team, number)
+
+
 TOP_CAMERA = 0
 BOTTOM_CAMERA = 1
 

@@ -114,10 +114,13 @@ class RobotRuntime:
                  behaviour: Callable[[Blackboard], ActionCommand], motion: MotionStage,
                  send_policy: TeamSendPolicy = TeamSendPolicy(),
                  on_teammate: Callable[[TeamMessage, float], None] | None = None,
-                 on_game: Callable[[GameInfo, GameInfo], None] | None = None):
+                 on_game: Callable[[GameInfo, GameInfo], None] | None = None,
+                 camera_phase: int = 0):
         """`on_teammate(message, sim_time)` sees every teammate's message as it arrives
         (the team ball); `on_game(old, new)` every change of the GameController's view
-        (penalty returns, half time) — both for the sensing stage's side information."""
+        (penalty returns, half time) — both for the sensing stage's side information.
+        `camera_phase`: the tick phase of this robot's camera frames
+        (robots.interface.camera_phase), on which the behaviour runs."""
         self.sensing = sensing
         self.on_teammate = on_teammate
         self.on_game = on_game
@@ -129,6 +132,7 @@ class RobotRuntime:
         self.counters = RuntimeCounters()
         self._odometry = (0.0, 0.0, 0.0)
         self._seq = 0
+        self.camera_phase = camera_phase
 
     def step(self, sensor: SensorFrame, team_in: list[bytes], gc_packet: bytes | None
              ) -> tuple[ActuatorFrame, list[bytes], bytes | None]:
@@ -139,7 +143,7 @@ class RobotRuntime:
         for data in team_in:
             self._read_team(data, sensor.tick)
         board.estimate = self.sensing.step(sensor, self._odometry, CONTROL_DT)
-        if sensor.tick % CAMERA_EVERY_TICKS == 0 or self.counters.ticks == 0:
+        if sensor.tick % CAMERA_EVERY_TICKS == self.camera_phase or self.counters.ticks == 0:
             self.action = self.behaviour(board)
         team_out = []
         if self.send_policy.due(sensor.tick, board.game):

@@ -39,6 +39,16 @@ def rss_mb(pid: int) -> float:
     return 0.0
 
 
+def cpu_seconds(pid: int) -> float | None:
+    """User + system CPU time of a process (/proc/<pid>/stat), None once it is gone."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return None
+
+
 def load_average() -> float:
     return os.getloadavg()[0]
 
@@ -57,19 +67,44 @@ def run_size(players: int, seconds: float, with_gc: bool, seed: int, machinery: 
     thread = threading.Thread(target=lambda: box.setdefault("res", conductor.run()), daemon=True)
     thread.start()
     robot_rss = total_rss = 0.0
+    cpu: dict[str, list[tuple[float, float]]] = {}   # child -> (wall, CPU seconds) samples
     while thread.is_alive():
-        procs = [ch.proc for ch in conductor.children.values() if ch.proc is not None and ch.proc.poll() is None]
-        robots = [ch.proc.pid for name, ch in conductor.children.items()
-                  if name.startswith("robot") and ch.proc is not None and ch.proc.poll() is None]
+        live = {name: ch.proc.pid for name, ch in conductor.children.items()
+                if ch.proc is not None and ch.proc.poll() is None}
+        robots = [pid for name, pid in live.items() if name.startswith("robot")]
         if robots:
             robot_rss = max(robot_rss, max(rss_mb(p) for p in robots))
-            total_rss = max(total_rss, sum(rss_mb(p.pid) for p in procs))
+            total_rss = max(total_rss, sum(rss_mb(p) for p in live.values()))
+        now = time.monotonic()
+        for name, pid in live.items():
+            used = cpu_seconds(pid)
+            if used is not None:
+                cpu.setdefault(name, []).append((now, used))
         time.sleep(0.25)
     res = box["res"]
     conductor.cleanup()
     if res.error or "ticks" not in res.result:
         raise RuntimeError(f"{players}v{players}: {res.error or 'no result'}")
-    return res.result | {"robot_rss_mb": robot_rss, "total_rss_mb": total_rss}
+    wall_per_tick = res.result["wall_time"] / max(1, res.result["ticks"])
+    return res.result | {"robot_rss_mb": robot_rss, "total_rss_mb": total_rss,
+                         "cpu_ms_per_tick": cpu_per_tick(cpu, wall_per_tick)}
+
+
+def cpu_per_tick(samples: dict[str, list[tuple[float, float]]], wall_per_tick: float) -> dict:
+    """CPU milliseconds per tick of the world, the GameController and the mean robot, from
+    each process's CPU rate over the second half of its samples (start-up imports excluded)."""
+    rate: dict[str, float] = {}
+    for name, rows in samples.items():
+        rows = rows[len(rows) // 2:]
+        if len(rows) >= 2 and rows[-1][0] > rows[0][0]:
+            rate[name] = (rows[-1][1] - rows[0][1]) / (rows[-1][0] - rows[0][0])
+    robots = [v for k, v in rate.items() if k.startswith("robot")]
+    out = {k: round(1000.0 * v * wall_per_tick, 3) for k, v in rate.items() if not k.startswith("robot")}
+    if robots:
+        out["robot_mean"] = round(1000.0 * sum(robots) / len(robots) * wall_per_tick, 3)
+        out["robots_all"] = round(1000.0 * sum(robots) * wall_per_tick, 3)
+    out["all"] = round(1000.0 * sum(rate.values()) * wall_per_tick, 3)
+    return out
 
 
 def physics_only_rtf(players: int, seconds: float) -> float:
@@ -109,10 +144,13 @@ def main(argv: list[str]) -> int:
             "robot_rss_mb": round(r["robot_rss_mb"], 1),
             "total_rss_mb": round(r["total_rss_mb"], 1),
             "tick_ms": {k: round(1000.0 * v / r["ticks"], 3) for k, v in timing.items()},
+            # CPU per tick of each process kind: what the 2 cores must fit
+            "cpu_ms_per_tick": r["cpu_ms_per_tick"],
             # the same match with standing robots and true sensor readings: the machinery alone
             "machinery_rtf": round(m["rtf"], 3),
             "machinery_non_physics_fraction": round(1.0 - m["timing_s"]["physics"] / m["wall_time"], 3),
             "machinery_tick_ms": {k: round(1000.0 * v / m["ticks"], 3) for k, v in m["timing_s"].items()},
+            "machinery_cpu_ms_per_tick": m["cpu_ms_per_tick"],
             "sim_seconds": round(r["sim_time"], 2), "deaths": r["deaths"],
             "load_average": round(load_before, 2),
         }

@@ -110,8 +110,8 @@ class ZenohRecorder:
     def _on_gc(self, sample: zenoh.Sample) -> None:
         packet = sample.payload.to_bytes()
         with self._gc_lock:
-            # the GameController and the world both publish each packet on gc/data; a
-            # packet equal to the last one (same packet number) is that echo
+            # the GameController alone publishes gc/data; a packet equal to the last one
+            # (same packet number) is a repeat of it, not a new packet
             if packet == self._last_gc:
                 return
             self._last_gc = packet

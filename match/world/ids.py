@@ -19,5 +19,8 @@ class RobotId:
         """Key segment in zenoh key expressions: "0/1"."""
         return f"{self.team}/{self.number}"
 
+    def __hash__(self) -> int:   # ids key the world's per-robot tables: hashed often
+        return self.team << 8 | self.number
+
     def __str__(self) -> str:
         return f"t{self.team}p{self.number}"

@@ -45,7 +45,8 @@ from match.messages import Clock, Event, RobotHello, RobotState, WorldState, dec
 from match.wifi import WifiEmulator
 from match.world.ids import RobotId
 from match.zenoh_session import open_session
-from robots.interface import CONTROL_DT, FrameError, decode_actuator_frame, encode, validate_actuator_frame
+from robots.interface import (CONTROL_DT, FrameError, decode_actuator_frame, encode, is_camera_tick,
+                              validate_actuator_frame)
 
 STATE_RATE = 30.0             # Hz, world/state (DESIGN.md key space)
 PROGRESS_EVERY = 0.5          # s of wall time between progress lines
@@ -172,7 +173,6 @@ class WorldServer:
         self._pub_state = pub(self.keys.world_state)
         self._pub_events = pub(self.keys.events)
         self._pub_view = pub(self.keys.referee_view)
-        self._pub_gc_data = pub(self.keys.gc_data)
         self._pub_team_messages = pub(self.keys.team_messages)
         self._sub = session.declare_subscriber(
             self.keys.robots_out, lambda s: self._inbox.put((str(s.key_expr), s.payload.to_bytes())))
@@ -224,6 +224,10 @@ class WorldServer:
         last_progress = 0.0
         finished = False
         packet: bytes | None = None   # the referee's packet of the last tick, forwarded now
+        # Pipelined lockstep (DESIGN.md, Time): tick k is stepped with the robots' answers to
+        # tick k-1's sensor frames, so the physics runs while the robots think about tick k.
+        # One tick (10 ms) of actuation latency, as LoLA on a real Nao; still deterministic.
+        answers: dict = {}
         while not (finished or self.stop_requested):
             k = self.world.tick
             t0 = time.perf_counter()
@@ -237,19 +241,19 @@ class WorldServer:
             self._publish_inputs(k, packet)
             self._publish_clock_and_state(k, truths)
             t2 = time.perf_counter()
-            frames = self._collect(k)
+            self.world.step({rid: f for rid, f in answers.items() if self.slots[rid].alive})
             t3 = time.perf_counter()
-            packet = self._referee_decision(k) if refereed else None
+            answers = self._collect(k)
             t4 = time.perf_counter()
+            packet = self._referee_decision(k) if refereed else None
             self._radio(k)
-            self.world.step(frames)
             t5 = time.perf_counter()
             timing = self.timing
             timing["truth_view"] += t1 - t0
             timing["sensors_publish"] += t2 - t1
-            timing["wait_robots"] += t3 - t2
-            timing["wait_referee"] += t4 - t3
-            timing["physics"] += t5 - t4
+            timing["physics"] += t3 - t2
+            timing["wait_robots"] += t4 - t3
+            timing["wait_referee"] += t5 - t4
             finished = self.world.sim_time >= self.sim_time_limit - 1e-9 or self._gc_finished()
             now = time.monotonic()
             if self.conf.pace > 0:
@@ -377,7 +381,6 @@ class WorldServer:
                 self.gc.first_half, self.gc.secs_remaining = data.first_half, data.secs_remaining
             except ValueError:
                 pass
-            self._pub_gc_data.put(decision.packet)
         return decision.packet or None
 
     def _game_clock(self) -> dict:
@@ -396,7 +399,9 @@ class WorldServer:
 
     def _publish_inputs(self, k: int, packet: bytes | None) -> None:
         deliveries = self.wifi.due(k)
-        for rid in sorted(self.slots):
+        # robots with a camera frame on this tick first: they have the most to compute
+        # (localisation), and in lockstep the tick waits for the last robot
+        for rid in sorted(self.slots, key=lambda r: (not is_camera_tick(k, r.team, r.number), r)):
             if not self.slots[rid].alive:
                 continue
             pubs = self._pub_in[rid]

@@ -50,3 +50,20 @@ def heading_from_matrix(rot: np.ndarray) -> float:
 
 def is_fallen(tilt: float, torso_height: float) -> bool:
     return tilt > FALLEN_TILT or torso_height < FALLEN_TORSO_HEIGHT
+
+
+def robot_truth_from_state(xmat: list[float], soles: list[list[float]], torso: list[float],
+                           vel: list[float]) -> RobotTruth:
+    """A robot's truth from its torso's row-major rotation (9 floats), its two sole centres,
+    torso position and linear velocity: scalar maths, since the world asks for every robot
+    on every tick."""
+    r00, _, _, r10, _, _, r20, r21, r22 = xmat
+    (lx, ly, _), (rx, ry, _) = soles
+    yaw = math.atan2(r10, r00)
+    tilt = math.acos(max(-1.0, min(1.0, r22)))
+    return RobotTruth(
+        pose_field=(0.5 * (lx + rx), 0.5 * (ly + ry), yaw),
+        torso_pos=(torso[0], torso[1], torso[2]),
+        torso_rpy=(math.atan2(r21, r22), math.asin(max(-1.0, min(1.0, -r20))), yaw),
+        torso_vel=(vel[0], vel[1], vel[2]),
+        fallen=is_fallen(tilt, torso[2]))

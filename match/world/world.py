@@ -25,8 +25,7 @@ from field.pitch import PitchParams, pitch_spec
 from field.zones import on_carpet
 from match.world.config import MIN_START_SEPARATION, TEAM_COLOURS, WorldConfig, WorldConfigError
 from match.world.ids import RobotId
-from match.world.truth import (BallTruth, RobotTruth, heading_from_matrix, is_fallen,
-                               rpy_from_matrix, tilt_from_matrix)
+from match.world.truth import BallTruth, RobotTruth, robot_truth_from_state
 from robots.interface import CONTROL_DT, ActuatorFrame, FrameError, SensorFrame
 from robots.nao import model as nao_model
 from robots.nao.joints import JOINT_NAMES, JOINTS, NUM_JOINTS
@@ -140,6 +139,7 @@ class World:
         for i in range(n):
             body_robot[root_of_body == self._torso[i]] = i
         self._geom_robot = body_robot[m.geom_bodyid]
+        self._geom_moving = self._geom_robot >= 0
         jnt_robot = body_robot[m.jnt_bodyid]
         for i in range(n):
             joints = np.flatnonzero(jnt_robot == i)
@@ -150,6 +150,7 @@ class World:
         ball = m.joint("ball")
         self._ball_q, self._ball_d = ball.qposadr[0], ball.dofadr[0]
         self._ball_geom = m.geom("ball").id
+        self._geom_moving[self._ball_geom] = True
         self._carpet_geom = m.geom("carpet").id
         # actuation constants, flattened over robots
         self._act_flat = self._act.reshape(-1)
@@ -196,14 +197,9 @@ class World:
 
     def step(self, actuators: Mapping[RobotId, ActuatorFrame] | None = None) -> None:
         """One 10 ms control tick. Robots absent from `actuators` keep their last command."""
-        checked = []
-        for rid, frame in (actuators or {}).items():   # all checked before any is applied
-            i = self._index.get(rid)
-            if i is None:
-                raise WorldError(f"actuators: robot {rid!r}; allowed: {[str(r) for r in self.robot_ids]}")
-            checked.append((i, *_checked_frame(rid, frame)))
-        for i, target, stiffness in checked:
-            self._target[i], self._stiffness[i] = target, stiffness
+        if actuators:
+            rows, targets, stiffnesses = self._checked_frames(actuators)
+            self._target[rows], self._stiffness[rows] = targets, stiffnesses
         stiffness = np.where(self._limp[:, None], 0.0, self._stiffness).reshape(-1)
         self.data.ctrl[self._act_flat] = self._target.reshape(-1)
         peak = stiffness * self._full_force
@@ -239,11 +235,38 @@ class World:
         for _ in range(int(round(seconds / CONTROL_DT))):
             self.step()
 
+    def _checked_frames(self, actuators: Mapping[RobotId, ActuatorFrame]
+                        ) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """Rows, targets and stiffnesses of all frames, every one checked before any is
+        applied (one array check for all robots; a FrameError names the robot and field)."""
+        rows = []
+        for rid in actuators:
+            i = self._index.get(rid)
+            if i is None:
+                raise WorldError(f"actuators: robot {rid!r}; allowed: {[str(r) for r in self.robot_ids]}")
+            rows.append(i)
+        frames = list(actuators.values())
+        try:
+            target = np.array([f.joint_target for f in frames], dtype=float)
+            stiffness = np.array([f.joint_stiffness for f in frames], dtype=float)
+            ok = (target.shape == stiffness.shape == (len(frames), NUM_JOINTS)
+                  and bool(((stiffness >= 0.0) & (stiffness <= 1.0) & (np.abs(target) <= 10.0)).all()))
+        except (TypeError, ValueError):   # ragged: some frame has the wrong joint count
+            ok = False
+        if not ok:
+            for rid, frame in actuators.items():
+                _checked_frame(rid, frame)   # raises, naming the robot and the field
+        return rows, target, stiffness
+
     def _collect_contacts(self) -> None:
         ncon = self.data.ncon
         if ncon == 0 or not self.robot_ids:
             return
         geoms = self.data.contact.geom[:ncon]
+        # only contacts between two moving things matter (robot-robot, robot-ball); most
+        # are feet on the carpet, so one lookup rules them out
+        if not self._geom_moving.take(geoms).all(axis=1).any():
+            return
         owners = self._geom_robot.take(geoms)
         a, b = owners[:, 0], owners[:, 1]
         hit = (a != b) & (a >= 0) & (b >= 0)
@@ -276,17 +299,9 @@ class World:
     def robot_truth(self, rid: RobotId) -> RobotTruth:
         i = self._robot(rid)
         d = self.data
-        b = self._torso[i]
-        rot = d.xmat[b].reshape(3, 3)
-        soles = d.site_xpos[self._soles[i]]
-        mid = soles.mean(axis=0)
-        torso = d.xpos[b]
-        vel = d.qvel[self._root_d[i]:self._root_d[i] + 3]
-        return RobotTruth(
-            pose_field=(float(mid[0]), float(mid[1]), heading_from_matrix(rot)),
-            torso_pos=tuple(torso.tolist()), torso_rpy=rpy_from_matrix(rot),
-            torso_vel=tuple(vel.tolist()),
-            fallen=is_fallen(tilt_from_matrix(rot), float(torso[2])))
+        b, v = int(self._torso[i]), int(self._root_d[i])
+        return robot_truth_from_state(d.xmat[b].tolist(), d.site_xpos[self._soles[i]].tolist(),
+                                      d.xpos[b].tolist(), d.qvel[v:v + 3].tolist())
 
     def ball_truth(self) -> BallTruth:
         q, v = self._ball_q, self._ball_d

@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from robots.motion.leg_ik import legs_ik, rot_z
+from robots.motion.leg_ik import legs_ik
 from robots.nao.joints import JOINT_INDEX, JOINTS, NUM_JOINTS
 from robots.nao.kinematics import THIGH_LENGTH, TIBIA_LENGTH
 
@@ -425,14 +425,12 @@ class WalkEngine:
         f = self.feet
         z = -math.sqrt(self.leg_length() ** 2 - p.ankle_x ** 2)
         yaw_l, yaw_r = f.yaw, -f.yaw
-        left_ankle = np.array([p.ankle_x + f.xl, p.foot_spread + f.yl, z + lift_l])
-        right_ankle = np.array([p.ankle_x + f.xr, -p.foot_spread + f.yr, z + lift_r])
-        la, ra = legs_ik(left_ankle, rot_z(yaw_l), right_ankle, rot_z(yaw_r))
+        left_ankle = (p.ankle_x + f.xl, p.foot_spread + f.yl, z + lift_l)
+        right_ankle = (p.ankle_x + f.xr, -p.foot_spread + f.yr, z + lift_r)
+        la, ra = legs_ik(left_ankle, _yaw_rotation(yaw_l), right_ankle, _yaw_rotation(yaw_r))
         q = np.zeros(NUM_JOINTS)
-        for name, v in zip(("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"), la.as_tuple()):
-            q[_I[name]] = v
-        for name, v in zip(("RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"), ra.as_tuple()[1:]):
-            q[_I[name]] = v
+        q[_LEFT_LEG] = la.as_tuple()
+        q[_RIGHT_LEG] = ra.as_tuple()[1:]
         hip = self.hip_pitch_offset(sensors.gyro[1])
         q[_I["LHipPitch"]] += hip
         q[_I["RHipPitch"]] += hip
@@ -473,6 +471,15 @@ class WalkEngine:
                 stiffness[_I[side + n]] = 0.0 if limp else p.elbow_stiffness
         stiffness[_I["LHand"]] = stiffness[_I["RHand"]] = 0.0 if limp else p.elbow_stiffness
         return limp
+
+
+_LEFT_LEG = [_I[n] for n in ("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll")]
+_RIGHT_LEG = [_I[n] for n in ("RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll")]
+
+
+def _yaw_rotation(a: float) -> tuple:
+    c, s = math.cos(a), math.sin(a)
+    return ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0))
 
 
 # Arms hanging beside the body, elbows slightly bent (the walk's arm pose; left/right mirrored)

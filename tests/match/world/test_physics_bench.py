@@ -2,6 +2,7 @@
 import json
 
 from match.bench import ball, physics
+from match.world.config import DEFAULT_TIMESTEP
 
 
 def test_physics_bench_prints_one_json_object_per_case(capsys):
@@ -12,7 +13,7 @@ def test_physics_bench_prints_one_json_object_per_case(capsys):
     for r in rows:
         assert {"robots", "mode", "steps_per_s", "tick_ms", "rtf"} <= set(r)
         assert r["steps_per_s"] > 0 and r["tick_ms"] > 0 and r["rtf"] > 0
-        assert r["rtf"] == r["rtf"] and r["timestep"] == 0.002
+        assert r["rtf"] == r["rtf"] and r["timestep"] == DEFAULT_TIMESTEP
 
 
 def test_ball_bench_reports_distance_against_prediction(capsys):
