@@ -9,15 +9,27 @@ the same string as match.world.ids.RobotId.key.
 """
 from __future__ import annotations
 
+import functools
+
 import msgspec
 
 
+@functools.lru_cache(maxsize=256)   # the referee asks for the same few keys every tick
 def robot_key(team: int, number: int) -> str:
     return f"{team}/{number}"
 
 
 def parse_robot_key(key: str) -> tuple[int, int]:
     """(team, number) of a key "<team>/<number>"; ValueError naming the allowed form."""
+    return _parse_robot_key(key) if isinstance(key, str) else _parse_robot_key_uncached(key)
+
+
+@functools.lru_cache(maxsize=256)   # the referee parses the same few keys every tick
+def _parse_robot_key(key: str) -> tuple[int, int]:
+    return _parse_robot_key_uncached(key)
+
+
+def _parse_robot_key_uncached(key) -> tuple[int, int]:
     try:
         team_text, number_text = key.split("/")
         team, number = int(team_text), int(number_text)

@@ -34,7 +34,7 @@ STOP_GRACE = 5.0   # s a child gets between SIGTERM and SIGKILL
 # Robots run at a lower CPU priority than the world: in lockstep the world's tick is the
 # critical path, and with more robot processes than cores the scheduler would otherwise
 # give the world only its 1/N share while the robots compute (measured: docs/performance.md).
-ROBOT_NICE = 10
+ROBOT_NICE = 19
 SPECTATOR_PORT = 8080
 RESULT_WAIT = 20.0  # s the world gets to finish its tick and report after an interrupt
 

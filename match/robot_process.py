@@ -141,6 +141,7 @@ def run(args: argparse.Namespace) -> int:
     team_in: list[bytes] = []
     gc_packet: bytes | None = None
     started = False
+    step_cpu = 0.0   # thread CPU seconds in runtime.step: the summary line at the end
     try:
         while True:
             try:
@@ -163,7 +164,9 @@ def run(args: argparse.Namespace) -> int:
                     print(f"robot {args.team}/{args.number}: {exc}", file=sys.stderr)
                     continue
                 started = True
+                c0 = time.thread_time()
                 frame, team_out, gc_return = runtime.step(sensor, team_in, gc_packet)
+                step_cpu += time.thread_time() - c0
                 team_in, gc_packet = [], None
                 for data in team_out:
                     pubs["team"].put(data)
@@ -177,6 +180,19 @@ def run(args: argparse.Namespace) -> int:
     finally:
         sub.undeclare()
         session.close()
+        _summary(args, runtime.counters.ticks, step_cpu)
+
+
+def _summary(args: argparse.Namespace, ticks: int, step_cpu: float) -> None:
+    """One JSON line on how much CPU this robot used: the pipeline against the process."""
+    import json
+    import resource
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    per_tick = 1000.0 / max(1, ticks)
+    print(json.dumps({"robot": f"{args.team}/{args.number}", "ticks": ticks,
+                      "step_cpu_ms_per_tick": round(step_cpu * per_tick, 4),
+                      "process_cpu_ms_per_tick": round((usage.ru_utime + usage.ru_stime) * per_tick, 4)}),
+          flush=True)
 
 
 def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:

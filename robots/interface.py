@@ -54,9 +54,14 @@ class LinePercept(msgspec.Struct, frozen=True):
     kind: str            # "segment", "L", "T", "X", "circle", "penalty_mark"
     yaw: float           # rad, point feature or first end point
     pitch: float
-    yaw2: float = 0.0    # second end point (segments only)
+    # segment: the second end point. L/T/X: a second ground point 0.25 m from the corner
+    # along its direction (L: the arms' bisector, between them; T: along the stem, away
+    # from the bar; X: along the halfway line, 2-fold ambiguous), with the detection's
+    # noise; yaw2 == yaw and pitch2 == pitch when that point is out of view (direction
+    # unknown), and always for circle and penalty_mark (no direction). Never NaN.
+    yaw2: float = 0.0
     pitch2: float = 0.0
-    orientation: float = 0.0  # rad, feature orientation in the robot frame, where known
+    orientation: float = 0.0  # unused (0.0): robots.sensing.projection derives it from the two points
 
 
 class RobotPercept(msgspec.Struct, frozen=True):

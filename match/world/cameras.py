@@ -5,11 +5,19 @@ For each robot on each camera frame, from the true camera poses (the MuJoCo site
 torso): the ball, goal posts, field line features (segments, L/T/X intersections, the
 centre circle, penalty marks) and other robots, each reported only when inside that
 camera's field of view (OV5640: 56.3 x 43.7 deg), within range, and not occluded (rays
-against robots, goals and the ball: mj_multiRay from the camera). Reported as
+from the camera against robots, goals and the ball: match/world/occlusion.py). Reported as
 camera-frame angles (robots.interface) with noise growing with distance and with the
 camera's angular speed (motion blur), a detection probability falling with distance,
 rare false positives, and a robot's team colour within 2 m (seed 5.4.1) with occasional
 misclassification. Every noise level is in PerceptionConfig, one table.
+
+Line intersections carry a direction (issue 7; robots.interface.LinePercept): an L, T or X
+also reports the angles of a second ground point ORIENTATION_ARM (0.25 m) from it along its
+characteristic direction (match/world/camera_geometry.py: an L's bisector, a T's stem, an
+X along the halfway line away from the centre spot), with the detection's noise, when that
+point is in the camera's field of view (range and occlusion are not asked of it: it lies
+on the lines that make the corner); otherwise, as for the circle and the penalty marks,
+yaw2/pitch2 equal yaw/pitch.
 
 Perception level `simulated` (default) or `perfect`: the same field of view, range and
 occlusion (what the robot could know), but no noise, no misses, no false positives, and
@@ -25,16 +33,17 @@ import mujoco
 import numpy as np
 
 from field import markings
+from match.world.camera_geometry import ORIENTATION_ARM, feature_directions, line_samples
 from match.world.ids import RobotId
+from match.world.occlusion import Occlusion, OcclusionParams
 from robots.interface import (BOTTOM_CAMERA, TOP_CAMERA, BallPercept, LinePercept, Percepts,
-                              PostPercept, RobotPercept)
+                              PostPercept, RobotPercept, camera_phase)
 from robots.nao.kinematics import CAMERA_FOV
 from robots.sensing.field_features import field_features
 
 PERCEPTION_LEVELS = ("simulated", "perfect")
 TEAM_COLOUR_RANGE = 2.0  # m; seed 5.4.1: the robot filter is accurate up to 2 meters
 _CAMERAS = ((TOP_CAMERA, "CameraTop"), (BOTTOM_CAMERA, "CameraBottom"))
-_RAY_GROUPS = np.array([1, 0, 0, 1, 0, 0], dtype=np.uint8)  # pitch/ball (0), robot collision (3)
 
 
 class PerceptionConfigError(ValueError):
@@ -93,320 +102,396 @@ class PerceptionConfig:
         return self.level == "perfect"
 
 
-@dataclass(frozen=True)
-class _Target:
-    kind: str            # ball, post, L/T/X/penalty_mark, circle, robot
-    point: np.ndarray    # world point whose angles are reported
-    ray_point: np.ndarray  # point the occlusion ray aims at
-    own_geoms: frozenset  # geoms whose hit counts as "seen" (the target itself)
-    extra: object = None
-
-
-class _Shot:
-    """One camera image's geometry (Cameras._shot): in-view angles and ground distances
-    of the targets, the centre circle's samples and centre and the line samples, and which
-    candidates the occlusion rays found visible."""
+# Row categories of the point table (Cameras._build_rows)
+_TARGET, _SECOND, _CIRCLE, _LINE = 0, 1, 2, 3
+# Target kinds
+_BALL, _ROBOT, _POST, _POINT = 0, 1, 2, 3
+_ORIENTED = ("L", "T", "X")
 
 
 class Cameras:
-    """Percepts for every robot of a World (match/world/world.py)."""
+    """Percepts for every robot of a World (match/world/world.py).
+
+    The camera frames of the robots that share a camera phase (robots.interface.camera_phase:
+    their frames fall on the same ticks) are computed together: the first call of such a
+    robot in a world state computes the batch, its fellows get theirs from it (a second
+    call for the same robot, or a world that has moved, starts a new batch). A batch is a
+    few numpy passes over one table of points for all its cameras at once: the ball and
+    the robots (moving), goal posts, line intersections and their second points, penalty
+    marks, centre circle samples and line samples (fixed, built once per pitch). Rays are
+    cast only where an occluder may be in the way (match/world/occlusion.py). Each robot
+    has its own Generator (seeded from the match seed and the robot); a frame's random
+    numbers are two calls to it."""
 
     def __init__(self, world, seed: int, config: PerceptionConfig = PerceptionConfig()) -> None:
         self.world = world
         self.config = config
-        self.model = world.model
-        m = self.model
+        self.model = m = world.model
         self.dims = world.preset.field
         self.features = field_features(self.dims)
-        self._rngs = {rid: np.random.default_rng([seed, 7001, rid.team, rid.number])
-                      for rid in world.robot_ids}
-        self._cam_site = {rid: {c: m.site(rid.prefix + name).id for c, name in _CAMERAS}
-                          for rid in world.robot_ids}
-        self._head_body = {rid: m.body(rid.prefix + "Head").id for rid in world.robot_ids}
-        self._torso_body = {rid: m.body(rid.prefix + "torso").id for rid in world.robot_ids}
-        self._robot_geoms = {rid: frozenset(np.flatnonzero(world._geom_robot == i).tolist())
-                             for i, rid in enumerate(world.robot_ids)}
-        self._ball_geom = m.geom("ball").id
-        self._carpet_geom = m.geom("carpet").id
-        self._post_geoms = []
-        for post in markings.goal_posts(self.dims):
-            name = f"goal_{'pos' if post.goal_sign > 0 else 'neg'}_post_{'left' if post.side_sign > 0 else 'right'}"
-            self._post_geoms.append(m.geom(name).id)
-        self._segment_samples = self._sample_segments()
-        self._all_samples = np.vstack(self._segment_samples)
-        self._sample_segment = np.concatenate([np.full(len(a), i) for i, a in enumerate(self._segment_samples)])
-        self._static_targets = self._field_targets()
-        self._static_points = np.array([t.point for t in self._static_targets])
-        self._static_ranges = np.array([self._row(t.kind).max_range for t in self._static_targets])
-        self._robot_points: tuple[bytes, dict] = (b"", {})   # (qpos, rid -> (foot, torso)) cache
-        r = self.features.circle_radius
-        a = np.linspace(0, 2 * math.pi, self.config.circle_samples, endpoint=False)
-        self._circle_samples = np.stack([r * np.cos(a), r * np.sin(a), np.zeros_like(a)], 1)
+        self._robot_ids = list(world.robot_ids)
+        self._rngs = [np.random.default_rng([seed, 7001, rid.team, rid.number]) for rid in self._robot_ids]
+        self._index = {rid: i for i, rid in enumerate(self._robot_ids)}
+        self._sites = np.array([[m.site(rid.prefix + name).id for _, name in _CAMERAS]
+                                for rid in self._robot_ids])       # (robots, 2)
+        # robots whose camera frames fall on the same ticks are computed together
+        self._phase = [camera_phase(rid.team, rid.number) for rid in self._robot_ids]
+        self._groups = {ph: np.array([i for i, q in enumerate(self._phase) if q == ph])
+                        for ph in sorted(set(self._phase))}
+        self._head_body = [m.body(rid.prefix + "Head").id for rid in self._robot_ids]
+        self._head_body_ids = np.array(self._head_body)
+        self._soles = np.array([[m.site(rid.prefix + s).id for s in ("LSole", "RSole")] for rid in self._robot_ids])
+        self._torso = np.array([m.body(rid.prefix + "torso").id for rid in self._robot_ids])
+        self._ball_q = int(m.joint("ball").qposadr[0])
+        self.occlusion = Occlusion(world, OcclusionParams(tolerance=config.occlusion_tolerance))
         self._fov = (CAMERA_FOV[0] / 2, CAMERA_FOV[1] / 2)
         self._fov_tan = (math.tan(self._fov[0]), math.tan(self._fov[1]))
+        self._build_rows()
+        self._key = b""
+        self._batches: dict[int, tuple[bytes, dict[int, Percepts]]] = {}   # phase -> (world key, frames)
 
-    def _sample_segments(self) -> list[np.ndarray]:
-        out = []
-        for a, b in self.features.segments:
-            n = max(2, int(math.ceil(float(np.hypot(*(b - a))) / self.config.segment_spacing)) + 1)
-            t = np.linspace(0, 1, n)[:, None]
-            pts = a[None] + t * (b - a)[None]
-            out.append(np.hstack([pts, np.zeros((n, 1))]))
-        return out
+    # ---- the point table ---------------------------------------------------------------
+    def _build_rows(self) -> None:
+        """Rows: ball, every robot (foot point; ray to the torso), goal posts (foot; ray
+        0.3 m up), L/T/X and penalty marks, the L/T/X second points, circle samples, line
+        samples. Per row: category, kind, range, noise and occlusion bookkeeping."""
+        cfg, m, occ = self.config, self.model, self.occlusion
+        n = len(self.world.robot_ids)
+        pts, ray, cat, kind, label, rows = [], [], [], [], [], []
+        own_sphere, own_geom, own_robot, max_range = [], [], [], []
+
+        def add(p, r, c, k, lab, row, rng, sphere=-1, geom=-1, robot=-1):
+            pts.append(p), ray.append(r), cat.append(c), kind.append(k), label.append(lab)
+            rows.append(row), max_range.append(rng)
+            own_sphere.append(sphere), own_geom.append(geom), own_robot.append(robot)
+
+        zero = np.zeros(3)
+        add(zero, zero, _TARGET, _BALL, "ball", cfg.ball, cfg.ball.max_range, 0, self.occlusion.ball_geom)
+        for i in range(n):
+            add(zero, zero, _TARGET, _ROBOT, "robot", cfg.robot, cfg.robot.max_range, occ.robot_sphere(i), -1, i)
+        self._posts = markings.goal_posts(self.dims)
+        for post in self._posts:
+            name = f"goal_{'pos' if post.goal_sign > 0 else 'neg'}_post_{'left' if post.side_sign > 0 else 'right'}"
+            foot = np.array([post.centre[0], post.centre[1], 0.0])
+            add(foot, foot + np.array([0.0, 0.0, 0.3]), _TARGET, _POST, "post", cfg.post, cfg.post.max_range,
+                -1, m.geom(name).id)
+        directions = feature_directions(self.dims)
+        oriented = []                    # (row of the feature, direction)
+        for k, points in self.features.points.items():
+            if k == "circle":
+                continue
+            for j, p in enumerate(points):
+                q = np.array([p[0], p[1], 0.0])
+                if k in _ORIENTED:
+                    oriented.append((len(pts), directions[k][j]))
+                add(q, q, _TARGET, _POINT, k, cfg.point, cfg.point.max_range)
+        self._second = np.full(len(pts), -1)
+        for row, direction in oriented:  # in view is enough: no range, no ray (see LinePercept)
+            self._second[row] = len(pts)
+            q = pts[row] + ORIENTATION_ARM * np.array([direction[0], direction[1], 0.0])
+            add(q, q, _SECOND, -1, "second", cfg.point, math.inf)
+        self._circle0 = len(pts)
+        r = self.features.circle_radius
+        for a in np.linspace(0, 2 * math.pi, cfg.circle_samples, endpoint=False):
+            q = np.array([r * math.cos(a), r * math.sin(a), 0.0])
+            add(q, q, _CIRCLE, -1, "circle", cfg.circle, cfg.circle.max_range)
+        self._line0 = len(pts)
+        samples = line_samples(self.dims, cfg.segment_spacing)
+        for q in samples.points:
+            add(q, q, _LINE, -1, "segment", cfg.segment, cfg.segment.max_range)
+        self._second = np.concatenate([self._second, np.full(len(pts) - len(self._second), -1)])
+        self._line_of = np.concatenate([np.full(self._line0, -1), samples.line])
+        self._pts = np.array(pts)
+        self._pts_aug_t = np.vstack([self._pts.T, np.ones((1, len(pts))),
+                                     (self._pts[:, 0] ** 2 + self._pts[:, 1] ** 2)[None]])   # (5, N)
+        self._ray = np.array(ray)
+        self._cat = np.array(cat)
+        self._kind = kind                    # lists: read per percept
+        self._label = label
+        self._second_of = self._second.tolist()
+        self._range2 = np.array(max_range) ** 2
+        self._own = np.array([own_sphere, own_geom, own_robot]).T    # (N, 3): for occlusion.clear
+        # rays per category are cast from this many entries in one image: targets always,
+        # second points never, the circle from circle_min_visible samples, lines from 2
+        self._rays_from = np.array([0, 1 << 30, cfg.circle_min_visible, 2])
+        # every row's noise: near range, 1 / (max - near), p_near, p_at_max - p_near, angle std, per m
+        self._noise = np.array([(rw.near_range, 1.0 / max(rw.max_range - rw.near_range, 1e-9), rw.p_near,
+                                 rw.p_at_max - rw.p_near, rw.angle_std, rw.angle_std_per_metre) for rw in rows])
+        # line samples: whether the next row is on the same line, distance along the line
+        same = np.zeros(len(pts), dtype=bool)
+        same[:-1] = self._line_of[1:] == self._line_of[:-1]
+        self._linked_next = same & (self._line_of >= 0)
+        self._along = np.zeros(len(pts))
+        self._along[self._line0:] = np.concatenate(
+            [np.hypot(*(samples.points[samples.line == i, :2] - samples.points[samples.line == i][0, :2]).T)
+             for i in np.unique(samples.line)])
+
+    def _refresh(self, key: bytes) -> None:
+        """The moving rows (ball, robots) and the occluders, once per world state (key:
+        the world's qpos bytes)."""
+        d = self.world.data
+        if key == self._key:
+            return
+        self._key = key
+        ball = d.qpos[self._ball_q:self._ball_q + 3]
+        self._pts[0] = ball
+        self._ray[0] = ball
+        n = len(self._robot_ids)
+        soles = d.site_xpos[self._soles]
+        feet = (soles[:, 0] + soles[:, 1]) * 0.5
+        feet[:, 2] = 0.0
+        self._pts[1:1 + n] = feet
+        self._ray[1:1 + n] = d.xpos[self._torso]
+        moving = self._pts[:1 + n]
+        self._pts_aug_t[:3, :1 + n] = moving.T
+        self._pts_aug_t[4, :1 + n] = moving[:, 0] * moving[:, 0] + moving[:, 1] * moving[:, 1]
+        self.occlusion.refresh(key)
 
     # ---- geometry ----------------------------------------------------------------------
     def camera_pose(self, rid: RobotId, camera: int) -> tuple[np.ndarray, np.ndarray]:
         """(position, rotation) of the camera in the world: site frame x optical axis, y left, z up."""
-        s = self._cam_site[rid][camera]
+        s = self._sites[self._index[rid], camera]
         return self.world.data.site_xpos[s].copy(), self.world.data.site_xmat[s].reshape(3, 3).copy()
-
-    def _in_view(self, pos, rot, pts) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(mask, yaw, pitch, ground distance) of world points for one camera."""
-        d = (pts - pos) @ rot              # camera frame
-        ahead = d[:, 0] > 1e-6
-        x = np.where(ahead, d[:, 0], 1.0)
-        # image-plane angles |atan(y/x)| < half FOV, compared as tangents (atan is monotonic)
-        mask = ahead & (np.abs(d[:, 1] / x) < self._fov_tan[0]) & (np.abs(d[:, 2] / x) < self._fov_tan[1])
-        yaw = np.arctan2(d[:, 1], d[:, 0])
-        # sqrt of squares, not np.hypot (overflow-safe and several times slower)
-        pitch = np.arctan2(-d[:, 2], np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]))
-        gx, gy = pts[:, 0] - pos[0], pts[:, 1] - pos[1]
-        ground = np.sqrt(gx * gx + gy * gy)
-        return mask, yaw, pitch, ground
-
-    def _unoccluded(self, rid, pos, ray_pts, own: list[frozenset]) -> np.ndarray:
-        n = len(ray_pts)
-        if n == 0:
-            return np.zeros(0, dtype=bool)
-        vec = ray_pts - pos
-        dist_t = np.linalg.norm(vec, axis=1)
-        vec = vec / dist_t[:, None]
-        geomid = np.zeros(n, dtype=np.int32)
-        dist = np.zeros(n)
-        mujoco.mj_multiRay(self.model, self.world.data, pos, vec.reshape(-1), _RAY_GROUPS, 1,
-                           self._head_body[rid], geomid, dist, None, n, 50.0)
-        tol = self.config.occlusion_tolerance
-        ok = (geomid < 0) | (dist < 0) | (dist >= dist_t - tol) | (geomid == self._carpet_geom)
-        for k in np.flatnonzero(~ok).tolist():   # hit something first: is it the target itself?
-            ok[k] = int(geomid[k]) in own[k]
-        return ok
-
-    # ---- detection noise ---------------------------------------------------------------
-    def _p_detect(self, row: DetectionNoise, d: float, omega: float) -> float:
-        if self.config.perfect:
-            return 1.0
-        if d <= row.near_range:
-            p = row.p_near
-        else:
-            f = (d - row.near_range) / max(row.max_range - row.near_range, 1e-9)
-            p = row.p_near + (row.p_at_max - row.p_near) * min(1.0, f)
-        return p * max(0.0, 1.0 - self.config.blur_miss_per_rad_s * omega)
-
-    def _angle_std(self, row: DetectionNoise, d: float, omega: float) -> float:
-        if self.config.perfect:
-            return 0.0
-        return row.angle_std + row.angle_std_per_metre * d + self.config.blur_std_per_rad_s * omega
 
     def camera_angular_speed(self, rid: RobotId) -> float:
         """rad/s of the head (the cameras' body) in the world: motion blur."""
         w = np.zeros(6)
         mujoco.mj_objectVelocity(self.model, self.world.data, mujoco.mjtObj.mjOBJ_BODY,
-                                 self._head_body[rid], w, 0)
-        return float(np.linalg.norm(w[:3]))
+                                 self._head_body[self._index[rid]], w, 0)
+        return float(math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]))
 
     # ---- percepts ----------------------------------------------------------------------
     def percepts(self, rid: RobotId) -> Percepts:
-        rng = self._rngs[rid]
+        """The robot's camera frame now (both cameras)."""
+        me = self._index[rid]
+        phase = self._phase[me]
+        key = self.world.data.qpos.tobytes()
+        batch = self._batches.get(phase)
+        if batch is None or batch[0] != key or me not in batch[1]:
+            batch = (key, self._frames(self._groups[phase], key))
+            self._batches[phase] = batch
+        return batch[1].pop(me)
+
+    def _frames(self, group: np.ndarray, key: bytes) -> dict[int, Percepts]:
+        """The camera frames of the robots `group` (indices) in this world state."""
         cfg = self.config
-        omega = 0.0 if cfg.perfect else self.camera_angular_speed(rid)
-        out = Percepts(balls=[], posts=[], lines=[], robots=[])
-        targets = self._targets(rid)   # the same for both cameras: nothing moves between them
-        for camera, _ in _CAMERAS:
-            pos, rot = self.camera_pose(rid, camera)
-            shot = self._shot(rid, pos, rot, targets)
-            self._points(rid, camera, pos, rot, omega, rng, out, shot)
-            self._segments(rid, camera, pos, rot, omega, rng, out, shot)
-            if not cfg.perfect:
-                self._false_positives(camera, pos, rot, rng, out)
+        self._refresh(key)
+        d = self.world.data
+        sites = self._sites[group].reshape(-1)             # camera 2j + c: camera c of group[j]
+        n_cams = len(sites)
+        pos = d.site_xpos[sites]                           # (C, 3)
+        rot = d.site_xmat[sites].reshape(-1, 3, 3)
+        cam_robot = np.repeat(group, 2)
+        origin_cam = -np.einsum("cj,cjk->ck", pos, rot)    # the world origin in each camera frame
+        # one product for every row in every camera: rows c, C + c, 2C + c the camera-frame
+        # x, y, z in camera c, row 3C + c the squared ground distance from camera c
+        w = np.zeros((4, n_cams, 5))
+        w[:3, :, :3] = rot.transpose(2, 0, 1)
+        w[:3, :, 3] = origin_cam.T
+        w[3, :, :2] = -2.0 * pos[:, :2]
+        w[3, :, 3] = pos[:, 0] * pos[:, 0] + pos[:, 1] * pos[:, 1]
+        w[3, :, 4] = 1.0
+        q = w.reshape(4 * n_cams, 5) @ self._pts_aug_t      # (4C, N)
+        x, g2 = q[:n_cams], q[3 * n_cams:]
+        # image-plane angles |atan(y/x)| < half FOV compared as tangents (x > 0 follows)
+        mask = ((np.abs(q[n_cams:2 * n_cams]) < self._fov_tan[0] * x)
+                & (np.abs(q[2 * n_cams:3 * n_cams]) < self._fov_tan[1] * x) & (g2 <= self._range2))
+        mask[np.arange(n_cams), 1 + cam_robot] = False     # a robot does not see itself
+        cam, row = np.nonzero(mask)                        # camera-major, rows ascending
+        cat = self._cat[row]
+        # rays: targets; circle samples where enough are in view; line samples where 2 are
+        counts = np.bincount(cam * 4 + cat, minlength=4 * n_cams).reshape(n_cams, 4)
+        visible = (counts >= self._rays_from)[cam, cat]
+        rays = np.flatnonzero(visible)
+        ray_rows = row[rays]
+        own = self._own[ray_rows]
+        visible[rays] = self.occlusion.clear(pos, rot, cam_robot, self._fov_tan, cam[rays], self._ray[ray_rows],
+                                             own[:, 0], own[:, 1], own[:, 2])
+        xs, ys, zs = x[cam, row], q[n_cams + cam, row], q[2 * n_cams + cam, row]
+        view = _View(cam=cam, row=row, cat=cat, visible=visible, ground=np.sqrt(g2[cam, row]),
+                     yaw=np.arctan2(ys, xs).tolist(), pitch=np.arctan2(-zs, np.sqrt(xs * xs + ys * ys)).tolist(),
+                     pos=pos, rot=rot, centre=origin_cam, q=q, mask=mask)
+        return self._detections(group, view)
+
+    # ---- detections --------------------------------------------------------------------
+    def _detections(self, group: np.ndarray, v: "_View") -> dict[int, Percepts]:
+        """Each robot's percepts from the batch's geometry: detection draws, noise, false
+        positives, from the robot's own Generator."""
+        cfg = self.config
+        perfect = cfg.perfect
+        n_robots = len(group)
+        # the batch's candidate detections: visible targets, circles, line runs
+        tgt = np.flatnonzero(v.visible & (v.cat == _TARGET))
+        t_cam, t_rows, t_ground = v.cam[tgt], v.row[tgt], v.ground[tgt]
+        circles = self._circles(v)
+        runs = self._runs(v)
+        edges = 2 * np.arange(n_robots + 1)
+        t_at = np.searchsorted(t_cam, edges).tolist()
+        r_at = np.searchsorted(runs[0], edges).tolist()
+        targets = list(zip(tgt.tolist(), t_cam.tolist(), t_rows.tolist(), t_ground.tolist()))
+        run_list = list(zip(*(a.tolist() for a in runs)))
+        if perfect:
+            blur_s = [0.0] * n_robots
+        else:
+            # the heads' angular speeds (cvel: rotation first), as camera_angular_speed
+            spin = self.world.data.cvel[self._head_body_ids[group], :3]
+            omega = np.sqrt(np.einsum("ij,ij->i", spin, spin))
+            blur_p = np.maximum(0.0, 1.0 - cfg.blur_miss_per_rad_s * omega)
+            blur_s = (cfg.blur_std_per_rad_s * omega).tolist()
+            # detection probability and angle noise of the targets and (at their middle) the runs
+            ev = np.concatenate([tgt, runs[3]])
+            noise, g, robot_of = self._noise[v.row[ev]], v.ground[ev], v.cam[ev] // 2
+            f = np.minimum(np.maximum((g - noise[:, 0]) * noise[:, 1], 0.0), 1.0)
+            p = (noise[:, 2] + noise[:, 3] * f) * blur_p[robot_of]
+            s = noise[:, 4] + noise[:, 5] * g + cfg.blur_std_per_rad_s * omega[robot_of]
+            p_t, p_r = p[:len(tgt)].tolist(), p[len(tgt):].tolist()
+            s_t = s[:len(tgt)].tolist()
+            blur_p = blur_p.tolist()
+            max_fp = max(cfg.ball.false_positive_rate, cfg.post.false_positive_rate,
+                         cfg.point.false_positive_rate, cfg.robot.false_positive_rate)
+        out = {}
+        for r, robot in enumerate(group.tolist()):
+            t0, t1, r0, r1 = t_at[r], t_at[r + 1], r_at[r], r_at[r + 1]
+            circ = [c for c in circles if c[0] // 2 == r]
+            n_t, n_c, n_r = t1 - t0, len(circ), r1 - r0
+            frame = Percepts(balls=[], posts=[], lines=[], robots=[])
+            if perfect:
+                det_t, det_c, det_r = [True] * n_t, [True] * n_c, [True] * n_r
+                u_team = s_r = z = None
+            else:
+                rng = self._rngs[robot]
+                u = rng.random(2 * n_t + n_c + n_r + 8).tolist()
+                det_t = [a < b for a, b in zip(u[:n_t], p_t[t0:t1])]
+                det_c = [a < self._p_detect(cfg.circle, c[3]) * blur_p[r] for a, c in zip(u[n_t:n_t + n_c], circ)]
+                det_r = [a < b for a, b in zip(u[n_t + n_c:n_t + n_c + n_r], p_r[r0:r1])]
+                u_team = u[n_t + n_c + n_r:2 * n_t + n_c + n_r]
+                u_fp = u[2 * n_t + n_c + n_r:]
+                n_det = sum(det_t) + sum(det_c) + sum(det_r)
+                z = iter(rng.standard_normal((n_det, 5)).tolist())
+                s_r = s_t[t0:t1]
+            self._targets(frame, v, targets[t0:t1], det_t, s_r, u_team, z, blur_s[r])
+            for (c, cy, cp, g), det in zip(circ, det_c):
+                if det:
+                    if z is not None:
+                        sd = self._std(cfg.circle, g, blur_s[r])
+                        n = next(z)
+                        cy, cp = cy + sd * n[0], cp + sd * n[1]
+                    frame.lines.append(LinePercept(c % 2, "circle", cy, cp, cy, cp))
+            self._segments(frame, v, run_list[r0:r1], det_r, z, blur_s[r])
+            if not perfect and min(u_fp) < max_fp:
+                for c in (0, 1):
+                    self._false_positives(c, v.rot[2 * r + c], self._rngs[robot], frame, u_fp[4 * c:4 * c + 4])
+            out[robot] = frame
         return out
 
-    def _shot(self, rid, pos, rot, targets) -> "_Shot":
-        """One image's geometry: every point it may report through one _in_view, and all
-        their occlusion rays through one mj_multiRay (a call's fixed cost, which grows with
-        the model's geoms, exceeds that of its 10-50 rays)."""
+    def _circles(self, v: "_View") -> list[tuple[int, float, float, float]]:
+        """(camera index, yaw, pitch, ground distance) of the centre circle's centre for the
+        cameras that see enough of it unhidden, with the centre below the optical axis."""
         cfg = self.config
-        targets, pts, ranges = targets
-        nt, nc = len(pts), len(self._circle_samples)
-        every = np.vstack([pts, self._circle_samples, np.zeros((1, 3)), self._all_samples])
-        mask, yaw, pitch, ground = self._in_view(pos, rot, every)
-        shot = _Shot()
-        t, c, s = slice(0, nt), slice(nt, nt + nc), slice(nt + nc + 1, None)
-        shot.targets = (targets, mask[t], yaw[t], pitch[t], ground[t])
-        shot.centre = (yaw[nt + nc:nt + nc + 1], pitch[nt + nc:nt + nc + 1], ground[nt + nc:nt + nc + 1])
-        shot.samples = (mask[s], yaw[s], pitch[s], ground[s])
-        cand_t = np.flatnonzero(mask[t] & (ground[t] <= ranges))
-        cand_c = np.flatnonzero(mask[c] & (ground[c] <= cfg.circle.max_range))
-        idx_s = np.flatnonzero(mask[s] & (ground[s] <= cfg.segment.max_range))
-        rays = [np.array([targets[k].ray_point for k in cand_t]).reshape(-1, 3)]
-        own = [targets[k].own_geoms for k in cand_t]
-        cast_c = len(cand_c) >= cfg.circle_min_visible
-        if cast_c:
-            rays.append(self._circle_samples[cand_c])
-            own += [frozenset()] * len(cand_c)
-        cast_s = len(idx_s) >= 2
-        if cast_s:
-            rays.append(self._all_samples[idx_s])
-            own += [frozenset()] * len(idx_s)
-        ok = self._unoccluded(rid, pos, np.vstack(rays), own)
-        shot.cand_t, shot.ok_t = cand_t, ok[:len(cand_t)]
-        shot.cand_c = cand_c
-        shot.ok_c = ok[len(cand_t):len(cand_t) + len(cand_c)] if cast_c else None
-        shot.idx_s = idx_s
-        shot.ok_s = ok[len(ok) - len(idx_s):] if cast_s else None
-        return shot
+        on = v.cam[v.visible & (v.cat == _CIRCLE)]
+        if len(on) < cfg.circle_min_visible:
+            return []
+        out = []
+        for c in np.flatnonzero(np.bincount(on) >= cfg.circle_min_visible).tolist():
+            cx, cy, cz = v.centre[c].tolist()
+            cp = math.atan2(-cz, math.sqrt(cx * cx + cy * cy))
+            if cp > 0.0:
+                out.append((c, math.atan2(cy, cx), cp, math.hypot(v.pos[c, 0], v.pos[c, 1])))
+        return out
 
-    def _field_targets(self) -> list[_Target]:
-        t: list[_Target] = []
-        for post, geom in zip(markings.goal_posts(self.dims), self._post_geoms):
-            foot = np.array([post.centre[0], post.centre[1], 0.0])
-            t.append(_Target("post", foot, foot + np.array([0, 0, 0.3]), frozenset([geom]), post))
-        for kind, pts in self.features.points.items():
-            if kind == "circle":
-                continue
-            for p in pts:
-                q = np.array([p[0], p[1], 0.0])
-                t.append(_Target(kind, q, q, frozenset()))
-        return t
+    def _p_detect(self, row: DetectionNoise, d: float) -> float:
+        f = min(1.0, max(0.0, (d - row.near_range) / max(row.max_range - row.near_range, 1e-9)))
+        return row.p_near + (row.p_at_max - row.p_near) * f
 
-    def _robot_positions(self) -> dict:
-        """rid -> (foot point on the ground, torso position) of every robot, computed once
-        for all robots' camera frames of a tick (the key is the whole qpos, so a referee's
-        placement between two frames of one tick is seen)."""
-        w = self.world
-        key = w.data.qpos.tobytes()
-        cached_key, cached = self._robot_points
-        if key != cached_key or not cached:
-            cached = {}
-            for other in w.robot_ids:
-                truth = w.robot_truth(other)
-                cached[other] = (np.array([truth.pose_field[0], truth.pose_field[1], 0.0]),
-                                 np.array(truth.torso_pos))
-            self._robot_points = (key, cached)
-        return cached
+    @staticmethod
+    def _std(row: DetectionNoise, d: float, blur_s: float) -> float:
+        return row.angle_std + row.angle_std_per_metre * d + blur_s
 
-    def _targets(self, rid: RobotId) -> tuple[list[_Target], np.ndarray, np.ndarray]:
-        """The targets, their points (n, 3) and ranges (n,)."""
-        w = self.world
-        ball = np.array(w.ball_truth().position)
-        t = [_Target("ball", ball, ball, frozenset([self._ball_geom]))] + self._static_targets
-        robots = []
-        for other, (foot, torso) in self._robot_positions().items():
-            if other == rid:
-                continue
-            t.append(_Target("robot", foot, torso, self._robot_geoms[other], other))
-            robots.append(foot)
-        pts = np.vstack([ball[None], self._static_points, *(f[None] for f in robots)])
-        ranges = np.concatenate([[self.config.ball.max_range], self._static_ranges,
-                                 np.full(len(robots), self.config.robot.max_range)])
-        return t, pts, ranges
-
-    def _row(self, kind: str) -> DetectionNoise:
+    def _targets(self, frame: Percepts, v: "_View", targets, det_t, s_t, u_team, z, blur_s) -> None:
+        """Percepts of one robot's detected targets ((entry, camera index, row, ground distance))."""
         cfg = self.config
-        return {"ball": cfg.ball, "post": cfg.post, "robot": cfg.robot,
-                "circle": cfg.circle}.get(kind, cfg.point)
-
-    def _points(self, rid, camera, pos, rot, omega, rng, out: Percepts, shot: "_Shot | None" = None) -> None:
-        cfg = self.config
-        shot = shot or self._shot(rid, pos, rot, self._targets(rid))
-        targets, mask, yaw, pitch, ground = shot.targets
-        cand, ok = shot.cand_t, shot.ok_t
-        seen_posts = []
-        for k, visible in zip(cand, ok):
-            if not visible:
+        posts: list[tuple[int, float, float, markings.GoalPost]] = []
+        kinds, labels, second = self._kind, self._label, self._second_of
+        n_post0 = 1 + len(self._robot_ids)
+        for j, ((e, ci, r, g), det) in enumerate(zip(targets, det_t)):
+            if not det:
                 continue
-            tg = targets[k]
-            row = self._row(tg.kind)
-            if rng.random() >= self._p_detect(row, ground[k], omega):
-                continue
-            s = self._angle_std(row, ground[k], omega)
-            y, p = yaw[k] + rng.normal(0, s) if s else yaw[k], pitch[k] + rng.normal(0, s) if s else pitch[k]
-            if tg.kind == "ball":
-                dist = float(np.linalg.norm(tg.point - pos))
-                rad = math.asin(min(1.0, self.dims.ball_radius / dist))
-                if not cfg.perfect:
-                    rad *= 1.0 + rng.normal(0, cfg.ball_size_rel_std)
-                out.balls.append(BallPercept(camera, float(y), float(p), float(max(rad, 1e-4))))
-            elif tg.kind == "post":
-                seen_posts.append((float(y), float(p), tg.extra))
-            elif tg.kind == "robot":
-                out.robots.append(RobotPercept(camera, float(y), float(p), self._team_of(tg.extra, ground[k], rng)))
+            c = ci % 2
+            y, p = v.yaw[e], v.pitch[e]
+            n = None
+            if z is not None:
+                n = next(z)
+                s = s_t[j]
+                y, p = y + s * n[0], p + s * n[1]
+            kind = kinds[r]
+            if kind == _BALL:
+                b = self._pts[0] - v.pos[ci]
+                rad = math.asin(min(1.0, self.dims.ball_radius / math.sqrt(float(b @ b))))
+                if n is not None:
+                    rad *= 1.0 + cfg.ball_size_rel_std * n[2]
+                frame.balls.append(BallPercept(c, y, p, max(rad, 1e-4)))
+            elif kind == _ROBOT:
+                frame.robots.append(RobotPercept(c, y, p, self._team_of(self._robot_ids[r - 1], g, u_team, j)))
+            elif kind == _POST:
+                posts.append((c, y, p, self._posts[r - n_post0]))
             else:
-                out.lines.append(LinePercept(camera, tg.kind, float(y), float(p)))
+                y2, p2 = y, p                              # no direction known
+                r2 = second[r]
+                if r2 >= 0 and v.mask[ci, r2]:
+                    y2, p2 = v.angles(ci, r2)
+                    if n is not None:
+                        g2 = math.sqrt(max(0.0, float(v.q[3 * len(v.pos) + ci, r2])))
+                        s2 = self._std(cfg.point, g2, blur_s)
+                        y2, p2 = y2 + s2 * n[3], p2 + s2 * n[4]
+                frame.lines.append(LinePercept(c, labels[r], y, p, y2, p2))
         # Side of a post is known when its goal's other post is in the same image.
-        for y, p, post in seen_posts:
-            pair = [q for q in seen_posts if q[2].goal_sign == post.goal_sign]
+        for c, y, p, post in posts:
+            pair = [q for q in posts if q[0] == c and q[3].goal_sign == post.goal_sign]
             side = -1
             if len(pair) == 2:
-                side = 0 if y == max(q[0] for q in pair) else 1
-            out.posts.append(PostPercept(camera, y, p, side))
-        self._circle(rid, camera, pos, rot, omega, rng, out, shot)
+                side = 0 if y == max(q[1] for q in pair) else 1
+            frame.posts.append(PostPercept(c, y, p, side))
 
-    def _team_of(self, other: RobotId, ground: float, rng) -> int:
+    def _team_of(self, other: RobotId, ground: float, u_team, j: int) -> int:
         cfg = self.config
         if cfg.perfect:
             return other.team
         if ground > cfg.team_range:
             return -1
-        if rng.random() < cfg.team_misclassification:
+        if u_team[j] < cfg.team_misclassification:
             return 1 - other.team
         return other.team
 
-    def _circle(self, rid, camera, pos, rot, omega, rng, out: Percepts, shot: "_Shot | None" = None) -> None:
-        cfg = self.config
-        shot = shot or self._shot(rid, pos, rot, self._targets(rid))
-        cand = shot.cand_c
-        if len(cand) < cfg.circle_min_visible:
-            return
-        ok = shot.ok_c
-        if ok.sum() < cfg.circle_min_visible:
-            return
-        yaw, pitch, g = shot.centre
-        if pitch[0] <= 0.0 or rng.random() >= self._p_detect(cfg.circle, g[0], omega):
-            return
-        s = self._angle_std(cfg.circle, g[0], omega)
-        out.lines.append(LinePercept(camera, "circle", float(yaw[0] + (rng.normal(0, s) if s else 0.0)),
-                                     float(pitch[0] + (rng.normal(0, s) if s else 0.0))))
+    def _runs(self, v: "_View") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(camera index, first entry, last entry, middle entry) of each contiguous visible
+        run of line samples on one line at least segment_min_length long, by camera."""
+        li = np.flatnonzero(v.visible & (v.cat == _LINE))
+        if len(li) < 2:
+            e = np.zeros(0, dtype=np.int64)
+            return e, e, e, e
+        cam, row = v.cam[li], v.row[li]
+        key = cam * len(self._pts) + row
+        breaks = np.flatnonzero((np.diff(key) != 1) | ~self._linked_next[row[:-1]])
+        starts = np.concatenate([[0], breaks + 1])
+        ends = np.concatenate([breaks, [len(li) - 1]])
+        long = np.flatnonzero(self._along[row[ends]] - self._along[row[starts]] >= self.config.segment_min_length)
+        starts, ends = starts[long], ends[long]
+        return cam[starts], li[starts], li[ends], li[(starts + ends) // 2]
 
-    def _segments(self, rid, camera, pos, rot, omega, rng, out: Percepts, shot: "_Shot | None" = None) -> None:
-        cfg = self.config
-        row = cfg.segment
-        samples, seg_id = self._all_samples, self._sample_segment
-        shot = shot or self._shot(rid, pos, rot, self._targets(rid))
-        mask, yaw, pitch, ground = shot.samples
-        idx = shot.idx_s
-        if len(idx) < 2:
-            return
-        ok = np.zeros(len(samples), dtype=bool)
-        ok[idx] = shot.ok_s
-        # contiguous visible runs within one line: a run starts at a visible sample whose
-        # predecessor is hidden or on another line, and ends likewise
-        same_line = seg_id[1:] == seg_id[:-1]
-        linked = ok[1:] & ok[:-1] & same_line          # k and k + 1 in one run
-        starts = np.flatnonzero(ok & ~np.concatenate([[False], linked]))
-        ends = np.flatnonzero(ok & ~np.concatenate([linked, [False]]))
-        for a, b in zip(starts.tolist(), ends.tolist()):
-            if np.linalg.norm(samples[b] - samples[a]) < cfg.segment_min_length:
+    def _segments(self, frame: Percepts, v: "_View", runs, det_r, z, blur_s) -> None:
+        row = self.config.segment
+        for (ci, a, b, _), det in zip(runs, det_r):
+            if not det:
                 continue
-            mid = ground[(a + b) // 2]
-            if rng.random() >= self._p_detect(row, mid, omega):
-                continue
-            sa = self._angle_std(row, ground[a], omega)
-            sb = self._angle_std(row, ground[b], omega)
-            n = rng.normal(0, 1, 4) if sa or sb else np.zeros(4)
-            out.lines.append(LinePercept(camera, "segment", float(yaw[a] + sa * n[0]), float(pitch[a] + sa * n[1]),
-                                         float(yaw[b] + sb * n[2]), float(pitch[b] + sb * n[3])))
+            ya, pa, yb, pb = v.yaw[a], v.pitch[a], v.yaw[b], v.pitch[b]
+            if z is not None:
+                n = next(z)
+                sa, sb = self._std(row, float(v.ground[a]), blur_s), self._std(row, float(v.ground[b]), blur_s)
+                ya, pa, yb, pb = ya + sa * n[0], pa + sa * n[1], yb + sb * n[2], pb + sb * n[3]
+            frame.lines.append(LinePercept(ci % 2, "segment", ya, pa, yb, pb))
 
-    def _false_positives(self, camera, pos, rot, rng, out: Percepts) -> None:
+    def _false_positives(self, camera, rot, rng, out: Percepts, u: list[float]) -> None:
+        """Rare: each kind fires with its rate per image (u: the image's 4 uniforms)."""
         cfg = self.config
         hfov, vfov = self._fov
 
@@ -415,22 +500,42 @@ class Cameras:
                 y, v = rng.uniform(-hfov, hfov), rng.uniform(-vfov, vfov)
                 d = rot @ np.array([1.0, math.tan(y), math.tan(v)])
                 if d[2] < -0.05:   # on the ground in front of the robot
-                    return y, -v
+                    return float(y), float(-v)
             return None
 
-        if rng.random() < cfg.ball.false_positive_rate:
-            a = below_horizon_angles()
-            if a:
-                out.balls.append(BallPercept(camera, float(a[0]), float(a[1]), float(rng.uniform(0.01, 0.08))))
-        if rng.random() < cfg.post.false_positive_rate:
-            a = below_horizon_angles()
-            if a:
-                out.posts.append(PostPercept(camera, float(a[0]), float(a[1]), -1))
-        if rng.random() < cfg.point.false_positive_rate:
-            a = below_horizon_angles()
-            if a:
-                out.lines.append(LinePercept(camera, str(rng.choice(["L", "T", "X"])), float(a[0]), float(a[1])))
-        if rng.random() < cfg.robot.false_positive_rate:
-            a = below_horizon_angles()
-            if a:
-                out.robots.append(RobotPercept(camera, float(a[0]), float(a[1]), -1))
+        if u[0] < cfg.ball.false_positive_rate and (a := below_horizon_angles()):
+            out.balls.append(BallPercept(camera, a[0], a[1], float(rng.uniform(0.01, 0.08))))
+        if u[1] < cfg.post.false_positive_rate and (a := below_horizon_angles()):
+            out.posts.append(PostPercept(camera, a[0], a[1], -1))
+        if u[2] < cfg.point.false_positive_rate and (a := below_horizon_angles()):
+            out.lines.append(LinePercept(camera, str(rng.choice(_ORIENTED)), a[0], a[1], a[0], a[1]))
+        if u[3] < cfg.robot.false_positive_rate and (a := below_horizon_angles()):
+            out.robots.append(RobotPercept(camera, a[0], a[1], -1))
+
+
+@dataclass(frozen=True)
+class _View:
+    """One batch's geometry: the in-view entries (camera index 2j + c, row of the point
+    table) and, per entry, category, visibility, ground distance and camera-frame angles
+    (robots.interface: yaw left, pitch below the optical axis); the cameras' poses,
+    the world origin in each camera frame, the product of Cameras._frames (every row in
+    every camera frame) and the in-view mask (C, N)."""
+    cam: np.ndarray
+    row: np.ndarray
+    cat: np.ndarray
+    visible: np.ndarray
+    ground: np.ndarray
+    yaw: list[float]
+    pitch: list[float]
+    pos: np.ndarray
+    rot: np.ndarray
+    centre: np.ndarray
+    q: np.ndarray
+    mask: np.ndarray
+
+    def angles(self, ci: int, row: int) -> tuple[float, float]:
+        """(yaw, pitch) of a row in camera ci (robots.interface: yaw left, pitch below the axis)."""
+        n = len(self.pos)
+        q = self.q
+        x, y, z = float(q[ci, row]), float(q[n + ci, row]), float(q[2 * n + ci, row])
+        return math.atan2(y, x), math.atan2(-z, math.sqrt(x * x + y * y))

@@ -1,5 +1,5 @@
 """What each robot's hardware reports: the world's true readings with sensor noise
-(match/world/sensor_noise.py) and, on camera frames (every CAMERA_EVERY_TICKS-th tick),
+(match/world/sensor_noise.py) and, on camera frames (every CAMERA_EVERY_TICKS-th tick, phased per robot),
 the percepts of its cameras (match/world/cameras.py). A callable rid -> SensorFrame, the
 world server's sensor source."""
 from __future__ import annotations
@@ -9,7 +9,7 @@ from msgspec.structs import replace
 from match.world.cameras import Cameras, PerceptionConfig
 from match.world.ids import RobotId
 from match.world.sensor_noise import SensorNoise, SensorNoiseConfig
-from robots.interface import CAMERA_EVERY_TICKS, SensorFrame
+from robots.interface import SensorFrame, is_camera_tick
 
 
 class RobotSenses:
@@ -23,6 +23,6 @@ class RobotSenses:
 
     def __call__(self, rid: RobotId) -> SensorFrame:
         frame = self.world.sensor_frame(rid)
-        if self.world.tick % CAMERA_EVERY_TICKS == 0:
+        if is_camera_tick(self.world.tick, rid.team, rid.number):
             frame = replace(frame, camera_pose_valid=True, percepts=self.cameras.percepts(rid))
         return self.noise[rid].apply(frame)

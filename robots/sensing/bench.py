@@ -12,7 +12,8 @@ robots.sensing.bench [--json] [--seconds S] [--seed N]`.
   packet loss (synthetic teammates and ball, team messages at 1 Hz).
 - Localisation on synthetic percepts from the field map (robots.sensing.percept_synthetic)
   along a walk around the pitch with 10 % odometry error: position and heading error
-  median / 95th percentile, fraction of time lost.
+  median / 95th percentile, fraction of time lost; and the same walk with blind spells
+  (solo_walk_blind_spells, issue 7): how often the estimate is the mirror pose.
 The world-based measurements (simulated cameras: ball by distance, rolling balls,
 localisation in the world) are in match/bench/sensing.py, which also runs these.
 """
@@ -37,6 +38,7 @@ from robots.sensing.imu_kalman import KalmanImuParams, PendulumKalman
 from robots.sensing.localisation import Localisation
 from robots.sensing.orientation import body_rates_to_euler_rates
 from robots.sensing.percept_synthetic import visible_ground_percepts
+from robots.sensing.projection import LineObservation
 from robots.sensing.team_ball import BallReport, TeamBall
 
 GYRO_STD = 0.01                 # rad/s
@@ -47,6 +49,7 @@ PUSH_FORCE = 12.0               # N on the torso ...
 PUSH_TIME = 0.1                 # s, every ...
 PUSH_EVERY = 3.0                # s, alternating forward / sideways
 STAND_FIRST = 4.0               # s standing before each walk (INITIAL/SET): gyro calibration
+BLIND_SPELL = (20.0, 45.0)      # s of every minute in which the camera sees only spurious corners
 
 SCENARIOS = {
     "walk_on_spot_pushes": (0.001, 0.0, 0.0),
@@ -78,6 +81,7 @@ def imu_run(velocity, seconds: float, rng: np.random.Generator, pushes: bool) ->
     n = stand + int(seconds / CONTROL_DT)
     fell = False
     odo = (0.0, 0.0, 0.0)
+    tilt = None
     for k in range(n):
         t = k * CONTROL_DT
         if pushes and k > settle and k % int(PUSH_EVERY / CONTROL_DT) == 0:
@@ -89,7 +93,7 @@ def imu_run(velocity, seconds: float, rng: np.random.Generator, pushes: bool) ->
         b = bias + np.array(GYRO_DRIFT) * t
         gyro = true_gyro + b + rng.normal(0, GYRO_STD, 3)
         acc = np.array(sf.accelerometer) + rng.normal(0, ACCEL_STD, 3)
-        c = cal.step(gyro, acc, sf.fsr_left, sf.fsr_right, CONTROL_DT)
+        c = cal.step(gyro, acc, sf.fsr_left, sf.fsr_right, CONTROL_DT, tilt)
         g = np.array(c.calibrated_gyro)
         roll_t, pitch_t, _ = h.torso_rpy()
         rr_t, pr_t, _ = body_rates_to_euler_rates(roll_t, pitch_t, true_gyro)
@@ -100,6 +104,7 @@ def imu_run(velocity, seconds: float, rng: np.random.Generator, pushes: bool) ->
         for name in ("kalman_seed", "kalman_fixed"):
             e = est[name].step(g, acc, CONTROL_DT, f)
             out[name] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
+        tilt = out["kalman_fixed"][:2]          # as the body state feeds its calibration
         e = est["complementary_seed"].step(g, acc, CONTROL_DT)
         out["complementary_seed"] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
         e = est["complementary_fixed"].step(g, acc, CONTROL_DT, v)
@@ -213,6 +218,59 @@ def localisation_synthetic(seconds: float, rng: np.random.Generator) -> dict:
             "lost_fraction": lost / n}
 
 
+def solo_walk_blind_spells(seconds: float, seed: int):
+    """Issue 7's failure on synthetic percepts: a lone robot (no team ball) walks around
+    the pitch (10 % odometry error, odometry every 10 ms tick, 30 camera frames a second);
+    in BLIND_SPELL of every minute the camera sees only two spurious corners a frame, so
+    the estimate explains nothing, new particles are drawn and the last sure pose grows
+    old: before this issue the robot then often re-localised onto the mirror pose.
+    Yields (t, true pose, LocalisationEstimate) per camera frame."""
+    dims = preset("current").field
+    feats = field_features(dims)
+    dt = 1.0 / 30.0
+    rng = np.random.default_rng(seed)
+    waypoints = [(-3.5, -2.0), (3.5, -2.0), (3.5, 2.0), (-3.5, 2.0)]
+    pose = np.array([-3.5, -2.0, 0.0])
+    wp = 1
+    loc = Localisation(dims, np.random.default_rng(seed + 100), initial_poses=[tuple(pose)])
+    for k in range(int(seconds / dt)):
+        t = k * dt
+        dx, dy = waypoints[wp][0] - pose[0], waypoints[wp][1] - pose[1]
+        if math.hypot(dx, dy) < 0.3:
+            wp = (wp + 1) % len(waypoints)
+        bearing = math.remainder(math.atan2(dy, dx) - pose[2], 2 * math.pi)
+        step = np.array([(0.2 if abs(bearing) < 0.5 else 0.05) * dt, 0.0,
+                         max(-0.6, min(0.6, 1.5 * bearing)) * dt])
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        pose = pose + np.array([c * step[0], s * step[0], step[2]])
+        for _ in range(3):
+            loc.predict(tuple(step / 3 * (1.0 + rng.normal(0, 0.1, 3))), dt / 3)
+        gp = visible_ground_percepts(feats, tuple(pose), math.sin(2 * math.pi * k / 120), rng)
+        if BLIND_SPELL[0] <= t % 60.0 < BLIND_SPELL[1]:
+            gp.lines.clear()
+            gp.posts.clear()
+            for _ in range(2):
+                gp.lines.append(LineObservation(str(rng.choice(["L", "T", "X"])),
+                                                (float(rng.uniform(0.5, 3.0)), float(rng.uniform(-1.5, 1.5))),
+                                                None, math.nan))
+        yield t, pose.copy(), loc.update(gp)
+
+
+def localisation_blind_spells(seconds: float, seed: int) -> dict:
+    """solo_walk_blind_spells summarised: mirrored share of all frames; position error
+    outside the spells and the 5 s after them."""
+    mirrored, n, good = 0, 0, []
+    for t, (x, y, _), est in solo_walk_blind_spells(seconds, seed):
+        err = math.dist(est.pose_field[:2], (x, y))
+        mirrored += math.dist(est.pose_field[:2], (-x, -y)) < 1.0 < err
+        n += 1
+        if t > 5.0 and not BLIND_SPELL[0] <= t % 60.0 < BLIND_SPELL[1] + 5.0:
+            good.append(err)
+    return {"seconds": seconds, "mirrored_fraction": mirrored / n,
+            "position_error_median_outside_spells": float(np.median(good)),
+            "position_error_p95_outside_spells": float(np.percentile(good, 95))}
+
+
 def run(seconds: float, seed: int, loc_seconds: float, team_seconds: float) -> dict:
     rng = np.random.default_rng(seed)
     out: dict = {"seed": seed, "imu": {}, "noise": {"gyro_std": GYRO_STD, "gyro_bias": GYRO_BIAS,
@@ -223,6 +281,7 @@ def run(seconds: float, seed: int, loc_seconds: float, team_seconds: float) -> d
     out["gyro_calibration_standing"] = gyro_standing(seconds, rng)
     out["team_ball"] = [team_ball_run(loss, team_seconds, rng) for loss in (0.0, 0.3, 0.6)]
     out["localisation_synthetic"] = localisation_synthetic(loc_seconds, rng)
+    out["localisation_blind_spells"] = localisation_blind_spells(loc_seconds, seed)
     out["wall_seconds"] = time.time() - t0
     return out
 

@@ -101,6 +101,7 @@ class BodyStateEstimator:
         self.kalman = PendulumKalman(params.kalman)
         self.fsr_faults = FsrFaultDetector(params.fsr)
         self._fallen = False
+        self._tilt: tuple[float, float] | None = None   # last tick's roll, pitch (gyro calibration)
 
     def step(self, sensor: SensorFrame, dt: float,
              velocity_body: tuple[float, float, float] | None = None) -> BodyState:
@@ -109,7 +110,7 @@ class BodyStateEstimator:
         fsr = {"left": [0.0 if faulty[i] else max(0.0, sensor.fsr_left[i]) for i in range(4)],
                "right": [0.0 if faulty[4 + i] else max(0.0, sensor.fsr_right[i]) for i in range(4)]}
         cal = self.gyro_calibration.step(sensor.gyro, sensor.accelerometer,
-                                         fsr["left"], fsr["right"], dt)
+                                         fsr["left"], fsr["right"], dt, self._tilt)
         tilt = self.complementary.step(cal.calibrated_gyro, sensor.accelerometer, dt, velocity_body)
         totals = {s: sum(v) for s, v in fsr.items()}
         total = totals["left"] + totals["right"]
@@ -144,6 +145,7 @@ class BodyStateEstimator:
             roll, pitch, roll_rate, pitch_rate = k.roll, k.pitch, k.roll_rate, k.pitch_rate
         else:
             roll, pitch, roll_rate, pitch_rate = tilt.roll, tilt.pitch, tilt.roll_rate, tilt.pitch_rate
+        self._tilt = (roll, pitch)
         if self._fallen:
             self._fallen = tilt_max > p.upright_angle
         else:

@@ -1,11 +1,17 @@
 """The field's landmark features as the cameras report them and the localisation matches
 them: goal posts, line segments, L/T/X line intersections, the centre circle (its centre)
 and the penalty marks. Derived from field.markings, in the field frame, which for a
-point-symmetric pitch is also the team frame of the team attacking +x."""
+point-symmetric pitch is also the team frame of the team attacking +x.
+
+Intersections carry their characteristic direction (the contract of issue 7 with the
+cameras, robots.sensing.projection.LineObservation): L the bisector of its two arms,
+pointing between them; T along the stem, away from the bar; X along one of its two
+crossing lines, either sense: known only modulo ANGLE_PERIOD["X"]."""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from functools import lru_cache
 
 import numpy as np
@@ -14,6 +20,9 @@ from field import markings
 from field.presets import FieldDims
 
 POINT_KINDS = ("L", "T", "X", "circle", "penalty_mark")
+# The period of each intersection kind's direction: an X's two lines cross at right angles
+# on every pitch so far, and which of them the camera reports is not said.
+ANGLE_PERIOD = {"L": 2 * math.pi, "T": 2 * math.pi, "X": math.pi / 2}
 _EPS = 1e-6
 
 
@@ -25,6 +34,8 @@ class FieldFeatures:
     circle_radius: float
     half_length: float
     half_width: float
+    # kind ("L", "T", "X") -> (m,) direction (rad, field frame), rows as `points`
+    point_angles: dict[str, np.ndarray] = dataclass_field(default_factory=dict)
 
 
 def _intersections(segs: list[markings.Segment]) -> dict[str, list[tuple[float, float]]]:
@@ -52,6 +63,33 @@ def _intersections(segs: list[markings.Segment]) -> dict[str, list[tuple[float, 
     return out
 
 
+def _direction(kind: str, p: np.ndarray, segments: np.ndarray) -> float:
+    """Direction (rad, field frame) of the intersection of `kind` at p, from the lines
+    that end at p (arms) or pass through it."""
+    arms, through = [], []
+    for a, b in segments:
+        ab = b - a
+        length = float(np.hypot(*ab))
+        t = float(np.dot(p - a, ab)) / (length * length)
+        if float(np.hypot(*(a + t * ab - p))) > 1e-4 or not -1e-4 <= t * length <= length + 1e-4:
+            continue
+        if t * length <= 1e-4:
+            arms.append(ab / length)
+        elif t * length >= length - 1e-4:
+            arms.append(-ab / length)
+        else:
+            through.append(ab / length)
+    if kind == "L" and len(arms) == 2:
+        d = arms[0] + arms[1]
+    elif kind == "T" and len(arms) == 1:
+        d = arms[0]
+    elif kind == "X" and through:
+        d = through[0]      # the halfway line at the centre circle's X (the circle: at 90 deg)
+    else:
+        raise ValueError(f"line intersection {kind} at {p.tolist()}: its lines are not on the pitch")
+    return math.atan2(float(d[1]), float(d[0]))
+
+
 @lru_cache(maxsize=8)
 def field_features(dims: FieldDims) -> FieldFeatures:
     segs = markings.line_segments(dims)
@@ -63,4 +101,6 @@ def field_features(dims: FieldDims) -> FieldFeatures:
     points["penalty_mark"] = np.array(markings.penalty_marks(dims), dtype=float)
     posts = np.array([p.centre for p in markings.goal_posts(dims)], dtype=float)
     seg_arr = np.array([[s.start, s.end] for s in segs], dtype=float)
-    return FieldFeatures(posts, seg_arr, points, r, dims.half_length, dims.half_width)
+    angles = {k: np.array([_direction(k, p, seg_arr) for p in points[k]], dtype=float)
+              for k in ANGLE_PERIOD}
+    return FieldFeatures(posts, seg_arr, points, r, dims.half_length, dims.half_width, angles)

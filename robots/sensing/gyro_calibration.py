@@ -8,6 +8,15 @@ into the current offset O_t. The lean is low-passed before differencing: the raw
 accelerometer tilt at 100 Hz is too noisy for a backward difference.
 The yaw axis has no lean to difference; it is updated only while both feet carry load
 (standing), since a robot turning on one foot is not still about z.
+
+While walking (issue 7) there is no still moment, but the gait is periodic: over a whole
+gait cycle the torso returns to the same roll and pitch, so the true Euler rates average
+to the change of the mean lean, which the accelerometer sees. Per cycle (support foot
+changing to the left foot and back, from the FSRs) the mean of D = (integrated raw gyro,
+as Euler rates) - (accelerometer tilt) is taken; the cycle mean removes the gait's sway,
+which dominates the accelerometer tilt (0.2 rad), and the slope of D over a few cycles is
+the x and y offset. Those slopes update the same 1-D Kalman filters. The yaw offset has no
+reference while walking (the accelerometer does not see yaw) and is held.
 """
 from __future__ import annotations
 
@@ -17,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robots.sensing.orientation import tilt_from_gravity
+from robots.sensing.orientation import body_rates_to_euler_rates, tilt_from_gravity
 
 
 @dataclass(frozen=True)
@@ -31,6 +40,24 @@ class GyroCalibrationParams:
     offset_drift_std: float = 2e-4      # rad/s per sqrt(s): random walk of the true offset
     sample_std: float = 0.02            # rad/s, gyro noise of one sample
     initial_std: float = 0.1            # rad/s
+    # walking (gait-cycle) estimate of the x/y offset
+    walk: bool = True
+    cycle_min: float = 0.25             # s, shorter or longer "cycles" are not a walk
+    cycle_max: float = 2.0
+    support_hysteresis: float = 0.2     # left-foot load share 0.5 +- this switches support
+    walk_span_cycles: int = 4           # slope of D over this many cycles
+    walk_mean_std: float = 0.004        # rad, error of one cycle's mean of D (gait irregularity)
+    walk_drift_std: float = 1e-3        # rad/s per sqrt(s): the offset random walk while walking
+    # Turning at yaw rate wz couples the lean into the Euler rates (wz * tilt): a lean
+    # error of 0.01 rad is 0.007 rad/s at 0.7 rad/s, more than the drift it would correct.
+    walk_max_turn_rate: float = 0.25    # rad/s, mean over the span; faster: the offset is held
+
+    def __post_init__(self) -> None:
+        if self.walk_span_cycles < 1:
+            raise ValueError(f"GyroCalibrationParams.walk_span_cycles: {self.walk_span_cycles!r}; allowed: >= 1")
+        if not 0.0 < self.cycle_min < self.cycle_max:
+            raise ValueError(f"GyroCalibrationParams.cycle_min, cycle_max: {self.cycle_min!r}, {self.cycle_max!r}; "
+                             "allowed: 0 < cycle_min < cycle_max")
 
 
 @dataclass(frozen=True)
@@ -50,8 +77,12 @@ class GyroCalibrator:
         self._samples = [deque(maxlen=params.average_window) for _ in range(3)]
         self._x = np.zeros(3)                         # 1-D Kalman state per axis
         self._p = np.full(3, params.initial_std ** 2)
+        self._walk = _GaitCycleOffset(params)
 
-    def step(self, gyro, accelerometer, fsr_left, fsr_right, dt: float) -> GyroCalibration:
+    def step(self, gyro, accelerometer, fsr_left, fsr_right, dt: float,
+             tilt: tuple[float, float] | None = None) -> GyroCalibration:
+        """tilt: the body's current roll and pitch estimate (for the walking estimate's
+        body-to-Euler rate transform; the accelerometer's smoothed lean without it)."""
         p = self.params
         if dt <= 0.0:
             raise ValueError(f"dt: {dt!r}; allowed: > 0")
@@ -87,6 +118,81 @@ class GyroCalibrator:
                 gain = self._p[i] / (self._p[i] + r)
                 self._x[i] += gain * (avg - self._x[i])
                 self._p[i] *= (1.0 - gain)
+            self._walk.reset()
+        elif p.walk:
+            self._p[:2] += (p.walk_drift_std ** 2 - p.offset_drift_std ** 2) * dt
+            slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(self._x[2]),
+                                    sum(fsr_left), sum(fsr_right), dt)
+            if slope is not None:
+                (b_roll, b_pitch), r = slope
+                for i, b in ((0, b_roll), (1, b_pitch)):
+                    gain = self._p[i] / (self._p[i] + r)
+                    self._x[i] += gain * (b - self._x[i])
+                    self._p[i] *= (1.0 - gain)
         off = tuple(float(v) for v in self._x)
         return GyroCalibration(off, tuple(float(math.sqrt(v)) for v in self._p), still,
                                tuple(float(g[i] - self._x[i]) for i in range(3)))
+
+
+class _GaitCycleOffset:
+    """The walking estimate: per gait cycle the mean of D = integral of the raw gyro's
+    Euler roll/pitch rates - accelerometer roll/pitch; the slope of D across cycles is the
+    x/y offset (small tilts: Euler roll/pitch rate offsets = body x/y offsets)."""
+
+    def __init__(self, params: GyroCalibrationParams) -> None:
+        self.params = params
+        self._means: deque = deque(maxlen=params.walk_span_cycles + 1)
+        self.reset()
+
+    def reset(self) -> None:
+        self._integral = [0.0, 0.0]
+        self._t = 0.0
+        self._left = None           # support: True left, False right, None unknown
+        self._armed = False         # the right foot has carried the robot since the last boundary
+        self._sum = [0.0, 0.0, 0.0, 0, 0.0]   # sum of D roll, D pitch, t; ticks; yaw rate
+        self._cycle_start = None
+        self._means.clear()
+
+    def step(self, g: np.ndarray, acc_roll: float, acc_pitch: float, tilt, offset_z: float,
+             load_left: float, load_right: float, dt: float):
+        """One walking tick; returns ((b_roll, b_pitch), variance) at the end of a cycle
+        once enough cycles are in, else None."""
+        p = self.params
+        total = load_left + load_right
+        if total < p.foot_contact_force:
+            self.reset()                # lifted or fallen: not a gait
+            return None
+        rr, pr, _ = body_rates_to_euler_rates(tilt[0], tilt[1], (g[0], g[1], g[2] - offset_z))
+        self._t += dt
+        self._integral[0] += rr * dt
+        self._integral[1] += pr * dt
+        s = self._sum
+        s[0] += self._integral[0] - acc_roll
+        s[1] += self._integral[1] - acc_pitch
+        s[2] += self._t
+        s[3] += 1
+        s[4] += g[2] - offset_z
+        share = load_left / total
+        if share < 0.5 - p.support_hysteresis:
+            self._armed = True
+        if not (self._armed and share > 0.5 + p.support_hysteresis):
+            return None
+        # A cycle boundary: the left foot takes the load again.
+        self._armed = False
+        start, self._cycle_start = self._cycle_start, self._t
+        n = s[3]
+        mean = (s[0] / n, s[1] / n, s[2] / n, s[4] / n)
+        self._sum = [0.0, 0.0, 0.0, 0, 0.0]
+        if start is None or not p.cycle_min <= self._t - start <= p.cycle_max:
+            self._means.clear()         # the first boundary, or not a steady gait
+            return None
+        self._means.append(mean)
+        if len(self._means) < self._means.maxlen:
+            return None
+        first, last = self._means[0], self._means[-1]
+        span = last[2] - first[2]
+        if abs(sum(m[3] for m in self._means) / len(self._means)) > p.walk_max_turn_rate:
+            return None
+        # Consecutive slopes share most of their cycles: each counts as one cycle's worth.
+        r = 2.0 * p.walk_mean_std ** 2 / (span * span) * (len(self._means) - 1)
+        return ((last[0] - first[0]) / span, (last[1] - first[1]) / span), r

@@ -1,21 +1,28 @@
 """Self-localisation: a particle filter in the team frame (own goal at -x) on goal posts,
-line segments, L/T/X intersections, the centre circle and the penalty marks, with walk
-odometry.
+line segments, L/T/X intersections (with their direction when the camera gives it), the
+centre circle and the penalty marks, with walk odometry.
 
-- Measurement model: each feature is compared in the camera's own terms, bearing and
-  depression angle from the camera, where its noise is Gaussian (a ground-plane Gaussian
-  lets far features drag the pose). The features of one image share its camera-pose
-  error, so an image counts as sqrt(n) of its n features.
-- Symmetry: the pitch is point-symmetric, so features alone leave two mirrored clusters.
-  The GameController's side information resolves it where the rules fix the side (start
-  of the game and penalty return: the robot is in its own half, `reset_own_half`,
-  `penalty_return`), and the team ball does during play: a robot that sees the ball
-  weights its particles, and new candidates, by how well its own ball, placed through
-  them, lands on the team ball. New candidates near the mirror of the last sure pose are
-  rare.
+- Measurement model (robots/sensing/feature_likelihood.py): each feature is compared in
+  the camera's own terms, bearing and depression angle, against its map feature found in
+  a lookup grid, all particles and features in one numpy pass. The features of one image
+  share its camera-pose error, so an image counts as sqrt(n) of its n features.
+- Cost (issue 5): 300 particles while lost or after a reset, `particles_tracking` (100)
+  once the pose is confirmed and tight; odometry is applied once per camera frame (its
+  noise summed as per tick); resampling only when the effective sample size drops.
+- Symmetry: the pitch is point-symmetric, so features alone leave two mirrored clusters
+  that no camera frame tells apart. What does: the GameController's side information
+  (start of the game and penalty return: the robot is in its own half), the team ball
+  (a robot that sees the ball weights its particles by how well its own ball, placed
+  through them, lands on the team ball), and continuity: the side belief (`anchor`), the
+  last sure pose carried along by odometry with a region growing with the distance walked.
+  It moves only with sure poses near it, never with one at its mirror. Without a team
+  ball, particles (and new candidates) closer to the anchor's mirror than to the anchor
+  are replaced by their mirror image, which explains the same features: a mirror
+  hypothesis cannot grow, however the particles were drawn.
 - Kidnapping and recovery (augmented MCL): when the estimate stops explaining what is
-  seen, particles are injected from the current observations (two matched point
-  features give a pose; one gives a pose for a random heading).
+  seen for a while (the slow quality), particles are injected from the current
+  observations (two matched point features give a pose; a corner with its direction
+  gives one per map corner of its kind; one feature gives a pose for a random heading).
 - is_lost: the share of observed features the estimate explains (smoothed), the spread,
   the main cluster's weight, and a jumped estimate not yet confirmed.
 """
@@ -27,20 +34,29 @@ from dataclasses import dataclass
 import numpy as np
 
 from field.presets import FieldDims
-from robots.sensing.field_features import POINT_KINDS, FieldFeatures, field_features
+from robots.sensing.feature_grid import FeatureGrid, feature_grid
+from robots.sensing.feature_likelihood import (ModelParams, frame_observations,
+                                               observation_costs)
+from robots.sensing.field_features import ANGLE_PERIOD, FieldFeatures, field_features
 from robots.sensing.projection import GroundPercepts
 
 
 @dataclass(frozen=True)
 class LocalisationParams:
-    particles: int = 300
-    odom_trans_noise: float = 0.10      # 1-sigma, fraction of the distance walked
+    particles: int = 300                # while lost, after a reset
+    particles_tracking: int = 100       # once confirmed and tight (issue 5)
+    tracking_std_xy: float = 0.25       # m: tight enough to track with fewer particles
+    odom_trans_noise: float = 0.10      # 1-sigma, fraction of the distance walked per tick
     odom_rot_noise: float = 0.10        # fraction of the rotation
     odom_rot_per_metre: float = 0.05    # rad of heading noise per metre walked
     diffusion_xy: float = 0.02          # m per resampling, keeps the cloud alive (no collapse
     diffusion_theta: float = 0.01       # rad per resampling   onto a slightly wrong pose)
     obs_std_base: float = 0.05          # m, feature position noise at 0 m
     angle_std: float = 0.015            # rad, camera-angle error (incl. torso tilt error)
+    orientation_angle_std: float = 0.005  # rad, a corner's two points' independent angle error
+    orientation_angle_per_metre: float = 0.0015  # ... per m of distance (match/world/cameras.py)
+    orientation_floor: float = 0.1      # rad, the corner detector's own direction error
+    orientation_cost_cap: float = 4.0   # a wrong direction costs at most 2 sigma
     camera_height: float = 0.5          # m, nominal, when the percepts do not say (camera_rel)
     outlier_floor: float = 0.2          # likelihood floor: false positives, wrong matches
     max_feature_range: float = 7.0      # m, farther projected features are ignored
@@ -52,13 +68,19 @@ class LocalisationParams:
     inject_ratio: float = 0.7           # inject when the fast average falls below this x the slow one
     switch_ratio: float = 1.5           # another cluster must weigh this x more to take over
     pair_distance_tolerance: float = 0.35  # m, matching two observed features to two map ones
-    anchor_std_xy: float = 1.0          # m: new particles avoid the mirror of the last sure pose ...
+    anchor_std_xy: float = 1.0          # m: the side belief's region around the last sure pose ...
     anchor_std_theta: float = 0.6       # rad
-    anchor_std_growth: float = 0.1      # ... a region growing as time passes (per s)
+    anchor_growth_per_metre: float = 0.15   # ... growing with the distance walked (m per m) ...
+    anchor_theta_per_metre: float = 0.05    # (rad per m)
+    anchor_theta_per_rad: float = 0.1       # (rad per rad turned)
+    anchor_growth_per_s: float = 0.01       # ... and with time (m and rad per s)
+    anchor_max_std_theta: float = 1.6   # rad: beyond, the side is not known any more
+    anchor_gate: float = 3.0            # sigmas: a sure pose this near moves the anchor
     mirror_floor: float = 0.002         # relative weight of a candidate right at the mirror
     mirror_weight: float = 0.2          # per image, of a particle right at the mirror
-    anchor_max_age: float = 20.0        # s without a sure pose after which the mirror is allowed
-    quality_alpha: float = 0.3          # smoothing of the explained-feature share
+    reflect_closeness: float = 1e-4     # reflect particles at least this close to the mirror (4.3 sigma)
+    quality_alpha: float = 0.3          # smoothing of the explained-feature share (is_lost)
+    slow_quality_alpha: float = 0.04    # ... and its slow average (injection): ~1 s of frames
     quality_gate: float = 2.5           # sigmas: a feature is explained within this
     lost_quality: float = 0.6
     inject_quality: float = 0.45        # new particles only below this (a dip is not kidnapping)
@@ -74,6 +96,11 @@ class LocalisationParams:
     cluster_angle: float = 0.6          # rad
     field_margin: float = 0.7           # m, particles live on the carpet
 
+    def __post_init__(self) -> None:
+        if not 1 <= self.particles_tracking <= self.particles:
+            raise ValueError(f"LocalisationParams.particles_tracking: {self.particles_tracking!r}; "
+                             f"allowed: 1 .. particles ({self.particles})")
+
 
 @dataclass(frozen=True)
 class LocalisationEstimate:
@@ -85,8 +112,23 @@ class LocalisationEstimate:
     cluster_weight: float                    # share of the particles in the estimate's cluster
 
 
+@dataclass
+class _Anchor:
+    """The side belief: the last sure pose, moved by odometry, and its region's sigmas."""
+    pose: tuple[float, float, float]
+    std_xy: float
+    std_theta: float
+
+
 def _wrap(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def _mirror(poses: np.ndarray) -> np.ndarray:
+    out = poses.copy()
+    out[:, :2] *= -1.0
+    out[:, 2] = _wrap(out[:, 2] + np.pi)
+    return out
 
 
 class Localisation:
@@ -97,21 +139,26 @@ class Localisation:
         self.dims = dims
         self.rng = rng
         self.map: FieldFeatures = field_features(dims)
+        self.grid: FeatureGrid = feature_grid(dims)
+        self._model = ModelParams(params.obs_std_base, params.angle_std, params.orientation_angle_std,
+                                  params.orientation_angle_per_metre, params.orientation_floor,
+                                  params.orientation_cost_cap, params.max_feature_range)
         n = params.particles
         self.p = np.zeros((n, 3))
         self.w = np.full(n, 1.0 / n)
         self._w_slow = None
         self._w_fast = None
         self.quality = 0.0
+        self.slow_quality = 0.0
         self._confirmed = 0
         self._own_half_prior = False
-        self._anchor: tuple[tuple[float, float, float], float] | None = None  # (pose, time)
+        self._anchor: _Anchor | None = None
         self._extra_angle_std = 0.0
         self._camera = (0.0, 0.0, params.camera_height)
         self._ball_now = None
         self._time = 0.0
-        self._map_view: _MapView | None = None
-        self._pose_view: _MapView | None = None
+        self._last_update = 0.0
+        self._clear_odometry()
         if initial_poses:
             self.reset_poses(initial_poses)
         else:
@@ -119,17 +166,22 @@ class Localisation:
         self._estimate = self._compute_estimate()
 
     # ---- resets from the GameController's side information ------------------------
+    def _reset_particles(self, n: int) -> None:
+        self.p = np.zeros((n, 3))
+        self.w = np.full(n, 1.0 / n)
+        self._clear_odometry()
+        self._w_slow = self._w_fast = None
+
     def reset_uniform(self, own_half_only: bool = False) -> None:
         n = self.params.particles
+        self._reset_particles(n)
         hl, hw, m = self.map.half_length, self.map.half_width, self.params.field_margin
         x_hi = -0.2 if own_half_only else hl + m
         self.p[:, 0] = self.rng.uniform(-hl - m, x_hi, n)
         self.p[:, 1] = self.rng.uniform(-hw - m, hw + m, n)
         self.p[:, 2] = self.rng.uniform(-np.pi, np.pi, n)
-        self.w[:] = 1.0 / n
-        self.quality = 0.0
+        self.quality = self.slow_quality = 0.0
         self._anchor = None
-        self._w_slow = self._w_fast = None
 
     def reset_own_half(self) -> None:
         """INITIAL/READY from the GameController: the robot starts in its own half.
@@ -138,19 +190,20 @@ class Localisation:
         self._own_half_prior = True
 
     def reset_poses(self, poses, std_xy: float = 0.15, std_theta: float = 0.15) -> None:
-        n = self.params.particles
+        prm = self.params
+        n = prm.particles
+        self._reset_particles(n)
         idx = np.arange(n) % len(poses)
         base = np.asarray(poses, dtype=float)[idx]
         self.p = base + self.rng.normal(0, 1, (n, 3)) * np.array([std_xy, std_xy, std_theta])
         self.p[:, 2] = _wrap(self.p[:, 2])
-        self.w[:] = 1.0 / n
-        self.quality = 0.5
-        self._confirmed = self.params.confirm_frames  # a pose given by the rules is trusted
-        # ... and so is the side it gives: one known pose is a sure pose, whose mirror new
+        self.quality = self.slow_quality = 0.5
+        self._confirmed = prm.confirm_frames  # a pose given by the rules is trusted
+        # ... and so is the side it gives: one known pose is a sure pose, whose mirror
         # particles avoid (without it, a robot whose first frames explain little got
         # mirrored candidates at full weight and could settle on the mirror at kick-off).
-        self._anchor = (tuple(float(v) for v in poses[0]), self._time) if len(poses) == 1 else None
-        self._w_slow = self._w_fast = None
+        self._anchor = (_Anchor(tuple(float(v) for v in poses[0]), prm.anchor_std_xy, prm.anchor_std_theta)
+                        if len(poses) == 1 else None)
 
     def penalty_return(self) -> None:
         """Back from a penalty: on either touch line of the own half, facing the field
@@ -163,139 +216,86 @@ class Localisation:
 
     def on_fall(self) -> None:
         """A fall turns and shifts the robot by unknown amounts."""
-        n = self.params.particles
+        self._apply_odometry()
+        n = len(self.p)
         self.p[:, :2] += self.rng.normal(0, 0.1, (n, 2))
         self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, 0.4, n))
+        if self._anchor is not None:
+            self._anchor.std_xy += 0.1
+            self._anchor.std_theta += 0.4
         self._estimate = self._compute_estimate()
 
-    # ---- the filter -----------------------------------------------------------------
+    # ---- odometry -------------------------------------------------------------------
+    def _clear_odometry(self) -> None:
+        self._odo = [0.0, 0.0, 0.0]        # composed since the last camera frame, robot frame
+        self._odo_var = [0.0, 0.0, 0.0]    # the per-tick noise variances, summed
+        self._odo_dist = 0.0
+
     def predict(self, odometry_delta: tuple[float, float, float], dt: float = 0.01) -> None:
-        """Every tick: the walk's odometry (dx, dy, dtheta) in the robot frame."""
+        """Every tick: the walk's odometry (dx, dy, dtheta) in the robot frame. Composed
+        here and applied to the particles on the next camera frame (update)."""
         self._time += dt
-        if self._anchor is not None:   # the anchor moves with the robot
-            (ax, ay, at), t0 = self._anchor
-            c, s = math.cos(at), math.sin(at)
-            self._anchor = ((ax + c * odometry_delta[0] - s * odometry_delta[1],
-                             ay + s * odometry_delta[0] + c * odometry_delta[1],
-                             at + odometry_delta[2]), t0)
         dx, dy, dth = odometry_delta
         if dx == 0.0 and dy == 0.0 and dth == 0.0:
             return
         prm = self.params
-        n = len(self.p)
+        o, v = self._odo, self._odo_var
+        c, s = math.cos(o[2]), math.sin(o[2])
+        o[0] += c * dx - s * dy
+        o[1] += s * dx + c * dy
+        o[2] += dth
         dist = math.hypot(dx, dy)
-        sx = prm.odom_trans_noise * abs(dx) + 1e-4
-        sy = prm.odom_trans_noise * abs(dy) + 1e-4
-        st = prm.odom_rot_noise * abs(dth) + prm.odom_rot_per_metre * dist + 1e-4
-        ndx = dx + self.rng.normal(0, sx, n)
-        ndy = dy + self.rng.normal(0, sy, n)
+        self._odo_dist += dist
+        v[0] += (prm.odom_trans_noise * abs(dx) + 1e-4) ** 2
+        v[1] += (prm.odom_trans_noise * abs(dy) + 1e-4) ** 2
+        v[2] += (prm.odom_rot_noise * abs(dth) + prm.odom_rot_per_metre * dist + 1e-4) ** 2
+
+    def _apply_odometry(self) -> None:
+        dx, dy, dth = self._odo
+        if dx == 0.0 and dy == 0.0 and dth == 0.0:
+            return
+        prm = self.params
+        n = len(self.p)
+        noise = self.rng.standard_normal((3, n))
+        noise *= np.sqrt(self._odo_var)[:, None]
+        ndx, ndy = noise[0] + dx, noise[1] + dy
         c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
         self.p[:, 0] += c * ndx - s * ndy
         self.p[:, 1] += s * ndx + c * ndy
-        self.p[:, 2] = _wrap(self.p[:, 2] + dth + self.rng.normal(0, st, n))
+        self.p[:, 2] = _wrap(self.p[:, 2] + dth + noise[2])
+        a = self._anchor
+        if a is not None:   # the side belief moves with the robot, less sure with every metre
+            ax, ay, at = a.pose
+            c, s = math.cos(at), math.sin(at)
+            a.pose = (ax + c * dx - s * dy, ay + s * dx + c * dy, at + dth)
+            a.std_xy += prm.anchor_growth_per_metre * self._odo_dist
+            a.std_theta += prm.anchor_theta_per_metre * self._odo_dist + prm.anchor_theta_per_rad * abs(dth)
+        self._clear_odometry()
 
-    def _std_rt(self, rel: np.ndarray) -> tuple[float, float]:
-        """(radial, tangential) ground-plane 1-sigma of a point seen at rel (for the team
-        ball check): an angle error moves it along the ray d^2/h times as far as across."""
+    def _age_anchor(self, dt: float) -> None:
+        a = self._anchor
+        if a is None:
+            return
+        g = self.params.anchor_growth_per_s * dt
+        a.std_xy += g
+        a.std_theta += g
+        if a.std_theta > self.params.anchor_max_std_theta:
+            self._anchor = None        # too long unsure: the side is not known any more
+
+    # ---- the filter -----------------------------------------------------------------
+    def _std(self, rel) -> float:
+        """Ground-plane 1-sigma of a point seen at rel (for the team ball check): an angle
+        error moves it along the ray d^2/h times as far as across."""
         prm = self.params
-        d = float(np.hypot(*rel))
+        d = math.hypot(rel[0], rel[1])
         a = prm.angle_std + self._extra_angle_std
-        return (prm.obs_std_base + a * d * d / prm.camera_height,
-                prm.obs_std_base + a * d)
+        return math.sqrt((prm.obs_std_base + a * d * d / prm.camera_height) * (prm.obs_std_base + a * d))
 
-    def _std(self, rel: np.ndarray) -> float:
-        sr, st = self._std_rt(rel)
-        return math.sqrt(sr * st)
-
-    def _to_team(self, rel: np.ndarray) -> np.ndarray:
+    def _to_team(self, rel) -> np.ndarray:
         """(N, 2): the robot-relative point placed through every particle."""
         c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
         return np.stack([self.p[:, 0] + c * rel[0] - s * rel[1],
                          self.p[:, 1] + s * rel[0] + c * rel[1]], 1)
-
-    def _angle_cost(self, rel: np.ndarray, pred_x: np.ndarray, pred_y: np.ndarray) -> np.ndarray:
-        """Squared normalised error between an observed ground point and predicted ones
-        (robot frame, any shape), in the camera's own terms: bearing and depression angle
-        seen from the camera. Angle noise is Gaussian there; in ground distance it is
-        skewed (d = h / tan), and a ground-space Gaussian lets far features pull the pose
-        away (measured: 0.2-0.3 m). obs_std_base adds a floor for near features."""
-        cx, cy, _ = self._camera
-        return self._camera_angle_cost(rel, pred_x - cx, pred_y - cy)
-
-    def _camera_angle_cost(self, rel: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-        """_angle_cost of predicted points given relative to the camera (overwritten)."""
-        prm = self.params
-        cx, cy, h = self._camera
-        ox, oy = float(rel[0]) - cx, float(rel[1]) - cy
-        d_o = max(math.hypot(ox, oy), 1e-6)
-        a = prm.angle_std + self._extra_angle_std
-        s_psi = a + prm.obs_std_base * h / (d_o * d_o + h * h)
-        s_b = a + prm.obs_std_base / d_o
-        return _angle_cost_from_camera(ox, oy, d_o, h, s_psi, s_b, px, py)
-
-    def _view(self) -> "_MapView":
-        """The map seen from the current particles (update() drops it when they change)."""
-        if self._map_view is None:
-            self._map_view = _MapView(self.p, self.map)
-        return self._map_view
-
-    def _point_cost(self, rel: np.ndarray, kind: str) -> np.ndarray:
-        """(N,): the angle-space error of the observation against the nearest landmark of
-        its kind, per particle."""
-        pred_x, pred_y = self._view().points(kind)
-        return self._angle_cost(rel, pred_x, pred_y).min(1)
-
-    def _segment_cost(self, rel1: np.ndarray, rel2: np.ndarray) -> np.ndarray:
-        """(N,): a seen segment's two end points against the nearest map line (the same
-        line for both): each end point against the line's point closest to it, in angle
-        terms as _point_cost. In each particle's robot frame: projecting the seen point
-        onto the map line there is the same as projecting it, placed in the team frame,
-        onto the map line and turning the result back."""
-        cx, cy, _ = self._camera
-        ax, ay, abx, aby, inv_len2 = self._view().segments(cx, cy)   # start points from the camera
-        total = None
-        for rel in (rel1, rel2):
-            ox, oy = float(rel[0]) - cx, float(rel[1]) - cy
-            t = ox - ax
-            t *= abx
-            u = oy - ay
-            u *= aby
-            t += u
-            t *= inv_len2
-            np.clip(t, 0.0, 1.0, out=t)
-            px = t * abx
-            px += ax
-            t *= aby
-            t += ay
-            cost = self._camera_angle_cost(rel, px, t)
-            if total is None:
-                total = cost
-            else:
-                total += cost
-        return np.min(total, axis=1) / 2.0
-
-    def _observations(self, percepts: GroundPercepts):
-        """(kind, rel, rel2) of the usable observations."""
-        out = []
-        r_max = self.params.max_feature_range
-        for post in percepts.posts:
-            rel = np.asarray(post.post_rel)
-            if np.hypot(*rel) < r_max:
-                out.append(("post", rel, None))
-        for line in percepts.lines:
-            rel = np.asarray(line.point_rel)
-            if np.hypot(*rel) > r_max:
-                continue
-            if line.kind == "segment":
-                if line.point2_rel is None:
-                    continue
-                out.append(("segment", rel, np.asarray(line.point2_rel)))
-            elif line.kind in POINT_KINDS:
-                out.append((line.kind, rel, None))
-        return out
-
-    def _landmarks(self, kind: str) -> np.ndarray:
-        return _landmarks(self.map, kind)
 
     def update(self, percepts: GroundPercepts,
                ball_rel: tuple[float, float] | None = None,
@@ -306,57 +306,55 @@ class Localisation:
         extra_angle_std: rad of angle error on top of angle_std this frame (motion blur
         of a fast-turning head)."""
         prm = self.params
+        dt = self._time - self._last_update
+        self._last_update = self._time
+        self._apply_odometry()
+        self._age_anchor(dt)
         self._extra_angle_std = extra_angle_std
         self._camera = tuple(getattr(percepts, "camera_rel", (0.0, 0.0, prm.camera_height)))
-        obs = self._observations(percepts)
+        obs = frame_observations(percepts, self.grid, self._model, self._camera, extra_angle_std)
         n = len(self.p)
-        self._map_view = None          # the particles have moved since the last frame
-        if obs:
-            loglik = np.zeros(n)
-            explained = 0
+        with_ball = ball_rel is not None and team_ball is not None
+        if obs.count:
+            if not with_ball:
+                self._reflect_to_anchor()
             est = self._estimate.pose_field
-            # The estimate rides along as particle n: the costs of _explains in one go.
-            self._map_view = _MapView(np.vstack([self.p, np.array([est], dtype=float)]), self.map)
-            gate2 = prm.quality_gate * prm.quality_gate
-            for kind, rel, rel2 in obs:
-                if kind == "segment":
-                    cost = self._segment_cost(rel, rel2)
-                else:
-                    cost = self._point_cost(rel, kind)
-                loglik += np.log(prm.outlier_floor + np.exp(-cost[:n] / 2.0))
-                explained += int(float(cost[n]) < gate2)
-            mean_loglik = loglik / len(obs)     # per feature: independent of how many were seen
-            lik = np.exp(mean_loglik)
+            # The estimate rides along as row n: how much of the frame it explains.
+            poses = np.vstack([self.p, np.array([est], dtype=float)])
+            cost = observation_costs(poses, obs, self.grid, self._model, self._camera, extra_angle_std)
+            loglik = np.log(prm.outlier_floor + np.exp(-0.5 * cost[:n])).sum(1)
+            explained = int((cost[n] < prm.quality_gate ** 2).sum())
+            m = obs.count
+            lik = np.exp(loglik / m)         # per feature: independent of how many were seen
             w_avg = float((self.w * lik).sum())
             if self._w_slow is None:
                 self._w_slow = self._w_fast = w_avg
             self._w_slow += prm.alpha_slow * (w_avg - self._w_slow)
             self._w_fast += prm.alpha_fast * (w_avg - self._w_fast)
-            self.quality += prm.quality_alpha * (explained / len(obs) - self.quality)
+            self.quality += prm.quality_alpha * (explained / m - self.quality)
+            self.slow_quality += prm.slow_quality_alpha * (explained / m - self.slow_quality)
             # The features of one image share its camera-pose error (tilt, head angles):
             # they are not independent, so an image counts as sqrt(n) of them.
-            logw = np.log(self.w + 1e-300) + loglik / math.sqrt(len(obs))
+            logw = np.log(self.w + 1e-300) + loglik / math.sqrt(m)
             self._ball_now = None
-            if ball_rel is not None and team_ball is not None:
+            if with_ball:
                 (tbx, tby), tb_std = team_ball
-                q = self._to_team(np.asarray(ball_rel))
-                s2 = tb_std ** 2 + prm.team_ball_extra_std ** 2 + self._std(np.asarray(ball_rel)) ** 2
+                q = self._to_team(ball_rel)
+                s2 = tb_std ** 2 + prm.team_ball_extra_std ** 2 + self._std(ball_rel) ** 2
                 self._ball_now = (tuple(ball_rel), ((tbx, tby), s2))
                 d2 = (q[:, 0] - tbx) ** 2 + (q[:, 1] - tby) ** 2
                 logw += np.log(prm.team_ball_floor + np.exp(-d2 / (2 * s2)))
-            if self._anchor is not None:
-                # Mirrored clusters explain the same features equally; without this their
-                # shares drift under resampling until the mirror takes over (measured in
-                # a 5-minute walk). Each image keeps a mirror cluster at a fifth of its weight.
-                logw += np.log(1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p))
+                if self._anchor is not None:
+                    # The team ball decides the side: the anchor only keeps a mirror
+                    # cluster at a fifth of its weight per image.
+                    logw += np.log(1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p))
             logw -= logw.max()
             self.w = np.exp(logw)
             self.w /= self.w.sum()
-            self._map_view = None
             self._resample(obs)
         previous = self._estimate.pose_field
         self._estimate = self._compute_estimate()
-        if obs:
+        if obs.count:
             x, y, th = self._estimate.pose_field
             jumped = (math.dist((x, y), previous[:2]) > prm.jump_distance
                       or abs(math.remainder(th - previous[2], 2 * math.pi)) > prm.jump_angle)
@@ -367,7 +365,7 @@ class Localisation:
             elif good:
                 self._confirmed += 1
         if not self._estimate.is_lost and self._confirmed >= prm.confirm_frames:
-            self._anchor = (self._estimate.pose_field, self._time)
+            self._update_anchor(self._estimate)
             if self._confirmed >= prm.own_half_release_frames:
                 self._own_half_prior = False   # surely localised: tracking keeps the side
         if self._confirmed < prm.confirm_frames and not self._estimate.is_lost:
@@ -376,63 +374,107 @@ class Localisation:
                                                   e.quality, e.cluster_weight)
         return self._estimate
 
-    def _explains(self, kind, rel, rel2, pose) -> int:
-        """Does the estimated pose explain this feature within the quality gate?"""
-        g = self.params.quality_gate
-        saved, saved_view = self.p, self._map_view
-        if self._pose_view is None or self._pose_view.pose != pose:
-            self._pose_view = _MapView(np.array([pose], dtype=float), self.map)
-            self._pose_view.pose = pose
-        self.p, self._map_view = self._pose_view.poses, self._pose_view
-        try:
-            if kind == "segment":
-                cost = float(self._segment_cost(np.asarray(rel), np.asarray(rel2))[0])
-            else:
-                cost = float(self._point_cost(np.asarray(rel), kind)[0])
-        finally:
-            self.p, self._map_view = saved, saved_view
-        return int(cost < g * g)
+    # ---- the side belief ------------------------------------------------------------
+    def _update_anchor(self, e: LocalisationEstimate) -> None:
+        """A sure pose moves the anchor only when it lies in the anchor's region: a sure
+        pose at the anchor's mirror (a flip) must not carry the side belief with it. A sure
+        pose near neither (a kidnap, a long unsure walk) replaces it once the own-half
+        release count of frames confirms it."""
+        prm = self.params
+        a = self._anchor
+        pose = e.pose_field
+        if a is None:
+            self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
+            return
+        ax, ay, at = a.pose
+        gate2 = prm.anchor_gate ** 2
+
+        def d2(cx, cy, ct):   # as _closeness, in scalars: once per frame
+            return (((pose[0] - cx) ** 2 + (pose[1] - cy) ** 2) / a.std_xy ** 2
+                    + 2.0 * (1.0 - math.cos(pose[2] - ct)) / a.std_theta ** 2)
+        if d2(ax, ay, at) < gate2 or (d2(-ax, -ay, at + math.pi) > gate2
+                                      and self._confirmed >= prm.own_half_release_frames):
+            self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
+
+    def _closeness(self, poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
+        """exp(-d^2/2) of poses against a centre pose, in the anchor's sigmas."""
+        cx, cy, ct = centre
+        d2 = ((poses[:, 0] - cx) ** 2 + (poses[:, 1] - cy) ** 2) * (1.0 / a.std_xy ** 2)
+        # 2 (1 - cos) for the squared angle: no wrap, the same near 0
+        d2 += (2.0 / a.std_theta ** 2) * (1.0 - np.cos(poses[:, 2] - ct))
+        return np.exp(-0.5 * d2)
+
+    def _mirror_closeness(self, poses: np.ndarray) -> np.ndarray:
+        """How close poses are to the mirror (-x, -y, theta + pi) of the anchor; 0 without one."""
+        a = self._anchor
+        if a is None:
+            return np.zeros(len(poses))
+        ax, ay, at = a.pose
+        return self._closeness(poses, (-ax, -ay, at + math.pi), a)
+
+    def _reflect_to_anchor(self) -> None:
+        """Particles closer to the anchor's mirror than to the anchor take their mirror
+        image: it explains every feature as well, and the side belief prefers it."""
+        a = self._anchor
+        if a is None:
+            return
+        mirror = self._mirror_closeness(self.p)
+        near = np.flatnonzero(mirror > self.params.reflect_closeness)
+        if len(near):
+            flip = near[mirror[near] > self._closeness(self.p[near], a.pose, a)]
+            self.p[flip] = _mirror(self.p[flip])
+
+    # ---- resampling and new particles -------------------------------------------------
+    def _target_particles(self) -> int:
+        prm = self.params
+        e = self._estimate
+        tight = (not e.is_lost and self._confirmed >= prm.confirm_frames and e.std_xy < prm.tracking_std_xy
+                 and e.cluster_weight > 0.9 and self.quality > prm.confirm_quality
+                 and self.slow_quality > prm.lost_quality)
+        return prm.particles_tracking if tight else prm.particles
 
     def _resample(self, obs) -> None:
         prm = self.params
         n = len(self.p)
+        target = self._target_particles()
         ess = 1.0 / float((self.w ** 2).sum())
         inject = 0.0
-        if self.quality < prm.inject_quality:
-            # Only a robot whose estimate no longer explains what it sees gets new
-            # particles: injecting while localised would seed the mirrored pose.
+        if self.slow_quality < prm.inject_quality:
+            # Only a robot whose estimate has not explained what it sees for a while gets
+            # new particles: injecting on every dip would seed wrong (mirrored) poses.
             inject = prm.inject_max_fraction * 0.5
             if self._w_slow and self._w_slow > 0:
                 ratio = self._w_fast / (prm.inject_ratio * self._w_slow)
                 inject = max(inject, min(prm.inject_max_fraction, 1.0 - ratio))
-        if ess > n / 2 and inject == 0.0:
+        if ess > n / 2 and inject == 0.0 and target >= n:
             return
-        # Low-variance resampling.
-        positions = (self.rng.random() + np.arange(n)) / n
+        # Low-variance resampling, to the particle count the state calls for.
+        positions = (self.rng.random() + np.arange(target)) / target
         idx = np.searchsorted(np.cumsum(self.w), positions).clip(0, n - 1)
         self.p = self.p[idx]
-        self.p[:, :2] += self.rng.normal(0, prm.diffusion_xy, (n, 2))
-        self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, prm.diffusion_theta, n))
-        self.w[:] = 1.0 / n
-        k = int(round(inject * n))
+        self.p[:, :2] += self.rng.normal(0, prm.diffusion_xy, (target, 2))
+        self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, prm.diffusion_theta, target))
+        self.w = np.full(target, 1.0 / target)
+        k = int(round(inject * target))
         if k > 0:
             new = self._proposals(obs, k)
             if len(new):
-                slots = self.rng.choice(n, len(new), replace=False)
+                slots = self.rng.choice(target, len(new), replace=False)
                 self.p[slots] = new
 
     def _proposals(self, obs, k: int) -> np.ndarray:
         """Poses that explain the current observations: from pairs of point features
-        matched to pairs of map features of the same kinds and spacing; else one point
-        feature and a random heading."""
+        matched to pairs of map features of the same kinds and spacing, and from each
+        corner whose direction is known matched to each map corner of its kind; else one
+        point feature and a random heading."""
         prm = self.params
-        pts = [(kind, rel) for kind, rel, rel2 in obs if kind != "segment"]
+        pts = [(kind, obs.points[i], obs.orientation[i]) for i, kind in enumerate(obs.kinds)]
         if not pts:
             return np.zeros((0, 3))
         cands = []
         for i in range(len(pts)):
             for j in range(i + 1, len(pts)):
-                (k1, o1), (k2, o2) = pts[i], pts[j]
+                (k1, o1, _), (k2, o2, _) = pts[i], pts[j]
                 do = o2 - o1
                 sep = float(np.hypot(*do))
                 if sep < 0.3:
@@ -446,13 +488,22 @@ class Localisation:
                         c, s = math.cos(th), math.sin(th)
                         pos = m1 - np.array([c * o1[0] - s * o1[1], s * o1[0] + c * o1[1]])
                         cands.append((pos[0], pos[1], th))
+        for kind, o, phi in pts:
+            if not math.isfinite(phi):
+                continue
+            period = ANGLE_PERIOD[kind]
+            for m, ang in zip(self.map.points[kind], self.map.point_angles[kind]):
+                for turn in np.arange(0.0, 2 * math.pi - 1e-9, period):
+                    th = ang + turn - phi
+                    c, s = math.cos(th), math.sin(th)
+                    cands.append((m[0] - (c * o[0] - s * o[1]), m[1] - (s * o[0] + c * o[1]), th))
         if cands:
             pool = np.array(cands)
             noise_scale = np.array([0.1, 0.1, 0.05])
         else:
             pool = np.zeros((4 * k, 3))
             for r in range(len(pool)):
-                kind, o = pts[int(self.rng.integers(0, len(pts)))]
+                kind, o, _ = pts[int(self.rng.integers(0, len(pts)))]
                 marks = self._landmarks(kind)
                 m = marks[self.rng.integers(0, len(marks))]
                 th = self.rng.uniform(-np.pi, np.pi)
@@ -469,28 +520,14 @@ class Localisation:
             keep &= out[:, 0] < 0.0
         return out[keep]
 
-    def _mirror_closeness(self, poses: np.ndarray) -> np.ndarray:
-        """exp(-d^2/2): how close poses are to the mirror (-x, -y, theta + pi) of the last
-        sure pose, in its growing sigmas; 0 without one."""
-        prm = self.params
-        if self._anchor is None:
-            return np.zeros(len(poses))
-        (ax, ay, at), t_anchor = self._anchor
-        age = self._time - t_anchor
-        if age > prm.anchor_max_age:
-            return np.zeros(len(poses))   # too long unsure: the side is not known any more
-        sxy = prm.anchor_std_xy + prm.anchor_std_growth * age
-        sth = prm.anchor_std_theta + prm.anchor_std_growth * age
-        d2 = ((poses[:, 0] + ax) ** 2 + (poses[:, 1] + ay) ** 2) / sxy ** 2
-        dth2 = _wrap(poses[:, 2] - at - np.pi) ** 2 / sth ** 2
-        return np.exp(-0.5 * (d2 + dth2))
+    def _landmarks(self, kind: str) -> np.ndarray:
+        return self.grid.landmarks(kind)
 
     def _proposal_weights(self, pool: np.ndarray) -> np.ndarray:
         """Sampling weights of candidate poses. The pitch is point-symmetric, so every
         pair of features matches the true pose and its mirror (-x, -y, theta + pi) equally;
         a robot that just lost track is almost never at the mirror of where it last was
-        sure, so candidates there are rare (a kidnapped robot anywhere else recovers).
-        The suppressed region grows with the time since that last sure pose."""
+        sure, so candidates there are rare (a kidnapped robot anywhere else recovers)."""
         prm = self.params
         w = 1.0 - (1.0 - prm.mirror_floor) * self._mirror_closeness(pool)
         if self._ball_now is not None:
@@ -503,113 +540,48 @@ class Localisation:
             w = w * (prm.team_ball_floor + np.exp(-((qx - tx) ** 2 + (qy - ty) ** 2) / (2 * s2)))
         return w / w.sum()
 
+    # ---- the estimate -----------------------------------------------------------------
     def _compute_estimate(self) -> LocalisationEstimate:
         prm = self.params
         n = len(self.p)
-        seeds = self.rng.choice(n, min(n, 40), replace=False, p=self.w)
         x_all, y_all = self.p[:, 0], self.p[:, 1]
-        dxy = (x_all[seeds, None] - x_all[None, :]) ** 2 + (y_all[seeds, None] - y_all[None, :]) ** 2
-        # |wrap(a - b)| < r is cos(a - b) > cos(r) for r < pi: no wrap of the 40 x N angles
         c_all, s_all = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
-        cos_d = c_all[seeds, None] * c_all[None, :] + s_all[seeds, None] * s_all[None, :]
-        near = (dxy < prm.cluster_radius ** 2) & (cos_d > math.cos(prm.cluster_angle))
-        mass = near @ self.w
-        best = int(np.argmax(mass))
-        members = near[best]
+        cos_r = math.cos(prm.cluster_angle)
         prev = getattr(self, "_estimate", None)
+        members, mass_best = None, 0.0
         if prev is not None:
             # Hysteresis: stay with the cluster around the previous estimate unless another
             # clearly outweighs it (mirrored clusters weigh the same).
             px, py, pt = prev.pose_field
             keep = (((x_all - px) ** 2 + (y_all - py) ** 2 < prm.cluster_radius ** 2)
-                    & (c_all * math.cos(pt) + s_all * math.sin(pt) > math.cos(prm.cluster_angle)))
+                    & (c_all * math.cos(pt) + s_all * math.sin(pt) > cos_r))
             keep_mass = float(self.w[keep].sum())
-            if keep_mass > 0.05 and mass[best] < prm.switch_ratio * keep_mass:
-                members = keep
-                mass = np.append(mass, keep_mass)
-                best = len(mass) - 1
+            if keep_mass > 1.0 / prm.switch_ratio:
+                members, mass_best = keep, keep_mass   # no other cluster can outweigh it
+        if members is None:
+            seeds = self.rng.choice(n, min(n, 40), replace=False, p=self.w)
+            dxy = (x_all[seeds, None] - x_all[None, :]) ** 2 + (y_all[seeds, None] - y_all[None, :]) ** 2
+            # |wrap(a - b)| < r is cos(a - b) > cos(r) for r < pi: no wrap of the 40 x N angles
+            cos_d = c_all[seeds, None] * c_all[None, :] + s_all[seeds, None] * s_all[None, :]
+            near = (dxy < prm.cluster_radius ** 2) & (cos_d > cos_r)
+            mass = near @ self.w
+            best = int(np.argmax(mass))
+            members, mass_best = near[best], float(mass[best])
+            if prev is not None and keep_mass > 0.05 and mass_best < prm.switch_ratio * keep_mass:
+                members, mass_best = keep, keep_mass
         w = self.w * members
         w = w / w.sum()
-        x = float((w * self.p[:, 0]).sum())
-        y = float((w * self.p[:, 1]).sum())
-        th = math.atan2(float((w * s_all).sum()), float((w * c_all).sum()))
-        sxy = math.sqrt(float((w * ((self.p[:, 0] - x) ** 2 + (self.p[:, 1] - y) ** 2)).sum()) / 2.0)
-        sth = math.sqrt(float((w * _wrap(self.p[:, 2] - th) ** 2).sum()))
-        cluster_weight = float(mass[best])
+        x = float(w @ x_all)
+        y = float(w @ y_all)
+        ws, wc = float(w @ s_all), float(w @ c_all)
+        th = math.atan2(ws, wc)
+        sxy = math.sqrt(float(w @ ((x_all - x) ** 2 + (y_all - y) ** 2)) / 2.0)
+        # circular spread from the mean resultant length: no wrap of N angles
+        r = math.hypot(ws, wc)
+        sth = math.sqrt(max(0.0, -2.0 * math.log(max(r, 1e-12))))
         lost = (self.quality < prm.lost_quality or sxy > prm.lost_std_xy
-                or cluster_weight < prm.lost_cluster_weight)
-        return LocalisationEstimate((x, y, th), sxy, sth, lost, self.quality, cluster_weight)
+                or mass_best < prm.lost_cluster_weight)
+        return LocalisationEstimate((x, y, th), sxy, sth, lost, self.quality, mass_best)
 
     def estimate(self) -> LocalisationEstimate:
         return self._estimate
-
-
-def _angle_cost_from_camera(ox: float, oy: float, d_o: float, h: float, s_psi: float, s_b: float,
-                            px: np.ndarray, py: np.ndarray) -> np.ndarray:
-    """Localisation._angle_cost with the observed point (ox, oy) at ground distance d_o and
-    the predicted points (px, py, arrays it may overwrite) relative to the camera. Angle
-    differences as the angle of one quotient (one arctan2 each, already wrapped):
-    atan(h/d_p) - atan(h/d_o), and the bearing of p seen along o. In place: this is the
-    localisation's inner loop (particles x map features x observations)."""
-    d_p = px * px
-    d_p += py * py
-    np.sqrt(d_p, out=d_p)                 # not np.hypot: overflow-safe and 6x slower
-    num = d_p * -h
-    num += h * d_o
-    den = d_p
-    den *= d_o
-    den += h * h
-    dpsi = np.arctan2(num, den, out=num)
-    cross = px * oy
-    np.subtract(py * ox, cross, out=cross)
-    px *= ox
-    py *= oy
-    px += py
-    db = np.arctan2(cross, px, out=cross)
-    dpsi *= 1.0 / s_psi
-    dpsi *= dpsi
-    db *= 1.0 / s_b
-    db *= db
-    dpsi += db
-    return dpsi
-
-
-def _landmarks(features: FieldFeatures, kind: str) -> np.ndarray:
-    return features.posts if kind == "post" else features.points[kind]
-
-
-class _MapView:
-    """The field's features in the robot frame of each of N poses (the particles), built
-    once per camera frame and shared by all of its observations."""
-
-    def __init__(self, poses: np.ndarray, features: FieldFeatures) -> None:
-        self.poses = poses
-        self.pose = None
-        self.features = features
-        self._c = np.cos(poses[:, 2])[:, None]
-        self._s = np.sin(poses[:, 2])[:, None]
-        self._points: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-        self._segments = None
-
-    def _to_robot(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        dx = pts[None, :, 0] - self.poses[:, None, 0]
-        dy = pts[None, :, 1] - self.poses[:, None, 1]
-        return self._c * dx + self._s * dy, self._c * dy - self._s * dx
-
-    def points(self, kind: str) -> tuple[np.ndarray, np.ndarray]:
-        """(N, M) x and y of the landmarks of one kind."""
-        if kind not in self._points:
-            self._points[kind] = self._to_robot(_landmarks(self.features, kind))
-        return self._points[kind]
-
-    def segments(self, cx: float = 0.0, cy: float = 0.0):
-        """(N, S): start point x, y relative to (cx, cy) (the camera), direction (end -
-        start) x, y of each map line; (S,) 1/length^2."""
-        if self._segments is None or self._segments[0] != (cx, cy):
-            segs = self.features.segments
-            ax, ay = self._to_robot(segs[:, 0])
-            ab = segs[:, 1] - segs[:, 0]
-            abx = self._c * ab[None, :, 0] + self._s * ab[None, :, 1]
-            aby = self._c * ab[None, :, 1] - self._s * ab[None, :, 0]
-            self._segments = ((cx, cy), (ax - cx, ay - cy, abx, aby, 1.0 / (ab ** 2).sum(1)))
-        return self._segments[1]

@@ -49,11 +49,25 @@ class PostObservation:
     side: int
 
 
+ORIENTED_KINDS = ("L", "T", "X")   # line intersections whose percepts carry a direction
+
+
 @dataclass(frozen=True)
 class LineObservation:
+    """A line feature on the ground, robot frame.
+
+    segment: point_rel and point2_rel are its end points; orientation is the segment's
+    direction, atan2 of point2 - point, modulo pi (in [0, pi)).
+    L/T/X with a direction (the percept's second point differs from its first):
+    point2_rel is the second ground point, 0.25 m from the corner along the feature's
+    direction (L: the arms' bisector, between them; T: along the stem, away from the bar;
+    X: along the halfway line, either sense); orientation is the direction from point_rel
+    to point2_rel (rad, (-pi, pi]; for an X 2-fold ambiguous).
+    Without a direction (an L/T/X whose second point was out of view or does not meet
+    the ground, the circle, penalty marks): point2_rel is None, orientation NaN."""
     kind: str
     point_rel: tuple[float, float]
-    point2_rel: tuple[float, float] | None   # segments only
+    point2_rel: tuple[float, float] | None
     orientation: float
 
 
@@ -202,12 +216,17 @@ class Projector:
             pt = ground_point(cams[line.camera], line.yaw, line.pitch, 0.0, p)
             if pt is None:
                 continue
-            pt2 = None
+            pt2, orientation = None, math.nan
             if line.kind == "segment":
                 pt2 = ground_point(cams[line.camera], line.yaw2, line.pitch2, 0.0, p)
                 if pt2 is None:
                     continue
-            out.lines.append(LineObservation(line.kind, pt, pt2, line.orientation))
+                orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0]) % math.pi
+            elif line.kind in ORIENTED_KINDS and (line.yaw2 != line.yaw or line.pitch2 != line.pitch):
+                pt2 = ground_point(cams[line.camera], line.yaw2, line.pitch2, 0.0, p)
+                if pt2 is not None:
+                    orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0])
+            out.lines.append(LineObservation(line.kind, pt, pt2, orientation))
         for r in percepts.robots:
             pt = ground_point(cams[r.camera], r.yaw, r.pitch, 0.0, p)
             if pt is not None:
