@@ -33,7 +33,9 @@ from match.zenoh_session import free_port, port_free
 STOP_GRACE = 5.0   # s a child gets between SIGTERM and SIGKILL
 # Robots run at a lower CPU priority than the world: in lockstep the world's tick is the
 # critical path, and with more robot processes than cores the scheduler would otherwise
-# give the world only its 1/N share while the robots compute (measured: docs/performance.md).
+# give the world only its 1/N share while the robots compute. SCHED_BATCH as well: each
+# sensor frame the world puts wakes a robot, and a woken normal task preempts the world
+# (measured: a put took 55 us of wall for 11 us of CPU; docs/performance.md).
 ROBOT_NICE = 19
 SPECTATOR_PORT = 8080
 RESULT_WAIT = 20.0  # s the world gets to finish its tick and report after an interrupt
@@ -105,7 +107,7 @@ class Conductor:
         child.proc = subprocess.Popen(
             child.argv, stdout=subprocess.PIPE if child.stdout else log, stderr=log,
             stdin=subprocess.DEVNULL, process_group=0,
-            preexec_fn=preexec_for(os.getpid(), nice=child.nice),
+            preexec_fn=preexec_for(os.getpid(), nice=child.nice, batch=child.nice > 0),
             env={**os.environ, "PYTHONUNBUFFERED": "1"}, cwd=os.getcwd())
         log.close()
         if child.stdout:
@@ -135,7 +137,7 @@ class Conductor:
                 "--players", str(c.players), "--preset", c.preset,
                 "--team-message-interval", str(c.team_message_interval),
                 "--budget", str(-1 if budget is None else budget), "--game-time", str(game_time),
-                "--stack", c.stack]
+                "--stack", c.stack, *(["--stage-times"] if c.stage_times else [])]
 
     @staticmethod
     def _stop(child: Child, sig: int = signal.SIGTERM) -> None:

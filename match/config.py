@@ -12,7 +12,8 @@ world and GameController processes as JSON.
     [wifi.team.0] / [wifi.team.1]   the same keys but budget, for one team
     [[wifi.link]] team, sender, receiver and the same keys, for one directed link
     [teams.home] / [teams.away]     team_number, color
-    [robots]  behaviour, team_message_interval, stack (full | stand: benchmarks)
+    [robots]  behaviour, team_message_interval, stack (full | stand: benchmarks),
+              stage_times (each robot prints its stages' CPU time at the end)
     [world]   senses (full: sensor noise and cameras | truth: benchmarks)
     [output]  record, view, event_log
 """
@@ -84,6 +85,7 @@ class MatchConfig(msgspec.Struct, frozen=True):
     away: TeamConfig = TeamConfig(team_number=2, color="red")
     behaviour: str = "simple"
     stack: str = "full"
+    stage_times: bool = False           # robots measure each stage's CPU time (diagnostics)
     senses: str = "full"
     perception: str = "simulated"       # "perfect" separates behaviour from perception effects
     team_message_interval: float = 0.0  # s between a robot's team messages; 0: from the budget
@@ -181,7 +183,7 @@ _REMOTE = re.compile(r"^[01]/([1-9]|1[0-9]|20)$")
 _ROBOT_KEYS = {"remote": ((lambda v: isinstance(v, list) and all(isinstance(e, str) and _REMOTE.match(e) for e in v)),
                           'a list of "TEAM/NUMBER" (team 0 home or 1 away, number 1..20), e.g. ["1/2"]'),
                "behaviour": _choice(BEHAVIOURS), "team_message_interval": _float(0.0, 3600.0),
-               "stack": _choice(STACKS)}
+               "stack": _choice(STACKS), "stage_times": _BOOL}
 _WORLD_KEYS = {"senses": _choice(SENSES), "perception": _choice(PERCEPTION_LEVELS)}
 _OUTPUT_KEYS = {"record": _STR, "view": _BOOL, "gc_udp": _BOOL, "event_log": _STR}
 
@@ -339,7 +341,8 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
         budget=budget,
         home=team_confs[0], away=team_confs[1],
         behaviour=robots.get("behaviour", defaults.behaviour),
-        stack=robots.get("stack", defaults.stack), senses=world.get("senses", defaults.senses),
+        stack=robots.get("stack", defaults.stack), stage_times=robots.get("stage_times", defaults.stage_times),
+        senses=world.get("senses", defaults.senses),
         perception=world.get("perception", defaults.perception),
         team_message_interval=float(robots.get("team_message_interval", defaults.team_message_interval)),
         remote=remote,

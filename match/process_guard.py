@@ -21,10 +21,16 @@ def die_with_parent(parent_pid: int, sig: int = signal.SIGTERM) -> None:
         os._exit(1)
 
 
-def preexec_for(parent_pid: int, sig: int = signal.SIGTERM, nice: int = 0):
-    """`preexec_fn` for a child: die with the parent; `nice` lowers its CPU priority."""
+def preexec_for(parent_pid: int, sig: int = signal.SIGTERM, nice: int = 0, batch: bool = False):
+    """`preexec_fn` for a child: die with the parent; `nice` lowers its CPU priority;
+    `batch` (SCHED_BATCH) stops it from preempting others when it wakes up."""
     def setup() -> None:
         die_with_parent(parent_pid, sig)
+        if batch and hasattr(os, "SCHED_BATCH"):
+            try:
+                os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
+            except OSError:   # not allowed here: the nice value alone still lowers it
+                pass
         if nice:
             os.nice(nice)
     return setup

@@ -105,6 +105,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--stack", choices=("full", "stand"), default="full",
                    help="full pipeline, or a fall flag and standing only (benchmarks)")
     p.add_argument("--idle-timeout", type=float, default=DEFAULT_IDLE_TIMEOUT)
+    p.add_argument("--stage-times", action="store_true",
+                   help="measure each pipeline stage's CPU time; printed in the summary line at the end")
 
 
 def check_args(p: argparse.ArgumentParser, args: argparse.Namespace) -> argparse.Namespace:
@@ -123,6 +125,11 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 def run(args: argparse.Namespace) -> int:
     runtime = build_runtime(args)
+    clock = None
+    if args.stage_times:
+        from robots.stage_clock import StageClock
+        clock = StageClock()
+        clock.wrap_runtime(runtime)
     keys = Keys(args.match_id)
     session = open_session(connect=[args.connect])
     inbox: queue.SimpleQueue = queue.SimpleQueue()
@@ -180,10 +187,10 @@ def run(args: argparse.Namespace) -> int:
     finally:
         sub.undeclare()
         session.close()
-        _summary(args, runtime.counters.ticks, step_cpu)
+        _summary(args, runtime.counters.ticks, step_cpu, clock)
 
 
-def _summary(args: argparse.Namespace, ticks: int, step_cpu: float) -> None:
+def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) -> None:
     """One JSON line on how much CPU this robot used: the pipeline against the process."""
     import json
     import resource
@@ -191,7 +198,8 @@ def _summary(args: argparse.Namespace, ticks: int, step_cpu: float) -> None:
     per_tick = 1000.0 / max(1, ticks)
     print(json.dumps({"robot": f"{args.team}/{args.number}", "ticks": ticks,
                       "step_cpu_ms_per_tick": round(step_cpu * per_tick, 4),
-                      "process_cpu_ms_per_tick": round((usage.ru_utime + usage.ru_stime) * per_tick, 4)}),
+                      "process_cpu_ms_per_tick": round((usage.ru_utime + usage.ru_stime) * per_tick, 4),
+                      **({"stages": clock.table(ticks)} if clock is not None else {})}),
           flush=True)
 
 

@@ -11,51 +11,10 @@ ticks) and ms per call (the camera-frame stages run on every CAMERA_EVERY_TICKS-
 from __future__ import annotations
 
 import argparse
-import collections
 import json
 import time
 
-STAGES = (  # (label, path from the RobotRuntime to the object, method)
-    ("body_state", "sensing.body_estimator", "step"),
-    ("localisation.predict", "sensing.localisation", "predict"),
-    ("localisation.update", "sensing.localisation", "update"),
-    ("projection.camera_poses", "sensing.projector", "camera_poses"),
-    ("projection.project", "sensing.projector", "project_with"),
-    ("ball_filter", "sensing.ball_filter", "step"),
-    ("robot_filter", "sensing.robot_filter", "step"),
-    ("team_ball", "sensing.team_ball_fusion", "step"),
-    ("sensing_total", "sensing", "step"),
-    ("behaviour", None, "behaviour"),
-    ("motion", "motion", "step"),
-)
-
-
-class StageClock:
-    """Thread CPU time and calls per label, by wrapping bound methods."""
-
-    def __init__(self) -> None:
-        self.seconds: collections.Counter = collections.Counter()
-        self.calls: collections.Counter = collections.Counter()
-
-    def wrap(self, obj, name: str, label: str) -> None:
-        f = getattr(obj, name)
-
-        def timed(*args, **kwargs):
-            t = time.thread_time()
-            try:
-                return f(*args, **kwargs)
-            finally:
-                self.seconds[label] += time.thread_time() - t
-                self.calls[label] += 1
-        setattr(obj, name, timed)
-
-
-def _resolve(root, path: str | None):
-    obj = root
-    for part in (path.split(".") if path else ()):
-        obj = getattr(obj, part)
-    return obj
-
+from robots.stage_clock import StageClock
 
 def run(players: int, ticks: int, seed: int) -> dict:
     from match import config as mc
@@ -72,8 +31,7 @@ def run(players: int, ticks: int, seed: int) -> dict:
         args = parse_args(["--match-id", "stack", "--team", str(rid.team), "--number", str(rid.number),
                            "--connect", "tcp/127.0.0.1:0", "--seed", str(seed), "--players", str(players)])
         rt = build_runtime(args)
-        for label, path, method in STAGES:
-            clock.wrap(_resolve(rt, path), method, label)
+        clock.wrap_runtime(rt)
         runtimes[rid] = rt
     clock.wrap(senses.cameras, "percepts", "world.cameras")
     for noise in senses.noise.values():
@@ -94,10 +52,7 @@ def run(players: int, ticks: int, seed: int) -> dict:
         world.step(actuators)
         physics += time.thread_time() - t0
     robot_ticks = ticks * len(runtimes)
-    stages = {label: {"ms_per_tick": round(1000.0 * clock.seconds[label] / robot_ticks, 4),
-                      "ms_per_call": round(1000.0 * clock.seconds[label] / max(1, clock.calls[label]), 4),
-                      "calls": clock.calls[label]}
-              for label in sorted(clock.seconds, key=lambda k: -clock.seconds[k])}
+    stages = clock.table(robot_ticks)
     return {"players_per_team": players, "ticks": ticks,
             "robot_ms_per_tick": round(1000.0 * robot_total / robot_ticks, 4),
             "world_senses_ms_per_robot_tick": round(1000.0 * world_senses / robot_ticks, 4),

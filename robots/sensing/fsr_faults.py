@@ -40,6 +40,15 @@ class FsrFaultDetector:
         self._count = 0
         self.faulty = [False] * 8
         self._stuck_for = [0] * 8
+        # Running statistics of the window, O(1) a tick: this runs at 100 Hz in every robot
+        # and the full window pass cost 60 us. |jump| of the window's window-1 steps, as a
+        # ring and its sum (re-summed exactly once a window against rounding drift); the
+        # number of unchanged steps in a row (span 0 <=> the whole window unchanged).
+        self._jumps = np.zeros((params.window - 1, 8))
+        self._jump_next = 0
+        self._jump_sum = [0.0] * 8
+        self._unchanged = [0] * 8
+        self._last: list[float] | None = None
 
     def step(self, fsr_left, fsr_right) -> tuple[bool, ...]:
         p = self.params
@@ -53,28 +62,48 @@ class FsrFaultDetector:
         self._buffer[i0] = self._buffer[i0 + w] = v
         self._next = (i0 + 1) % w
         self._count = min(self._count + 1, w)
-        if self._count == w:
+        self._track_jumps(v)
+        if self._count < w:
+            return tuple(self.faulty)
+        jump = [s / (w - 1) for s in self._jump_sum]
+        constant = [u >= w - 1 for u in self._unchanged]
+        # The usual tick: nothing constant and nothing jumping, so nothing is flagged and
+        # only the stuck counters reset (as the loop below would do).
+        quiet = not any(constant) and max(jump) <= p.erratic_min_jump
+        span = None
+        if not quiet:   # rare: the window's spans, for the stuck test
             h = self._buffer[self._next:self._next + w]
-            span = (h.max(axis=0) - h.min(axis=0)).tolist()   # exactly 0 only for a constant reading
-            jump = np.abs(np.diff(h, axis=0)).mean(axis=0).tolist()
-            # The usual tick: nothing constant and nothing jumping, so nothing is flagged
-            # and only the stuck counters reset (as the loop below would do).
-            quiet = min(span) > 0.0 and max(jump) <= p.erratic_min_jump
-            for foot in (0, 4):
-                for i in range(foot, foot + 4):
-                    others = [j for j in range(foot, foot + 4) if j != i and not self.faulty[j]]
-                    if not others:
-                        continue
-                    if quiet:
-                        self._stuck_for[i] = 0
-                        continue
-                    if span[i] == 0.0 and max(span[j] for j in others) > p.siblings_moving_span:
-                        self._stuck_for[i] += 1
-                        if self._stuck_for[i] >= p.stuck_persist:
-                            self.faulty[i] = True
-                    else:
-                        self._stuck_for[i] = 0
-                    sib_jump = sum(jump[j] for j in others) / len(others)
-                    if jump[i] > p.erratic_min_jump and jump[i] > p.erratic_ratio * max(sib_jump, 1e-3):
+            span = (h.max(axis=0) - h.min(axis=0)).tolist()
+        for foot in (0, 4):
+            for i in range(foot, foot + 4):
+                others = [j for j in range(foot, foot + 4) if j != i and not self.faulty[j]]
+                if not others:
+                    continue
+                if quiet:
+                    self._stuck_for[i] = 0
+                    continue
+                if constant[i] and max(span[j] for j in others) > p.siblings_moving_span:
+                    self._stuck_for[i] += 1
+                    if self._stuck_for[i] >= p.stuck_persist:
                         self.faulty[i] = True
+                else:
+                    self._stuck_for[i] = 0
+                sib_jump = sum(jump[j] for j in others) / len(others)
+                if jump[i] > p.erratic_min_jump and jump[i] > p.erratic_ratio * max(sib_jump, 1e-3):
+                    self.faulty[i] = True
         return tuple(self.faulty)
+
+    def _track_jumps(self, v: list[float]) -> None:
+        last, self._last = self._last, v
+        if last is None:
+            return
+        d = [abs(a - b) for a, b in zip(v, last)]
+        k = self._jump_next
+        old = self._jumps[k].tolist()
+        self._jumps[k] = d
+        self._jump_next = (k + 1) % len(self._jumps)
+        if self._jump_next == 0:
+            self._jump_sum = self._jumps.sum(axis=0).tolist()
+        else:
+            self._jump_sum = [s + a - b for s, a, b in zip(self._jump_sum, d, old)]
+        self._unchanged = [u + 1 if a == 0.0 else 0 for u, a in zip(self._unchanged, d)]

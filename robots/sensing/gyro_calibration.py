@@ -75,8 +75,9 @@ class GyroCalibrator:
         self._history: deque = deque(maxlen=params.difference_ticks + 1)
         self._still_count = 0
         self._samples = [deque(maxlen=params.average_window) for _ in range(3)]
-        self._x = np.zeros(3)                         # 1-D Kalman state per axis
-        self._p = np.full(3, params.initial_std ** 2)
+        # 1-D Kalman state and variance per axis (scalars: this runs every tick)
+        self._x = [0.0, 0.0, 0.0]
+        self._p = [params.initial_std ** 2] * 3
         self._walk = _GaitCycleOffset(params)
 
     def step(self, gyro, accelerometer, fsr_left, fsr_right, dt: float,
@@ -86,8 +87,8 @@ class GyroCalibrator:
         p = self.params
         if dt <= 0.0:
             raise ValueError(f"dt: {dt!r}; allowed: > 0")
-        g = np.asarray(gyro, dtype=float)
-        roll, pitch = tilt_from_gravity(np.asarray(accelerometer, dtype=float))
+        g = (float(gyro[0]), float(gyro[1]), float(gyro[2]))
+        roll, pitch = tilt_from_gravity(accelerometer)
         if self._lean is None:
             self._lean = (roll, pitch)
         else:
@@ -107,7 +108,8 @@ class GyroCalibrator:
         self._still_count = self._still_count + 1 if still_now else 0
         still = self._still_count >= p.still_ticks
         # Random walk of the true offset between ticks.
-        self._p += p.offset_drift_std ** 2 * dt
+        drift = p.offset_drift_std ** 2 * dt
+        self._p = [v + drift for v in self._p]
         if still:
             axes = (0, 1, 2) if (left_on and right_on) else (0, 1)
             for i in axes:
@@ -120,7 +122,9 @@ class GyroCalibrator:
                 self._p[i] *= (1.0 - gain)
             self._walk.reset()
         elif p.walk:
-            self._p[:2] += (p.walk_drift_std ** 2 - p.offset_drift_std ** 2) * dt
+            extra = (p.walk_drift_std ** 2 - p.offset_drift_std ** 2) * dt
+            self._p[0] += extra
+            self._p[1] += extra
             slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(self._x[2]),
                                     sum(fsr_left), sum(fsr_right), dt)
             if slope is not None:
@@ -129,9 +133,9 @@ class GyroCalibrator:
                     gain = self._p[i] / (self._p[i] + r)
                     self._x[i] += gain * (b - self._x[i])
                     self._p[i] *= (1.0 - gain)
-        off = tuple(float(v) for v in self._x)
-        return GyroCalibration(off, tuple(float(math.sqrt(v)) for v in self._p), still,
-                               tuple(float(g[i] - self._x[i]) for i in range(3)))
+        x = self._x
+        return GyroCalibration((x[0], x[1], x[2]), tuple(math.sqrt(v) for v in self._p), still,
+                               (g[0] - x[0], g[1] - x[1], g[2] - x[2]))
 
 
 class _GaitCycleOffset:
