@@ -74,14 +74,17 @@ class SensorNoise:
         dt = 0.0 if self._last_time is None else max(0.0, frame.sim_time - self._last_time)
         self._last_time = frame.sim_time
         r = self.rng
+        n = len(frame.joint_position)
+        # one draw for every noise of the tick (a generator call costs more than its numbers)
+        z = r.standard_normal(17 + n)
         if dt > 0.0:
             # The offset creeps towards a drawn target (a warming motor board) and random-walks.
             k = 1.0 - math.exp(-dt / c.gyro_drift_time)
             self._drift += k * (self._drift_target - self._drift)
-            self._walk += r.normal(0, c.gyro_random_walk * math.sqrt(dt), 3)
-        gyro = np.asarray(frame.gyro) + self.gyro_bias + r.normal(0, c.gyro_std, 3)
-        acc = np.asarray(frame.accelerometer) + self.accel_bias + r.normal(0, c.accel_std, 3)
-        fsr = np.asarray(frame.fsr_left + frame.fsr_right, dtype=float) + r.normal(0, c.fsr_std, 8)
+            self._walk += (c.gyro_random_walk * math.sqrt(dt)) * z[14:17]
+        gyro = np.asarray(frame.gyro) + self.gyro_bias + c.gyro_std * z[0:3]
+        acc = np.asarray(frame.accelerometer) + self.accel_bias + c.accel_std * z[3:6]
+        fsr = np.asarray(frame.fsr_left + frame.fsr_right, dtype=float) + c.fsr_std * z[6:14]
         for i, name in enumerate(FSR_NAMES):
             kind = self.faults.get(name)
             if kind == "dead":
@@ -90,7 +93,7 @@ class SensorNoise:
                 fsr[i] = self._stuck_value.setdefault(name, float(fsr[i]))
             elif kind == "noisy":
                 fsr[i] += r.normal(0, c.fsr_noisy_std)
-        q = np.asarray(frame.joint_position) + r.normal(0, c.encoder_std, len(frame.joint_position))
+        q = np.asarray(frame.joint_position) + c.encoder_std * z[17:]
         return SensorFrame(
             tick=frame.tick, sim_time=frame.sim_time, joint_position=q.tolist(),
             joint_stiffness=frame.joint_stiffness, gyro=tuple(gyro.tolist()),
