@@ -32,6 +32,7 @@ def test_defaults_and_overrides_resolve():
     ({"network": {"connect": "udp/1.2.3.4"}}, "network.connect: 'udp/1.2.3.4'; allowed: tcp/HOST:PORT"),
     ({"teams": {"away": {"team_number": 1}}}, "teams.away.team_number: 1; allowed: different from"),
     ({"video": {}}, "video: unknown section"),
+    ({"robots": {"stage_times": "yes"}}, "robots.stage_times: 'yes'; allowed: true or false"),
 ])
 def test_each_bad_key_gives_one_clear_error(raw, message):
     with pytest.raises(mc.MatchConfigError) as info:

@@ -101,3 +101,37 @@ def test_gravity_sensing_tells_standing_from_lying():
     lying = SensorFrame(**{**{f: getattr(_sensor(0), f) for f in _sensor(0).__struct_fields__},
                            "accelerometer": (9.81, 0.0, 0.3)})
     assert g.step(lying, (0.0, 0.0, 0.0), 0.01).fallen
+
+
+def test_camera_phases_spread_robots_and_the_behaviour_runs_on_its_own_camera_ticks():
+    from collections import Counter
+
+    from robots.interface import CAMERA_EVERY_TICKS, camera_phase, is_camera_tick
+    phases = Counter(camera_phase(t, n) for t in (0, 1) for n in range(1, 6))   # 5v5
+    assert set(phases) == set(range(CAMERA_EVERY_TICKS)) and max(phases.values()) - min(phases.values()) <= 1
+    for team, number in ((0, 1), (1, 4), (0, 3)):
+        ticks = [k for k in range(12) if is_camera_tick(k, team, number)]
+        assert len(ticks) == 4 and all(b - a == CAMERA_EVERY_TICKS for a, b in zip(ticks, ticks[1:]))
+    seen = []
+
+    def behaviour(board):
+        seen.append(board.tick)
+        return SimpleBehaviour(players=3)(board)
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=behaviour,
+                      motion=StandMotion(), camera_phase=2)
+    for k in range(10):
+        rt.step(_sensor(k), [], None)
+    assert seen == [0, 2, 5, 8]   # the first tick, then every camera frame of phase 2
+
+
+def test_stage_clock_times_the_stages_a_runtime_has():
+    from robots.stage_clock import StageClock
+    rt = _runtime()
+    clock = StageClock()
+    clock.wrap_runtime(rt)
+    for k in range(9):
+        rt.step(_sensor(k), [], None)
+    table = clock.table(ticks=9)
+    assert table["motion"]["calls"] == 9 and table["behaviour"]["calls"] == 3
+    assert "localisation.update" not in table            # body sensing has no localisation
+    assert all(row["ms_per_tick"] >= 0.0 and row["ms_per_call"] >= row["ms_per_tick"] for row in table.values())
