@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import queue
 import signal
 import sys
+import threading
 import time
 
 import zenoh
@@ -132,62 +132,89 @@ def run(args: argparse.Namespace) -> int:
         clock.wrap_runtime(runtime)
     keys = Keys(args.match_id)
     session = open_session(connect=[args.connect])
-    inbox: queue.SimpleQueue = queue.SimpleQueue()
     prefix = keys.robot(args.team, args.number)
-    in_prefix = f"{prefix}/in/"
-    sub = session.declare_subscriber(
-        f"{prefix}/in/**", lambda s: inbox.put((str(s.key_expr), s.payload.to_bytes())))
     block = zenoh.CongestionControl.BLOCK
     pubs = {kind: session.declare_publisher(keys.robot_out(args.team, args.number, kind),
                                             congestion_control=block, express=True)
             for kind in ("team", "gc", "actuators", "hello")}
     debug = session.declare_publisher(f"{prefix}/debug", congestion_control=zenoh.CongestionControl.DROP)
+    loop = RobotLoop(runtime, pubs, debug, args, f"{prefix}/in/")
+    # The robot's tick runs in the subscriber's callback, in arrival order (one subscriber:
+    # zenoh keeps the order). No hand-over to another thread: every wake-up of a process
+    # costs the CPU caches more than the hand-over itself (docs/performance.md).
+    sub = session.declare_subscriber(f"{prefix}/in/**",
+                                     lambda s: loop.handle(str(s.key_expr), s.payload.to_bytes()))
     hello = encode_message(RobotHello(team=args.team, number=args.number, pid=os.getpid()))
     _wait_for_subscriber(pubs["hello"], 30.0)
     pubs["hello"].put(hello)
-    team_in: list[bytes] = []
-    gc_packet: bytes | None = None
-    started = False
-    step_cpu = 0.0   # thread CPU seconds in runtime.step: the summary line at the end
     try:
-        while True:
-            try:
-                key, payload = inbox.get(timeout=args.idle_timeout if started else 5.0)
-            except queue.Empty:
-                if started:
-                    return 0  # the world is gone
+        while not loop.done.wait(1.0 if loop.started else 5.0):
+            if not loop.started:
                 # the world may have missed the hello (it started listening later): repeat it
                 pubs["hello"].put(hello)
-                continue
-            kind = key[len(in_prefix):] if key.startswith(in_prefix) else ""
-            if kind == "team":
-                team_in.append(payload)
-            elif kind == "gc":
-                gc_packet = payload
-            elif kind == "sensors":
-                try:
-                    sensor = decode_sensor_frame(payload)
-                except FrameError as exc:
-                    print(f"robot {args.team}/{args.number}: {exc}", file=sys.stderr)
-                    continue
-                started = True
-                c0 = time.thread_time()
-                frame, team_out, gc_return = runtime.step(sensor, team_in, gc_packet)
-                step_cpu += time.thread_time() - c0
-                team_in, gc_packet = [], None
-                for data in team_out:
-                    pubs["team"].put(data)
-                if gc_return is not None:
-                    pubs["gc"].put(gc_return)
-                pubs["actuators"].put(encode(frame))
-                if sensor.tick % DEBUG_EVERY_TICKS == 0:
-                    debug.put(debug_message(runtime, args.team, sensor.sim_time))
-            elif kind == "stop":
-                return 0
+            elif time.monotonic() - loop.last_input > args.idle_timeout:
+                break  # the world is gone
+        if loop.error is not None:
+            raise loop.error
+        return 0
     finally:
         sub.undeclare()
         session.close()
-        _summary(args, runtime.counters.ticks, step_cpu, clock)
+        _summary(args, runtime.counters.ticks, loop.step_cpu, clock)
+
+
+class RobotLoop:
+    """What the robot does with each input: team messages and GameController packets are
+    kept for the next sensor frame, which runs the pipeline and sends the answers."""
+
+    def __init__(self, runtime: RobotRuntime, pubs: dict, debug, args: argparse.Namespace,
+                 in_prefix: str) -> None:
+        self.runtime, self.pubs, self.debug, self.args, self.in_prefix = runtime, pubs, debug, args, in_prefix
+        self.team_in: list[bytes] = []
+        self.gc_packet: bytes | None = None
+        self.started = False
+        self.step_cpu = 0.0   # thread CPU seconds in runtime.step: the summary line at the end
+        self.last_input = time.monotonic()
+        self.done = threading.Event()
+        self.error: BaseException | None = None
+
+    def handle(self, key: str, payload: bytes) -> None:
+        if self.done.is_set():
+            return
+        try:
+            self._handle(key, payload)
+        except BaseException as exc:   # a crash of the robot software: the process ends with it
+            self.error = exc
+            self.done.set()
+
+    def _handle(self, key: str, payload: bytes) -> None:
+        self.last_input = time.monotonic()
+        kind = key[len(self.in_prefix):] if key.startswith(self.in_prefix) else ""
+        if kind == "team":
+            self.team_in.append(payload)
+        elif kind == "gc":
+            self.gc_packet = payload
+        elif kind == "stop":
+            self.done.set()
+        elif kind == "sensors":
+            args = self.args
+            try:
+                sensor = decode_sensor_frame(payload)
+            except FrameError as exc:
+                print(f"robot {args.team}/{args.number}: {exc}", file=sys.stderr)
+                return
+            self.started = True
+            c0 = time.thread_time()
+            frame, team_out, gc_return = self.runtime.step(sensor, self.team_in, self.gc_packet)
+            self.step_cpu += time.thread_time() - c0
+            self.team_in, self.gc_packet = [], None
+            for data in team_out:
+                self.pubs["team"].put(data)
+            if gc_return is not None:
+                self.pubs["gc"].put(gc_return)
+            self.pubs["actuators"].put(encode(frame))
+            if sensor.tick % DEBUG_EVERY_TICKS == 0:
+                self.debug.put(debug_message(self.runtime, args.team, sensor.sim_time))
 
 
 def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) -> None:
