@@ -8,7 +8,8 @@ the world state nearest in time (30 Hz). Per size: localisation position and hea
 error (median, 95th percentile), the share of samples whose belief is nearer the mirrored
 pose than the true one by more than 1 m ("mirrored"), ball and team-ball position error
 while the robot reports one (ball: seen within the last second). Samples of robots that
-are fallen, limp or off the carpet (penalised robots wait beside the pitch) are left out.
+are fallen, falling or getting up (the torso's heading has no meaning then), limp, or off
+the carpet (penalised robots wait beside the pitch) are left out.
 """
 from __future__ import annotations
 
@@ -29,6 +30,9 @@ from match.recording.reader import read_log
 from match.recording.schemas import DEBUG_TOPIC_PREFIX, TOPIC_WORLD_STATE
 from match.zenoh_session import free_port
 
+# Motions during which a pose has no meaning: the torso's forward axis, the truth's heading,
+# points at the sky or the carpet while a robot falls, lies or gets up.
+ON_THE_GROUND = frozenset({"falling", "fallen", "getup_back", "getup_front", "limp"})
 MIRROR_MARGIN = 1.0   # m: a belief this much nearer the mirrored pose than the true one
 BALL_FRESH = 1.0      # s: the robot's own ball counts while seen this recently
 
@@ -59,7 +63,7 @@ def compare(log, half_x: float, half_y: float) -> dict:
             i = bisect.bisect_left(times, d.sim_time)
             state = min(states[max(0, i - 1):i + 1], key=lambda s: abs(s.sim_time - d.sim_time))
             truth = next((r for r in state.robots if (r.team, r.number) == (d.team, d.number)), None)
-            if truth is None or truth.fallen or truth.limp or not truth.alive:
+            if truth is None or truth.fallen or truth.limp or not truth.alive or d.active_motion in ON_THE_GROUND:
                 continue
             x, y, th = truth.pose_field
             if abs(x) > half_x or abs(y) > half_y:
