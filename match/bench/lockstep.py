@@ -119,13 +119,18 @@ def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="python -m match.bench lockstep", description=__doc__)
     p.add_argument("--json", action="store_true", help="one JSON object per size")
     p.add_argument("--sizes", default=",".join(map(str, SIZES)), help="players per team, comma-separated")
-    p.add_argument("--seconds", type=float, default=5.0, help="simulated seconds per match")
+    p.add_argument("--seconds", type=float, default=20.0,
+                   help="simulated seconds per match (20: through READY and SET into PLAYING)")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="matches per size; the fastest is reported (the machine's speed varies), "
+                        "all real-time factors in rtf_runs")
     p.add_argument("--no-gc", action="store_true", help="without the GameController process")
     p.add_argument("--seed", type=int, default=1)
     args = p.parse_args(argv)
     for players in (int(x) for x in args.sizes.split(",")):
         load_before = load_average()
-        r = run_size(players, args.seconds, not args.no_gc, args.seed)
+        runs = [run_size(players, args.seconds, not args.no_gc, args.seed) for _ in range(max(1, args.repeat))]
+        r = max(runs, key=lambda x: x["rtf"])
         m = run_size(players, args.seconds, not args.no_gc, args.seed, machinery=True)
         physics = physics_only_rtf(players, min(args.seconds, 3.0))
         wall, timing = r["wall_time"], r["timing_s"]
@@ -133,6 +138,7 @@ def main(argv: list[str]) -> int:
             "players_per_team": players,
             "ticks_per_s": round(r["ticks"] / wall, 1),
             "rtf": round(r["rtf"], 3),
+            "rtf_runs": [round(x["rtf"], 3) for x in runs],
             "physics_only_rtf": physics,
             # what the processes and messaging add to a tick (the machinery run's tick beyond its
             # physics), as a share of the full match's tick wall time
