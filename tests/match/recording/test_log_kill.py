@@ -7,6 +7,8 @@ import subprocess
 import sys
 import textwrap
 
+import pytest
+
 from match.recording.reader import read_log
 from match.recording.schemas import (TOPIC_INFO, TOPIC_WORLD_STATE, MatchInfo, RobotEntry,
                                      TeamEntry, WorldStateFrame)
@@ -52,7 +54,7 @@ def test_log_of_a_writer_killed_with_sigkill_reads_to_its_last_complete_message(
     # every message the writer had finished is there, in order, none missing
     assert len(ticks) >= acknowledged + 1
     assert ticks == list(range(len(ticks)))
-    assert states[-1].ball_position[0] == round(ticks[-1] * 0.001, 5)
+    assert states[-1].ball_position[0] == pytest.approx(ticks[-1] * 0.001, abs=1e-9)
     assert log.info is not None and log.info.match_id == "killed"
     # and the summary can still be computed from what was logged
     summary = log.summary()
