@@ -154,17 +154,17 @@ class Overlays:
 
     def _show_balls(self, key, nodes: _RobotNodes, debug) -> None:
         ball = debug.ball_field_belief if debug is not None else None
-        on = self._wanted(key, "ball") and ball is not None
-        if on:
-            nodes.ball.position = (ball[0], ball[1], 0.05)
-        if nodes.ball.visible != on:
-            nodes.ball.visible = on
         team_ball = debug.team_ball_field if debug is not None else None
-        on = self._wanted(key, "team_ball") and team_ball is not None
+        self._show_point(nodes.ball, ball, self._wanted(key, "ball"), 0.05)
+        self._show_point(nodes.team_ball, team_ball, self._wanted(key, "team_ball"), 0.075)
+
+    @staticmethod
+    def _show_point(node, xy, wanted: bool, z: float) -> None:
+        on = wanted and xy is not None
         if on:
-            nodes.team_ball.position = (team_ball[0], team_ball[1], 0.075)
-        if nodes.team_ball.visible != on:
-            nodes.team_ball.visible = on
+            node.position = (xy[0], xy[1], z)
+        if node.visible != on:
+            node.visible = on
 
     def _camera_yaw(self, key, pose) -> tuple[float, float, float] | None:
         site = self.scene.site_pose(f"t{key[0]}p{key[1]}/CameraTop")

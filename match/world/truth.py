@@ -27,25 +27,33 @@ class BallTruth:
     velocity: tuple[float, float, float]   # m/s
 
 
+def _flat(rot) -> list[float]:
+    return np.asarray(rot, dtype=float).reshape(9).tolist()
+
+
+# The maths on a row-major rotation's 9 floats: the world asks for every robot every tick.
+def _rpy(r: list[float]) -> tuple[float, float, float]:
+    return (math.atan2(r[7], r[8]), math.asin(max(-1.0, min(1.0, -r[6]))), math.atan2(r[3], r[0]))
+
+
+def _tilt(r: list[float]) -> float:
+    return math.acos(max(-1.0, min(1.0, r[8])))
+
+
 def rpy_from_matrix(rot: np.ndarray) -> tuple[float, float, float]:
     """Roll, pitch, yaw of a rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    r = np.asarray(rot, dtype=float).reshape(3, 3)
-    pitch = math.asin(max(-1.0, min(1.0, -r[2, 0])))
-    roll = math.atan2(r[2, 1], r[2, 2])
-    yaw = math.atan2(r[1, 0], r[0, 0])
-    return (roll, pitch, yaw)
+    return _rpy(_flat(rot))
 
 
 def tilt_from_matrix(rot: np.ndarray) -> float:
     """Angle between the body's z axis and the vertical."""
-    r = np.asarray(rot, dtype=float).reshape(3, 3)
-    return math.acos(max(-1.0, min(1.0, float(r[2, 2]))))
+    return _tilt(_flat(rot))
 
 
 def heading_from_matrix(rot: np.ndarray) -> float:
     """Direction of the body's x axis projected on the ground (its forward direction)."""
-    r = np.asarray(rot, dtype=float).reshape(3, 3)
-    return math.atan2(r[1, 0], r[0, 0])
+    r = _flat(rot)
+    return math.atan2(r[3], r[0])
 
 
 def is_fallen(tilt: float, torso_height: float) -> bool:
@@ -55,15 +63,11 @@ def is_fallen(tilt: float, torso_height: float) -> bool:
 def robot_truth_from_state(xmat: list[float], soles: list[list[float]], torso: list[float],
                            vel: list[float]) -> RobotTruth:
     """A robot's truth from its torso's row-major rotation (9 floats), its two sole centres,
-    torso position and linear velocity: scalar maths, since the world asks for every robot
-    on every tick."""
-    r00, _, _, r10, _, _, r20, r21, r22 = xmat
+    torso position and linear velocity."""
     (lx, ly, _), (rx, ry, _) = soles
-    yaw = math.atan2(r10, r00)
-    tilt = math.acos(max(-1.0, min(1.0, r22)))
+    rpy = _rpy(xmat)
     return RobotTruth(
-        pose_field=(0.5 * (lx + rx), 0.5 * (ly + ry), yaw),
-        torso_pos=(torso[0], torso[1], torso[2]),
-        torso_rpy=(math.atan2(r21, r22), math.asin(max(-1.0, min(1.0, -r20))), yaw),
+        pose_field=(0.5 * (lx + rx), 0.5 * (ly + ry), rpy[2]),
+        torso_pos=(torso[0], torso[1], torso[2]), torso_rpy=rpy,
         torso_vel=(vel[0], vel[1], vel[2]),
-        fallen=is_fallen(tilt, torso[2]))
+        fallen=is_fallen(_tilt(xmat), torso[2]))
