@@ -65,6 +65,7 @@ class Child:
     restarts: int = 0
     stdout: bool = False   # read its stdout as JSON lines (the world)
     nice: int = 0
+    batch: bool = False    # SCHED_BATCH: its wake-ups do not preempt a running process
 
 
 @dataclass
@@ -107,7 +108,7 @@ class Conductor:
         child.proc = subprocess.Popen(
             child.argv, stdout=subprocess.PIPE if child.stdout else log, stderr=log,
             stdin=subprocess.DEVNULL, process_group=0,
-            preexec_fn=preexec_for(os.getpid(), nice=child.nice, batch=child.nice > 0),
+            preexec_fn=preexec_for(os.getpid(), nice=child.nice, batch=child.batch),
             env={**os.environ, "PYTHONUNBUFFERED": "1"}, cwd=os.getcwd())
         log.close()
         if child.stdout:
@@ -121,8 +122,10 @@ class Conductor:
                 self._lines.put({"text": raw.decode(errors="replace").rstrip()})
         self._lines.put({"eof": True})
 
-    def _add(self, name: str, argv: list[str], stdout: bool = False, nice: int = 0) -> Child:
-        child = Child(name, argv, os.path.join(self.workdir, f"{name}.log"), stdout=stdout, nice=nice)
+    def _add(self, name: str, argv: list[str], stdout: bool = False, nice: int = 0,
+             batch: bool = False) -> Child:
+        child = Child(name, argv, os.path.join(self.workdir, f"{name}.log"), stdout=stdout, nice=nice,
+                      batch=batch)
         self.children[name] = child
         self._spawn(child)
         return child
@@ -188,13 +191,15 @@ class Conductor:
             if self.gc:
                 self._add("gc", [self.python, "-m", "gamecontroller.process", "--match-id", c.match_id,
                                  "--connect", c.connect_endpoint, "--config", config_path,
-                                 *(["--udp"] if c.gc_udp else [])])
+                                 *(["--udp"] if c.gc_udp else [])],
+                          batch=True)   # it answers within the tick; no need to preempt a robot
             for team in (0, 1):
                 for number in range(1, c.players + 1):
                     if (team, number) in c.remote:
                         self._say_remote(team, number)
                     else:
-                        self._add(f"robot-t{team}p{number}", self.robot_argv(team, number), nice=ROBOT_NICE)
+                        self._add(f"robot-t{team}p{number}", self.robot_argv(team, number),
+                                  nice=ROBOT_NICE, batch=True)
             self._start_optional(config_path)
             res.result = self._watch(world, res)
         except KeyboardInterrupt:

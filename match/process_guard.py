@@ -8,6 +8,7 @@ from __future__ import annotations
 import ctypes
 import os
 import signal
+import threading
 
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
@@ -34,3 +35,23 @@ def preexec_for(parent_pid: int, sig: int = signal.SIGTERM, nice: int = 0, batch
         if nice:
             os.nice(nice)
     return setup
+
+
+def batch_helper_threads() -> int:
+    """SCHED_BATCH for every thread of this process but the calling one (zenoh's I/O and
+    callback threads): their wake-ups, one per message, then wait for the running thread's
+    slice instead of preempting it, so a robot is not thrown out of its caches in the middle
+    of a tick by each answer that arrives here. Returns how many threads were changed."""
+    if not hasattr(os, "SCHED_BATCH"):
+        return 0
+    me, changed = threading.get_native_id(), 0
+    for name in os.listdir("/proc/self/task"):
+        tid = int(name)
+        if tid == me:
+            continue
+        try:
+            os.sched_setscheduler(tid, os.SCHED_BATCH, os.sched_param(0))
+            changed += 1
+        except OSError:
+            pass
+    return changed

@@ -16,7 +16,15 @@ import time
 
 from robots.stage_clock import StageClock
 
-def run(players: int, ticks: int, seed: int) -> dict:
+def _playing_packet(players: int) -> bytes:
+    """A GameController packet for PLAYING, as the robots get it in a match after kick-off."""
+    from gamecontroller import wire
+    return wire.encode_game_control_data(wire.GameControlData(
+        players_per_team=players, state=wire.GameState.PLAYING, kicking_team=1, secs_remaining=600,
+        teams=(wire.TeamInfo(team_number=1), wire.TeamInfo(team_number=2))))
+
+
+def run(players: int, ticks: int, seed: int, state: str = "initial") -> dict:
     from match import config as mc
     from match.robot_process import build_runtime, parse_args
     from match.world.robot_senses import RobotSenses
@@ -37,13 +45,15 @@ def run(players: int, ticks: int, seed: int) -> dict:
     for noise in senses.noise.values():
         clock.wrap(noise, "apply", "world.sensor_noise")
     robot_total = world_senses = physics = 0.0
-    for _ in range(ticks):
+    packet = _playing_packet(players) if state == "playing" else None
+    for k in range(ticks):
+        gc = packet if packet is not None and k % 50 == 0 else None   # 2 Hz, as the GameController
         actuators = {}
         for rid, rt in runtimes.items():
             t0 = time.thread_time()
             data = encode(senses(rid))
             t1 = time.thread_time()
-            frame, _, _ = rt.step(decode_sensor_frame(data), [], None)
+            frame, _, _ = rt.step(decode_sensor_frame(data), [], gc)
             t2 = time.thread_time()
             actuators[rid] = frame
             world_senses += t1 - t0
@@ -53,7 +63,7 @@ def run(players: int, ticks: int, seed: int) -> dict:
         physics += time.thread_time() - t0
     robot_ticks = ticks * len(runtimes)
     stages = clock.table(robot_ticks)
-    return {"players_per_team": players, "ticks": ticks,
+    return {"players_per_team": players, "ticks": ticks, "state": state,
             "robot_ms_per_tick": round(1000.0 * robot_total / robot_ticks, 4),
             "world_senses_ms_per_robot_tick": round(1000.0 * world_senses / robot_ticks, 4),
             "physics_ms_per_tick": round(1000.0 * physics / ticks, 4),
@@ -67,8 +77,11 @@ def main(argv: list[str]) -> int:
     p.add_argument("--sizes", default="1", help="players per team, comma-separated")
     p.add_argument("--ticks", type=int, default=600, help="control ticks (10 ms each)")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--state", choices=("initial", "playing"), default="initial",
+                   help="the game state the robots are told: initial (they stand) or playing "
+                        "(they walk to the ball and kick, as in a match)")
     args = p.parse_args(argv)
     for players in (int(x) for x in args.sizes.split(",")):
-        row = run(players, args.ticks, args.seed)
+        row = run(players, args.ticks, args.seed, args.state)
         print(json.dumps(row) if args.json else row, flush=True)
     return 0

@@ -41,6 +41,7 @@ import zenoh
 
 from match.config import MatchConfig, from_json
 from match.keys import Keys
+from match.process_guard import batch_helper_threads
 from match.messages import Clock, Event, RobotHello, RobotState, WorldState, decoder, encode as encode_msg
 from match.wifi import WifiEmulator
 from match.world.ids import RobotId
@@ -544,6 +545,9 @@ def main(argv: list[str] | None = None) -> int:
     server = WorldServer(conf, world, session, gc=args.gc, event_log=log, progress=out,
                          sensor_source=_sensor_source(world, conf))
     queryables = _spectator_queryables(session, conf, world)  # kept alive while the match runs
+    # zenoh's threads (one wake-up per arriving message) must not preempt a robot in the
+    # middle of its tick; the main thread, the lockstep's critical path, still does
+    batch_helper_threads()
 
     def stop(*_):
         server.stop_requested = True
