@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import queue
 import re
 import signal
 import sys
@@ -72,14 +71,17 @@ class GcProcess:
         self.views_rejected = 0
         self.decisions_sent = 0
         self._lock = threading.Lock()
-        self._inbox: queue.Queue[bytes] = queue.Queue()
+        self.error: BaseException | None = None   # a crash of the referee, raised by run()
+        self._failed = threading.Event()
         block = zenoh.CongestionControl.BLOCK
         self._pub_decision = session.declare_publisher(self.keys["decision"],
                                                        congestion_control=block, express=True)
         self._pub_gc_data = session.declare_publisher(self.keys["gc_data"],
                                                       congestion_control=block, express=True)
+        # The referee steps in the subscriber's callback: no hand-over to another thread,
+        # whose wake-up every tick would cost more than the step (docs/performance.md).
         self._sub = session.declare_subscriber(
-            self.keys["view"], lambda sample: self._inbox.put(sample.payload.to_bytes()))
+            self.keys["view"], lambda sample: self._on_view(sample.payload.to_bytes()))
         self._queryable = session.declare_queryable(self.keys["operator"], self._on_operator)
 
     def handle_view(self, payload: bytes) -> RefereeDecision | None:
@@ -103,6 +105,15 @@ class GcProcess:
                 self.bridge.send(decision.packet)
         return decision
 
+    def _on_view(self, payload: bytes) -> None:
+        if self._failed.is_set():
+            return
+        try:
+            self.handle_view(payload)
+        except BaseException as exc:   # the process ends with it (run raises it)
+            self.error = exc
+            self._failed.set()
+
     def _on_operator(self, query: zenoh.Query) -> None:
         try:
             payload = query.payload.to_bytes() if query.payload is not None else b""
@@ -116,12 +127,10 @@ class GcProcess:
         query.reply(query.key_expr, msgspec.json.encode(result))
 
     def run(self, stop: threading.Event) -> None:
-        while not stop.is_set():
-            try:
-                payload = self._inbox.get(timeout=0.1)
-            except queue.Empty:
-                continue
-            self.handle_view(payload)
+        """Until `stop`; the views are handled as they arrive (_on_view)."""
+        while not stop.wait(0.1):
+            if self._failed.is_set():
+                raise self.error
 
     def close(self) -> None:
         self._sub.undeclare()

@@ -162,3 +162,32 @@ def test_shell_with_udp_bridge_forwards_packets_and_reads_real_return_packets(se
     finally:
         shell.close()
         tool.close()
+
+
+def test_a_referee_crash_ends_run_with_that_error(sessions):
+    world, gc_session, _ = sessions
+    shell = GcProcess(gc_session, "m4", Referee())
+
+    def broken(_view):
+        raise RuntimeError("referee bug")
+    shell.referee.step = broken
+    pub = world.declare_publisher(keys("m4")["view"], congestion_control=zenoh.CongestionControl.BLOCK)
+    box: dict = {}
+
+    def runner():
+        try:
+            shell.run(threading.Event())
+        except RuntimeError as exc:
+            box["error"] = exc
+    t = threading.Thread(target=runner, daemon=True)
+    t.start()
+    try:
+        assert wait_for(lambda: pub.matching_status.matching)
+        pub.put(view(0))
+        t.join(timeout=5.0)
+        assert not t.is_alive()
+        assert str(box["error"]) == "referee bug"
+        assert shell.decisions_sent == 0
+    finally:
+        pub.undeclare()
+        shell.close()
