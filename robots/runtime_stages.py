@@ -77,10 +77,16 @@ class EngineMotion:
     odometry_delta and active_motion as attributes) as a MotionStage."""
 
     def __init__(self, engine: Any):
+        from robots.motion.engine import MotionOutput as EngineOutput
         self.engine = engine
+        # robots/motion/engine.py's output already holds fresh lists of Python floats, a
+        # tuple of floats and a str: taken over as they are (no conversion per tick)
+        self._engine_output = EngineOutput
 
     def step(self, request: MotionRequest, sensor: SensorFrame, body: Any, dt: float) -> MotionOutput:
         out = self.engine.step(request, sensor, body, dt)
+        if type(out) is self._engine_output:
+            return MotionOutput(out.joint_target, out.joint_stiffness, out.odometry_delta, out.active_motion)
         if isinstance(out, tuple):
             targets, stiffness = out[0], out[1]
         else:

@@ -76,7 +76,7 @@ class MotionEngine:
         self.player: KeyframePlayer | None = None
         self.mode = "start"           # "start", "walk", "keyframe", "to_stance", "limp", "safety"
         self._last_kind = None
-        self._last_targets: np.ndarray | None = None
+        self._last_targets: np.ndarray | list[float] | None = None   # a list after a walk tick
         self._last_stiffness = np.ones(NUM_JOINTS)
         self._finished: str | None = None   # last motion that ended (holding it)
         self._completed_kind: str | None = None   # request kind whose motion has run: not repeated
@@ -90,7 +90,8 @@ class MotionEngine:
     def stance(self) -> np.ndarray:
         """The walk engine's standing pose (where every upright motion hands over)."""
         probe = WalkEngine(self.walk.p)
-        return probe.step((0.0, 0.0, 0.0), 1.0, WalkSensors((0, 0, 0), (0, 0, 9.81), (0,) * 4, (0,) * 4), 0.01).targets
+        return np.asarray(probe.step((0.0, 0.0, 0.0), 1.0, WalkSensors((0, 0, 0), (0, 0, 9.81), (0,) * 4, (0,) * 4),
+                                     0.01).targets, float)
 
     def _start(self, motion: KeyframeMotion, sensor: SensorFrame, mode: str = "keyframe") -> None:
         start = self._last_targets if self._last_targets is not None else np.asarray(sensor.joint_position)
@@ -211,18 +212,30 @@ class MotionEngine:
                     return self._out(targets, stiff, odo, wanted, support)
         walk_cmd = request.walk if kind == "walk" else (0.0, 0.0, 0.0)
         ws = WalkSensors(sensor.gyro, sensor.accelerometer, _good(sensor.fsr_left, body, "L"),
-                         _good(sensor.fsr_right, body, "R"), pitch, roll, tuple(sensor.joint_position))
+                         _good(sensor.fsr_right, body, "R"), pitch, roll, sensor.joint_position)
         out = self.walk.step(walk_cmd, request.speed, ws, dt, head=request.head)
         active = "walk" if out.standing is False else "stand"
         return self._out(out.targets, out.stiffness, out.odometry, active, out.support)
 
     def _out(self, targets, stiff, odo, active, support) -> MotionOutput:
+        odo = (float(odo[0]), float(odo[1]), float(odo[2]))
+        if type(targets) is list and type(stiff) is list:
+            # the walk's Python floats (its own fresh lists): no numpy round trip
+            self._last_targets = targets.copy()
+            self._last_stiffness = stiff.copy()
+            return MotionOutput(targets, _unit_clipped(stiff), odo, active, support)
         targets = np.asarray(targets, float)
         stiff = np.asarray(stiff, float)
         self._last_targets = targets.copy()
         self._last_stiffness = stiff.copy()
         return MotionOutput(targets.tolist(), np.clip(stiff, 0.0, 1.0).tolist(),   # Python floats
-                            tuple(float(v) for v in odo), active, support)
+                            odo, active, support)
+
+
+def _unit_clipped(values: list[float]) -> list[float]:
+    """values within 0..1, each as numpy.clip(values, 0.0, 1.0) decides: the same floats,
+    signed zeros included (a value equal to a scalar bound is kept); NaN stays NaN."""
+    return [1.0 if v > 1.0 else (0.0 if v < 0.0 else v) for v in values]
 
 
 HOLDING_NAMES = {MOTION_FILES[k] for k in HOLDING}

@@ -50,6 +50,7 @@ def ankle_from_sole(sole_in_hip: np.ndarray, foot_rot: np.ndarray) -> np.ndarray
 
 # Scalar 3x3 algebra on row tuples: the IK runs twice a tick in every robot process, and
 # numpy's per-call overhead on 3x3 products cost four times the arithmetic (docs/performance.md).
+# Rotations are row tuples ((r00, r01, r02), (r10, ...), ...).
 def _mat(m) -> tuple:
     return tuple(map(tuple, m.tolist())) if isinstance(m, np.ndarray) else m
 
@@ -58,81 +59,88 @@ def _vec(v) -> tuple[float, float, float]:
     return float(v[0]), float(v[1]), float(v[2])
 
 
-def _mm(a, b) -> tuple:
-    (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = b
-    (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = a
-    return ((a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22),
-            (a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22),
-            (a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22))
-
-
-def _mv(a, v) -> tuple[float, float, float]:
-    return (a[0][0] * v[0] + a[0][1] * v[1] + a[0][2] * v[2],
-            a[1][0] * v[0] + a[1][1] * v[1] + a[1][2] * v[2],
-            a[2][0] * v[0] + a[2][1] * v[1] + a[2][2] * v[2])
-
-
-def _mtv(a, v) -> tuple[float, float, float]:   # a.T @ v
-    return (a[0][0] * v[0] + a[1][0] * v[1] + a[2][0] * v[2],
-            a[0][1] * v[0] + a[1][1] * v[1] + a[2][1] * v[2],
-            a[0][2] * v[0] + a[1][2] * v[1] + a[2][2] * v[2])
-
-
 def _rx(a: float) -> tuple:
     c, s = math.cos(a), math.sin(a)
     return ((1.0, 0.0, 0.0), (0.0, c, -s), (0.0, s, c))
-
-
-def _ry(a: float) -> tuple:
-    c, s = math.cos(a), math.sin(a)
-    return ((c, 0.0, s), (0.0, 1.0, 0.0), (-s, 0.0, c))
-
-
-def _rz(a: float) -> tuple:
-    c, s = math.cos(a), math.sin(a)
-    return ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0))
-
-
-def _norm(v) -> float:
-    return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 
 
 # Frame in which the leg's HipYawPitch axis is -z (left) or +z (right); once for both legs.
 _SIDE_ROT = {"left": _rx(-math.pi / 4), "right": _rx(math.pi / 4)}
 
 
+# The knee's constants, once (the same expressions as the law of cosines below would compute).
+_L1, _L2 = THIGH_LENGTH, TIBIA_LENGTH
+_MIN_REACH = abs(_L1 - _L2) + 1e-9
+_MAX_REACH = _L1 + _L2
+_L1L1_L2L2 = _L1 * _L1 + _L2 * _L2
+_TWO_L1L2 = 2.0 * _L1 * _L2
+_QUARTER_PI = math.pi / 4
+
+
 def _knee(dist: float) -> float:
-    l1, l2 = THIGH_LENGTH, TIBIA_LENGTH
-    dist = min(max(dist, abs(l1 - l2) + 1e-9), l1 + l2)
-    c = (l1 * l1 + l2 * l2 - dist * dist) / (2.0 * l1 * l2)
-    return math.pi - math.acos(min(1.0, max(-1.0, c)))
+    # min/max written out as the builtins decide (same result, no call): runs 4 times a tick
+    dist = _MIN_REACH if _MIN_REACH > dist else dist
+    dist = _MAX_REACH if _MAX_REACH < dist else dist
+    c = (_L1L1_L2L2 - dist * dist) / _TWO_L1L2
+    c = c if c > -1.0 else -1.0
+    c = c if c < 1.0 else 1.0
+    return math.pi - math.acos(c)
 
 
+# The two solvers below write the 3x3 products (rotation times vector, rotation times
+# rotation, row by column, terms summed left to right) out term by term, products with the
+# constant 0s and 1s of the elementary rotations included, so that they give the same floats
+# (signed zeros included) as the textbook composition in tests/robots/motion/test_leg_ik.py;
+# only the matrix entries that are read are computed. Twice as fast as composing tuples.
 def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
     """The HipYawPitch angle that reaches this foot pose exactly with this leg."""
-    q = _SIDE_ROT[side]
-    p = _mv(q, _vec(ankle_in_hip))
-    r = _mm(q, _mat(foot_rot))
-    v = _mtv(r, p)
-    v = (-v[0], -v[1], -v[2])          # hip seen from the ankle, in foot axes
-    ankle_roll = math.atan2(v[1], v[2])
-    knee = _knee(_norm(v))
-    rx = _rx(ankle_roll)
-    vr = _mv(rx, v)                    # the hip in the ankle-pitch frame (x-z plane)
-    ankle_pitch = _ankle_pitch(vr, knee)
-    ry = _ry(knee + ankle_pitch)
-    m = _mm(_mm(r, tuple(zip(*rx))), tuple(zip(*ry)))   # = Rz(yaw) Rx(roll') Ry(pitch)
-    yaw = math.atan2(-m[0][1], m[1][1])
+    (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = _SIDE_ROT[side]
+    a0, a1, a2 = _vec(ankle_in_hip)
+    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = _mat(foot_rot)
+    p0 = q00 * a0 + q01 * a1 + q02 * a2                      # p = q a
+    p1 = q10 * a0 + q11 * a1 + q12 * a2
+    p2 = q20 * a0 + q21 * a1 + q22 * a2
+    r00 = q00 * f00 + q01 * f10 + q02 * f20                  # r = q foot_rot
+    r01 = q00 * f01 + q01 * f11 + q02 * f21
+    r02 = q00 * f02 + q01 * f12 + q02 * f22
+    r10 = q10 * f00 + q11 * f10 + q12 * f20
+    r11 = q10 * f01 + q11 * f11 + q12 * f21
+    r12 = q10 * f02 + q11 * f12 + q12 * f22
+    r20 = q20 * f00 + q21 * f10 + q22 * f20
+    r21 = q20 * f01 + q21 * f11 + q22 * f21
+    r22 = q20 * f02 + q21 * f12 + q22 * f22
+    # hip seen from the ankle, in foot axes: v = -(r^T p)
+    v0 = -(r00 * p0 + r10 * p1 + r20 * p2)
+    v1 = -(r01 * p0 + r11 * p1 + r21 * p2)
+    v2 = -(r02 * p0 + r12 * p1 + r22 * p2)
+    ankle_roll = math.atan2(v1, v2)
+    knee = _knee(math.sqrt(v0 * v0 + v1 * v1 + v2 * v2))
+    c, s = math.cos(ankle_roll), math.sin(ankle_roll)
+    ms = -s
+    # the hip in the ankle-pitch frame (x-z plane): Rx(ankle_roll) v
+    vr0 = 1.0 * v0 + 0.0 * v1 + 0.0 * v2
+    vr2 = 0.0 * v0 + s * v1 + c * v2
+    ankle_pitch = _ankle_pitch((vr0, 0.0, vr2), knee)
+    # m = (r Rx^T) Ry(knee + ankle_pitch)^T = Rz(yaw) Rx(roll') Ry(pitch); only m[0][1] and
+    # m[1][1] are read, and Ry's middle column is (0, 1, 0)
+    b00 = r00 * 1.0 + r01 * 0.0 + r02 * 0.0
+    b01 = r00 * 0.0 + r01 * c + r02 * ms
+    b02 = r00 * 0.0 + r01 * s + r02 * c
+    b10 = r10 * 1.0 + r11 * 0.0 + r12 * 0.0
+    b11 = r10 * 0.0 + r11 * c + r12 * ms
+    b12 = r10 * 0.0 + r11 * s + r12 * c
+    m01 = b00 * 0.0 + b01 * 1.0 + b02 * 0.0
+    m11 = b10 * 0.0 + b11 * 1.0 + b12 * 0.0
+    yaw = math.atan2(-m01, m11)
     return -yaw if side == "left" else yaw
 
 
 def _ankle_pitch(v_in_ankle_pitch_frame, knee: float) -> float:
     # Angle of the ankle->hip line from the foot z axis, less the tibia's angle from that line.
-    l1, l2 = THIGH_LENGTH, TIBIA_LENGTH
     x, z = float(v_in_ankle_pitch_frame[0]), float(v_in_ankle_pitch_frame[2])
     line = math.atan2(x, z)
     # Thigh as seen from the ankle: the tibia turns by -alpha from the line.
-    alpha = math.atan2(l1 * math.sin(knee), l2 + l1 * math.cos(knee))
+    alpha = math.atan2(_L1 * math.sin(knee), _L2 + _L1 * math.cos(knee))
     return -(line + alpha)
 
 
@@ -141,32 +149,72 @@ def leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> LegAngles
 
     The ankle position is reached exactly (within reach); the foot's roll and pitch exactly
     when the foot yaw agrees with the given HipYawPitch, else as close as the leg allows."""
+    return LegAngles(*_leg_ik(side, ankle_in_hip, foot_rot, hip_yaw_pitch))
+
+
+def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[float, ...]:
+    """leg_ik's angles as a tuple (LegAngles order)."""
     yaw = -hip_yaw_pitch if side == "left" else hip_yaw_pitch
-    unyaw_q = _mm(_rz(-yaw), _SIDE_ROT[side])
-    p = _mv(unyaw_q, _vec(ankle_in_hip))
-    r = _mm(unyaw_q, _mat(foot_rot))
+    (s00, s01, s02), (s10, s11, s12), (s20, s21, s22) = _SIDE_ROT[side]
+    c, s = math.cos(-yaw), math.sin(-yaw)
+    z00, z01, z02, z10, z11, z12 = c, -s, 0.0, s, c, 0.0     # Rz(-yaw); last row (0, 0, 1)
+    u00 = z00 * s00 + z01 * s10 + z02 * s20                  # u = Rz(-yaw) side rotation
+    u01 = z00 * s01 + z01 * s11 + z02 * s21
+    u02 = z00 * s02 + z01 * s12 + z02 * s22
+    u10 = z10 * s00 + z11 * s10 + z12 * s20
+    u11 = z10 * s01 + z11 * s11 + z12 * s21
+    u12 = z10 * s02 + z11 * s12 + z12 * s22
+    u20 = 0.0 * s00 + 0.0 * s10 + 1.0 * s20
+    u21 = 0.0 * s01 + 0.0 * s11 + 1.0 * s21
+    u22 = 0.0 * s02 + 0.0 * s12 + 1.0 * s22
+    a0, a1, a2 = _vec(ankle_in_hip)
+    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = _mat(foot_rot)
+    p0 = u00 * a0 + u01 * a1 + u02 * a2                      # p = u a
+    p1 = u10 * a0 + u11 * a1 + u12 * a2
+    p2 = u20 * a0 + u21 * a1 + u22 * a2
+    r00 = u00 * f00 + u01 * f10 + u02 * f20                  # r = u foot_rot
+    r01 = u00 * f01 + u01 * f11 + u02 * f21
+    r02 = u00 * f02 + u01 * f12 + u02 * f22
+    r10 = u10 * f00 + u11 * f10 + u12 * f20
+    r11 = u10 * f01 + u11 * f11 + u12 * f21
+    r12 = u10 * f02 + u11 * f12 + u12 * f22
+    r20 = u20 * f00 + u21 * f10 + u22 * f20
+    r21 = u20 * f01 + u21 * f11 + u22 * f21
+    r22 = u20 * f02 + u21 * f12 + u22 * f22
     # Position: hip roll from the lateral direction, then the planar pitch chain.
-    roll_q = math.atan2(p[1], -p[2])
-    unroll = _rx(-roll_q)
-    pp = _mv(unroll, p)                 # in the hip-pitch plane: (x, 0, z)
-    knee = _knee(_norm(pp))
-    l1, l2 = THIGH_LENGTH, TIBIA_LENGTH
-    alpha = math.atan2(l2 * math.sin(knee), l1 + l2 * math.cos(knee))
-    hip_pitch = math.atan2(-pp[0], -pp[2]) - alpha
+    roll_q = math.atan2(p1, -p2)
+    c3, s3 = math.cos(-roll_q), math.sin(-roll_q)
+    ms3 = -s3
+    pp0 = 1.0 * p0 + 0.0 * p1 + 0.0 * p2                     # Rx(-roll_q) p: (x, 0, z)
+    pp1 = 0.0 * p0 + c3 * p1 + ms3 * p2
+    pp2 = 0.0 * p0 + s3 * p1 + c3 * p2
+    knee = _knee(math.sqrt(pp0 * pp0 + pp1 * pp1 + pp2 * pp2))
+    alpha = math.atan2(_L2 * math.sin(knee), _L1 + _L2 * math.cos(knee))
+    hip_pitch = math.atan2(-pp0, -pp2) - alpha
     # Orientation: what is left after hip roll must be Ry(pitch_sum) Rx(ankle_roll).
-    m = _mm(unroll, r)
-    pitch_sum = math.atan2(-m[2][0], m[0][0])
-    ankle_roll = math.atan2(-m[1][2], m[1][1])
+    m00 = 1.0 * r00 + 0.0 * r10 + 0.0 * r20                  # m = Rx(-roll_q) r, entries read
+    m11 = 0.0 * r01 + c3 * r11 + ms3 * r21
+    m12 = 0.0 * r02 + c3 * r12 + ms3 * r22
+    m20 = 0.0 * r00 + s3 * r10 + c3 * r20
+    pitch_sum = math.atan2(-m20, m00)
+    ankle_roll = math.atan2(-m12, m11)
     ankle_pitch = pitch_sum - hip_pitch - knee
-    hip_roll = roll_q + (math.pi / 4 if side == "left" else -math.pi / 4)
-    return LegAngles(hip_yaw_pitch, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll)
+    hip_roll = roll_q + (_QUARTER_PI if side == "left" else -_QUARTER_PI)
+    return (hip_yaw_pitch, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll)
+
+
+def legs_ik_tuples(left_ankle_in_hip, left_foot_rot, right_ankle_in_hip, right_foot_rot
+                   ) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """legs_ik's angles as two tuples (LegAngles order), for the walk's tick."""
+    hyp = 0.5 * (required_hip_yaw_pitch("left", left_ankle_in_hip, left_foot_rot)
+                 + required_hip_yaw_pitch("right", right_ankle_in_hip, right_foot_rot))
+    return (_leg_ik("left", left_ankle_in_hip, left_foot_rot, hyp),
+            _leg_ik("right", right_ankle_in_hip, right_foot_rot, hyp))
 
 
 def legs_ik(left_ankle_in_hip, left_foot_rot, right_ankle_in_hip, right_foot_rot) -> tuple[LegAngles, LegAngles]:
     """Both legs; the shared HipYawPitch is the mean of what each leg would need
     (exact for both when the feet are yawed symmetrically, as the walk does). Positions are
     3-vectors and rotations 3x3 (numpy arrays or nested sequences)."""
-    hyp = 0.5 * (required_hip_yaw_pitch("left", left_ankle_in_hip, left_foot_rot)
-                 + required_hip_yaw_pitch("right", right_ankle_in_hip, right_foot_rot))
-    return (leg_ik("left", left_ankle_in_hip, left_foot_rot, hyp),
-            leg_ik("right", right_ankle_in_hip, right_foot_rot, hyp))
+    left, right = legs_ik_tuples(left_ankle_in_hip, left_foot_rot, right_ankle_in_hip, right_foot_rot)
+    return LegAngles(*left), LegAngles(*right)

@@ -86,4 +86,9 @@ class SafetySkill:
                     self._still = 0.0
             elif self.state == "falling" and tilt < p.upright_angle and spin < p.settle_rate:
                 self.state = "ok"                # caught itself after all
-        return SafetyDecision(self.state, self.fall_side if self.state != "ok" else None, getup)
+        if self.state == "ok":
+            return _OK       # the usual tick: one shared (frozen) decision, not a new one
+        return SafetyDecision(self.state, self.fall_side, getup)
+
+
+_OK = SafetyDecision("ok", None, None)

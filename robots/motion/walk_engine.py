@@ -15,11 +15,11 @@ Robot frame: x forward, y left; angles in rad; lengths in m.
 from __future__ import annotations
 
 import math
+import operator
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-import numpy as np
-
-from robots.motion.leg_ik import legs_ik
+from robots.motion.leg_ik import legs_ik_tuples
 from robots.nao.joints import JOINT_INDEX, JOINTS, NUM_JOINTS
 from robots.nao.kinematics import THIGH_LENGTH, TIBIA_LENGTH
 
@@ -27,8 +27,8 @@ DEG = math.pi / 180.0
 GRAVITY = 9.81
 ROBOT_MASS = 5.3   # kg, nao.md (URDF V5 5.305 kg): the FSR health check's expected load
 
-_LOWER = np.array([j.lower for j in JOINTS])
-_UPPER = np.array([j.upper for j in JOINTS])
+# joint limits as Python floats: the tick clips 25 scalars (numpy's per-call cost is larger)
+_LIMITS = tuple((float(j.lower), float(j.upper)) for j in JOINTS)
 LEG_NAMES = ("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
              "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll")
 ARM_NAMES = ("LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
@@ -126,13 +126,13 @@ class WalkSensors:
     fsr_right: tuple[float, float, float, float]
     torso_pitch: float = 0.0                     # rad, forward positive (from the body state)
     torso_roll: float = 0.0
-    joint_position: tuple[float, ...] | None = None   # 25 measured angles
+    joint_position: Sequence[float] | None = None     # 25 measured angles
 
 
 @dataclass
 class WalkOutput:
-    targets: np.ndarray
-    stiffness: np.ndarray
+    targets: list[float]                   # 25, official joint order
+    stiffness: list[float]                 # 25
     odometry: tuple[float, float, float]   # (dx, dy, dtheta) robot frame, this tick
     standing: bool
     support: str                           # "left", "right" or "double"
@@ -148,6 +148,9 @@ class _Feet:
     xr: float = 0.0
     yr: float = 0.0
     yaw: float = 0.0
+
+    def copy(self) -> "_Feet":
+        return _Feet(self.xl, self.yl, self.xr, self.yr, self.yaw)   # dataclasses.replace is slower
 
 
 class FsrHealth:
@@ -168,8 +171,13 @@ class FsrHealth:
         weight = ROBOT_MASS * GRAVITY
         totals = (sum(fsr_left), sum(fsr_right))
         for i, fsr in enumerate((fsr_left, fsr_right)):
-            bad_range = any(not (-1.0 <= f <= 30.0) or f != f for f in fsr)
-            if self._last[i] is not None and walking and max(abs(a - b) for a, b in zip(fsr, self._last[i])) < 1e-6:
+            bad_range = False
+            for f in fsr:
+                if not (-1.0 <= f <= 30.0) or f != f:
+                    bad_range = True
+                    break
+            last = self._last[i]
+            if last is not None and walking and _max_abs_change(fsr, last) < 1e-6:
                 self._unchanged[i] += dt
             else:
                 self._unchanged[i] = 0.0
@@ -183,10 +191,17 @@ class FsrHealth:
         return self.ok[0], self.ok[1]
 
 
+def _max_abs_change(now, last) -> float:
+    """max |now[i] - last[i]| (the same max() of the same floats, without a generator)."""
+    return max(map(abs, map(operator.sub, now, last)))
+
+
 class WalkEngine:
     def __init__(self, params: WalkParameters | None = None) -> None:
         self.p = params or WalkParameters()
         self.fsr_health = FsrHealth()
+        self._stance_z_for: WalkParameters | None = None   # the parameters _stance_z_value is for
+        self._stance_z_value = 0.0
         self.reset()
 
     # ----- state -----
@@ -210,7 +225,7 @@ class WalkEngine:
         self.fil_acc_y = 0.0
         self.arm_error = 0.0
         self.arm_limp_left = 0.0
-        self._last_targets: np.ndarray | None = None
+        self._last_targets: list[float] | None = None
         self.steps_taken = 0
 
     @property
@@ -261,7 +276,7 @@ class WalkEngine:
         lat = self.left * ts * 2.0       # sideways: one opening step carries a whole period's travel
         ang = self.turn * ts             # each foot's yaw opening
         f = self.feet
-        self._start = replace(f)
+        self._start = f.copy()
         tgt = _Feet()
         swing_left = self.support == "right"
         # forward: swing foot to +s/2, support foot to -s/2 (relative to its hip)
@@ -289,12 +304,14 @@ class WalkEngine:
              head: tuple[float, float] = (0.0, 0.0)) -> WalkOutput:
         p = self.p
         want = self._clip_request(walk, speed)
-        wants_motion = any(abs(v) > 1e-4 for v in want)
-        moving = any(abs(v) > 1e-4 for v in (self.forward, self.left, self.turn))
-        feet_home = all(abs(v) < 1e-4 for v in (self.feet.xl, self.feet.xr, self.feet.yl, self.feet.yr, self.feet.yaw))
+        wants_motion = abs(want[0]) > 1e-4 or abs(want[1]) > 1e-4 or abs(want[2]) > 1e-4
+        moving = abs(self.forward) > 1e-4 or abs(self.left) > 1e-4 or abs(self.turn) > 1e-4
+        f = self.feet
+        feet_home = (abs(f.xl) < 1e-4 and abs(f.xr) < 1e-4 and abs(f.yl) < 1e-4 and abs(f.yr) < 1e-4
+                     and abs(f.yaw) < 1e-4)
         self._filter_sensors(sensors)
         ok_l, ok_r = self.fsr_health.step(sensors.fsr_left, sensors.fsr_right, self.walking, dt)
-        before = replace(self.feet)
+        before = f.copy()
         prev_support = self.support
 
         if not self.walking:
@@ -326,11 +343,11 @@ class WalkEngine:
                 lift_l = h
         odometry = self._odometry(before, self.feet, prev_support)
         targets = self._joint_targets(lift_l, lift_r, sensors)
-        targets[_I["HeadYaw"]], targets[_I["HeadPitch"]] = head
-        stiffness = np.full(NUM_JOINTS, p.leg_stiffness)
-        stiffness[_I["HeadYaw"]] = stiffness[_I["HeadPitch"]] = p.head_stiffness
+        targets[_HEAD_YAW], targets[_HEAD_PITCH] = float(head[0]), float(head[1])
+        stiffness = [float(p.leg_stiffness)] * NUM_JOINTS
+        stiffness[_HEAD_YAW] = stiffness[_HEAD_PITCH] = float(p.head_stiffness)
         arms_limp = self._arm_control(targets, stiffness, sensors, dt)
-        targets = np.clip(targets, _LOWER, _UPPER)
+        targets = _clipped(targets)
         self._last_targets = targets.copy()
         return WalkOutput(targets, stiffness, odometry, not self.walking,
                           self.support if self.walking else "double", arms_limp)
@@ -420,43 +437,50 @@ class WalkEngine:
         t_period = self.t + (0.0 if self.support == "left" else self.half_period)
         return -self.p.rock_magnitude * math.sin(t_period / self.p.step_period * 2 * math.pi + self.p.rock_phase)
 
-    def _joint_targets(self, lift_l: float, lift_r: float, sensors: WalkSensors) -> np.ndarray:
+    def _stance_z(self) -> float:
+        """The ankles' height below the hips in the stance (from the parameters, once)."""
+        p = self.p
+        if self._stance_z_for is not p:
+            self._stance_z_value = -math.sqrt(self.leg_length() ** 2 - p.ankle_x ** 2)
+            self._stance_z_for = p
+        return self._stance_z_value
+
+    def _joint_targets(self, lift_l: float, lift_r: float, sensors: WalkSensors) -> list[float]:
         p = self.p
         f = self.feet
-        z = -math.sqrt(self.leg_length() ** 2 - p.ankle_x ** 2)
+        z = self._stance_z()
         yaw_l, yaw_r = f.yaw, -f.yaw
         left_ankle = (p.ankle_x + f.xl, p.foot_spread + f.yl, z + lift_l)
         right_ankle = (p.ankle_x + f.xr, -p.foot_spread + f.yr, z + lift_r)
-        la, ra = legs_ik(left_ankle, _yaw_rotation(yaw_l), right_ankle, _yaw_rotation(yaw_r))
-        q = np.zeros(NUM_JOINTS)
-        q[_LEFT_LEG] = la.as_tuple()
-        q[_RIGHT_LEG] = ra.as_tuple()[1:]
+        la, ra = legs_ik_tuples(left_ankle, _yaw_rotation(yaw_l), right_ankle, _yaw_rotation(yaw_r))
+        q = [0.0] * NUM_JOINTS
+        for i, v in zip(_LEFT_LEG, la):
+            q[i] = v
+        for i, v in zip(_RIGHT_LEG, ra[1:]):
+            q[i] = v
         hip = self.hip_pitch_offset(sensors.gyro[1])
-        q[_I["LHipPitch"]] += hip
-        q[_I["RHipPitch"]] += hip
+        q[_L_HIP_PITCH] += hip
+        q[_R_HIP_PITCH] += hip
         # seed 4.3: hip roll += rock + compliance, ankle roll -= (rock + compliance)
         compliance = -self.fil_acc_y * p.rock_compliance if (p.coronal_rock and self.walking) else 0.0
         r = self.rock() + compliance
-        for side in "LR":
-            q[_I[f"{side}HipRoll"]] += r
-            q[_I[f"{side}AnkleRoll"]] -= r
+        for hip_roll, ankle_roll in _ROLL_PAIRS:
+            q[hip_roll] += r
+            q[ankle_roll] -= r
         # arms: swing against the opposite leg (seed 4.4: counter-balance the weight shift)
-        q[_I["LShoulderPitch"]] = ARM_POSE["LShoulderPitch"] + p.arm_swing * f.xr
-        q[_I["RShoulderPitch"]] = ARM_POSE["RShoulderPitch"] + p.arm_swing * f.xl
-        for name in ("LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
-                     "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw"):
-            q[_I[name]] = ARM_POSE[name]
+        q[_L_SHOULDER_PITCH] = ARM_POSE["LShoulderPitch"] + p.arm_swing * f.xr
+        q[_R_SHOULDER_PITCH] = ARM_POSE["RShoulderPitch"] + p.arm_swing * f.xl
+        for i, v in _ARM_HOLD:
+            q[i] = v
         return q
 
-    def _arm_control(self, targets: np.ndarray, stiffness: np.ndarray, sensors: WalkSensors, dt: float) -> bool:
+    def _arm_control(self, targets: list[float], stiffness: list[float], sensors: WalkSensors, dt: float) -> bool:
         """seed 4.4: shoulders 10 %, elbows 30 %; limp on a collision. The collision signal
         is the arm's joint position error (the seed used visual odometry and saw false
         positives): an arm held back by an obstacle lags its target far more than swing does."""
         p = self.p
         if sensors.joint_position is not None and self._last_targets is not None:
-            meas = np.asarray(sensors.joint_position)
-            err = max(abs(meas[_I[n]] - self._last_targets[_I[n]]) for n in
-                      ("LShoulderPitch", "LShoulderRoll", "RShoulderPitch", "RShoulderRoll"))
+            err = _max_abs_change(_shoulders(sensors.joint_position), _shoulders(self._last_targets))
             if self.arm_limp_left <= 0.0:
                 self.arm_error += p.arm_collision_filter * (err - self.arm_error)
             if self.arm_error > p.arm_collision_error:
@@ -464,17 +488,33 @@ class WalkEngine:
                 self.arm_error = 0.0
         limp = self.arm_limp_left > 0.0
         self.arm_limp_left = max(0.0, self.arm_limp_left - dt)
-        for side in "LR":
-            for n in ("ShoulderPitch", "ShoulderRoll"):
-                stiffness[_I[side + n]] = 0.0 if limp else p.shoulder_stiffness
-            for n in ("ElbowYaw", "ElbowRoll", "WristYaw"):
-                stiffness[_I[side + n]] = 0.0 if limp else p.elbow_stiffness
-        stiffness[_I["LHand"]] = stiffness[_I["RHand"]] = 0.0 if limp else p.elbow_stiffness
+        shoulder = 0.0 if limp else float(p.shoulder_stiffness)
+        elbow = 0.0 if limp else float(p.elbow_stiffness)
+        for i in _SHOULDERS:
+            stiffness[i] = shoulder
+        for i in _ELBOWS_AND_HANDS:
+            stiffness[i] = elbow
         return limp
 
 
 _LEFT_LEG = [_I[n] for n in ("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll")]
 _RIGHT_LEG = [_I[n] for n in ("RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll")]
+
+
+_HEAD_YAW, _HEAD_PITCH = _I["HeadYaw"], _I["HeadPitch"]
+_L_HIP_PITCH, _R_HIP_PITCH = _I["LHipPitch"], _I["RHipPitch"]
+_L_SHOULDER_PITCH, _R_SHOULDER_PITCH = _I["LShoulderPitch"], _I["RShoulderPitch"]
+_ROLL_PAIRS = ((_I["LHipRoll"], _I["LAnkleRoll"]), (_I["RHipRoll"], _I["RAnkleRoll"]))
+_SHOULDERS = tuple(_I[n] for n in ("LShoulderPitch", "LShoulderRoll", "RShoulderPitch", "RShoulderRoll"))
+_shoulders = operator.itemgetter(*_SHOULDERS)
+_ELBOWS_AND_HANDS = tuple(_I[side + n] for side in "LR" for n in ("ElbowYaw", "ElbowRoll", "WristYaw", "Hand"))
+
+
+def _clipped(q: list[float]) -> list[float]:
+    """q within the joint limits (lower < upper), element by element as numpy.clip with
+    array bounds decides: the same floats, signed zeros included (a value equal to a bound
+    gives the bound); NaN stays NaN."""
+    return [hi if v >= hi else (lo if v <= lo else v) for v, (lo, hi) in zip(q, _LIMITS)]
 
 
 def _yaw_rotation(a: float) -> tuple:
@@ -489,3 +529,6 @@ ARM_POSE: dict[str, float] = {
     "RShoulderPitch": 90.0 * DEG, "RShoulderRoll": -8.0 * DEG, "RElbowYaw": 80.0 * DEG,
     "RElbowRoll": 25.0 * DEG, "RWristYaw": 0.0,
 }
+# the arm joints the walk holds at ARM_POSE (the shoulder pitches swing)
+_ARM_HOLD = tuple((_I[n], ARM_POSE[n]) for n in ("LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
+                                                 "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw"))

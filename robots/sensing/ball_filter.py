@@ -25,6 +25,14 @@ from robots.sensing.odometry_frame import OdometryFrame
 from robots.sensing.projection import BallObservation
 
 BALL_LOST_AFTER = 1.0  # s; seed 5.x: ball information kept for 30 cycles at 30 fps
+_EYE2 = np.eye(2)
+_EYE4 = np.eye(4)
+
+
+def _norm(v: np.ndarray) -> float:
+    """np.linalg.norm of a contiguous 1-D float vector, without its wrapper (the same dot
+    product and square root, so the same value): the filter takes a few a frame."""
+    return math.sqrt(v.dot(v))
 
 
 @dataclass(frozen=True)
@@ -91,23 +99,24 @@ class BallFilter:
         st = p.obs_std_base + a * d
         u = self.odom.rotation() @ (np.asarray(rel, dtype=float) / d)
         v = np.array([-u[1], u[0]])
-        return inflate ** 2 * (sr * sr * np.outer(u, u) + st * st * np.outer(v, v))
+        # np.outer(u, u) is u[:, None] * u[None, :]; written out without its wrapper
+        return inflate ** 2 * (sr * sr * (u[:, None] * u[None, :]) + st * st * (v[:, None] * v[None, :]))
 
     @staticmethod
     def _std_of(cov: np.ndarray) -> float:
-        return math.sqrt(float(np.trace(cov)) / 2.0)
+        return math.sqrt(float(cov.trace()) / 2.0)
 
     def _predict(self, dt: float) -> None:
         p = self.params
         if self.moving:
             v = self.x[2:]
-            speed = float(np.linalg.norm(v))
+            speed = _norm(v)
             if speed > 1e-9:
                 dec = min(p.deceleration * dt, speed)
                 # Move with the mean speed over the step, then slow down.
                 self.x[:2] += v * dt * (1.0 - dec / (2.0 * speed))
                 self.x[2:] = v * (1.0 - dec / speed)
-            F = np.eye(4)
+            F = _EYE4.copy()
             F[0, 2] = F[1, 3] = dt
             q = p.moving_accel_std ** 2
             Q = np.zeros((4, 4))
@@ -116,17 +125,17 @@ class BallFilter:
                 Q[i, i + 2] = Q[i + 2, i] = q * dt ** 3 / 2
                 Q[i + 2, i + 2] = q * dt ** 2
             self.P = F @ self.P @ F.T + Q
-            if float(np.linalg.norm(self.x[2:])) < p.stop_speed:
+            if _norm(self.x[2:]) < p.stop_speed:
                 self._set_stationary()
         else:
-            self.P[:2, :2] += np.eye(2) * p.stationary_drift_std ** 2 * dt
+            self.P[:2, :2] += _EYE2 * (p.stationary_drift_std ** 2 * dt)
 
     def _set_stationary(self) -> None:
         self.moving = False
         self.x[2:] = 0.0
         self.P[2:, :] = 0.0
         self.P[:, 2:] = 0.0
-        self.P[2:, 2:] = np.eye(2) * 1e-6
+        self.P[2:, 2:] = _EYE2 * 1e-6
 
     def _init_track(self, pos: np.ndarray, cov: np.ndarray) -> None:
         self.x = np.array([pos[0], pos[1], 0.0, 0.0])
@@ -136,7 +145,7 @@ class BallFilter:
         self._initialised = True
         self.hits = 1
         self._moving_votes = 0
-        self._recent = deque(r for r in self._recent if np.linalg.norm(r[1] - pos) < self.params.fit_radius)
+        self._recent = deque(r for r in self._recent if _norm(r[1] - pos) < self.params.fit_radius)
 
     def _nis(self, z: np.ndarray, cov: np.ndarray) -> float:
         S = self.P[:2, :2] + cov
@@ -144,38 +153,44 @@ class BallFilter:
         return float(r @ np.linalg.solve(S, r))
 
     def _update(self, z: np.ndarray, cov: np.ndarray) -> None:
-        H = np.zeros((2, 4))
-        H[0, 0] = H[1, 1] = 1.0
-        S = H @ self.P @ H.T + cov
-        K = self.P @ H.T @ np.linalg.inv(S)
-        self.x = self.x + K @ (z - H @ self.x)
-        self.P = (np.eye(4) - K @ H) @ self.P
+        # H = [I 0] (position observed) written out: H P H' = P[:2, :2], P H' = P[:, :2],
+        # H x = x[:2] and K H = [K 0] select exactly what the products would give.
+        S = self.P[:2, :2] + cov
+        K = self.P[:, :2].copy() @ np.linalg.inv(S)
+        self.x = self.x + K @ (z - self.x[:2])
+        KH = np.zeros((4, 4))
+        KH[:, :2] = K
+        self.P = (_EYE4 - KH) @ self.P
         if not self.moving:
             self.x[2:] = 0.0
 
     def _moving_evidence(self) -> tuple[bool, np.ndarray | None, np.ndarray | None]:
         """Is the recent track a line with a significant speed? Returns (evidence, pos, vel)."""
         p = self.params
-        pts = [r for r in self._recent if np.linalg.norm(r[1] - self.x[:2]) < p.fit_radius]
+        x = self.x[:2]
+        pts = [r for r in self._recent if _norm(r[1] - x) < p.fit_radius]
         if len(pts) < p.fit_min_obs:
             return False, None, None
         t = np.array([r[0] for r in pts]) - self.time
         z = np.array([r[1] for r in pts])
         w = 1.0 / np.array([r[2] for r in pts]) ** 2
         n = len(pts)
-        A = np.stack([np.ones(n), t], 1)
-        normal = A.T @ (A * w[:, None])
-        coef = np.linalg.solve(normal, (A * w[:, None]).T @ z)   # rows: position now, velocity
+        A = np.empty((n, 2))            # columns 1, t (np.stack's values, without its wrapper)
+        A[:, 0] = 1.0
+        A[:, 1] = t
+        Aw = A * w[:, None]
+        normal = A.T @ Aw
+        coef = np.linalg.solve(normal, Aw.T @ z)   # rows: position now, velocity
         resid = z - A @ coef
         chi_line = float((w * (resid ** 2).sum(1)).sum()) / max(2 * n - 4, 1)
-        speed = float(np.linalg.norm(coef[1]))
+        speed = _norm(coef[1])
         speed_std = math.sqrt(float(np.linalg.inv(normal)[1, 1]))
         evidence = (speed > p.moving_speed and speed > p.speed_significance * speed_std
                     and chi_line < p.line_accept_chi2)
         if evidence and self._last_vote_velocity is not None:
             # A spike reverses; a rolling ball keeps its direction.
             prev = self._last_vote_velocity
-            evidence = float(prev @ coef[1]) > p.direction_consistency * np.linalg.norm(prev) * speed
+            evidence = float(prev @ coef[1]) > p.direction_consistency * _norm(prev) * speed
         self._last_vote_velocity = coef[1] if evidence else None
         return evidence, coef[0], coef[1]
 
@@ -206,7 +221,7 @@ class BallFilter:
                 self._recent.append((self.time, z, self._std_of(cov)))
             else:
                 nis = [self._nis(z, cov) for z, cov in obs]
-                best = int(np.argmin(nis))
+                best = 0 if len(nis) == 1 else int(np.argmin(nis))
                 z, cov = obs[best]
                 if not camera_unstable:
                     self._recent.append((self.time, z, self._std_of(cov)))
@@ -217,7 +232,7 @@ class BallFilter:
                 else:
                     self._candidates.append((self.time, z, cov))
                     radius = max(p.candidate_radius, 2.0 * self._std_of(cov))
-                    close = [c for c in self._candidates if np.linalg.norm(c[1] - z) < radius]
+                    close = [c for c in self._candidates if _norm(c[1] - z) < radius]
                     if len(close) >= p.candidate_hits:
                         self._init_track(z, cov)
                         self.last_seen = self.time
@@ -233,9 +248,9 @@ class BallFilter:
     def estimate(self) -> BallEstimate:
         p = self.params
         age = self.time - self.last_seen
-        rel = self.odom.to_rel(self.x[:2])
-        vel = self.odom.vector_to_rel(self.x[2:])
-        rot = self.odom.rotation()
+        rot = self.odom.rotation()   # once, for what to_rel and vector_to_rel compute
+        rel = rot.T @ (self.x[:2] - np.array([self.odom.x, self.odom.y]))
+        vel = rot.T @ self.x[2:]
         cov = rot.T @ self.P[:2, :2] @ rot
         unc = math.sqrt(max(float(np.linalg.eigvalsh(cov)[-1]), 0.0)) if self._initialised else math.inf
         return BallEstimate(

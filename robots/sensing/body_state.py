@@ -78,10 +78,13 @@ _FSR_HOMOGENEOUS = {side: np.array([[*p, 1.0] for p in pos]).T for side, pos in 
 _SOLE_TO_ANKLE = kinematics.transform(None, (0.0, 0.0, kinematics.FOOT_HEIGHT))
 
 
-def support_cop_offset(fsr: dict[str, list[float]]) -> tuple[float, float]:
+def support_cop_offset(fsr: dict[str, list[float]],
+                       totals: dict[str, float] | None = None) -> tuple[float, float]:
     """The more loaded foot's centre of pressure relative to its ankle (x forward, y
-    left), m: the pendulum pivot offset f of seed 3.4.1. fsr: side -> four forces."""
-    totals = {side: sum(v) for side, v in fsr.items()}
+    left), m: the pendulum pivot offset f of seed 3.4.1. fsr: side -> four forces;
+    totals: side -> their sum, if already known."""
+    if totals is None:
+        totals = {side: sum(v) for side, v in fsr.items()}
     main = "left" if totals["left"] >= totals["right"] else "right"
     if totals[main] <= 0.0:
         return 0.0, 0.0
@@ -107,12 +110,17 @@ class BodyStateEstimator:
              velocity_body: tuple[float, float, float] | None = None) -> BodyState:
         p = self.params
         faulty = self.fsr_faults.step(sensor.fsr_left, sensor.fsr_right)
-        fsr = {"left": [0.0 if faulty[i] else max(0.0, sensor.fsr_left[i]) for i in range(4)],
-               "right": [0.0 if faulty[4 + i] else max(0.0, sensor.fsr_right[i]) for i in range(4)]}
+        any_faulty = any(faulty)
+        if any_faulty:
+            fsr = {"left": [0.0 if faulty[i] else max(0.0, sensor.fsr_left[i]) for i in range(4)],
+                   "right": [0.0 if faulty[4 + i] else max(0.0, sensor.fsr_right[i]) for i in range(4)]}
+        else:   # the usual tick
+            fsr = {"left": [max(0.0, v) for v in sensor.fsr_left],
+                   "right": [max(0.0, v) for v in sensor.fsr_right]}
         cal = self.gyro_calibration.step(sensor.gyro, sensor.accelerometer,
                                          fsr["left"], fsr["right"], dt, self._tilt)
         tilt = self.complementary.step(cal.calibrated_gyro, sensor.accelerometer, dt, velocity_body)
-        totals = {s: sum(v) for s, v in fsr.items()}
+        totals = {"left": sum(fsr["left"]), "right": sum(fsr["right"])}
         total = totals["left"] + totals["right"]
         if total < p.foot_contact_force:
             support = "none"
@@ -122,7 +130,7 @@ class BodyStateEstimator:
             support = "right"
         else:
             support = "both"
-        f = support_cop_offset(fsr)
+        f = support_cop_offset(fsr, totals)
         k = self.kalman.step(cal.calibrated_gyro, sensor.accelerometer, dt, f)
         contact = total >= p.foot_contact_force
         joint_position, kalman_roll, kalman_pitch = sensor.joint_position, k.roll, k.pitch
@@ -158,4 +166,5 @@ class BodyStateEstimator:
                 side = "right" if tilt.roll > 0 else "left"
         return BodyState(roll, pitch, roll_rate, pitch_rate,
                          cal.calibrated_gyro[2], tilt.roll, tilt.pitch, self._fallen, side, support,
-                         cop_rel, cal.offset, tuple(n for n, bad in zip(FSR_NAMES, faulty) if bad))
+                         cop_rel, cal.offset,
+                         tuple(n for n, bad in zip(FSR_NAMES, faulty) if bad) if any_faulty else ())

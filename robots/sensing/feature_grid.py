@@ -47,6 +47,10 @@ class FeatureGrid:
     points_complex: np.ndarray    # (M,) `points` as x + iy
     line_start_complex: np.ndarray
     line_vector_complex: np.ndarray
+    # `nearest_point` and `nearest_line` raveled (issue 5): one flat index (kind * H * W
+    # + row * W + column) costs less than indexing three axes, every camera frame
+    nearest_point_flat: np.ndarray    # (K * H * W,)
+    nearest_line_flat: np.ndarray     # (H * W,)
 
     def landmarks(self, kind: str) -> np.ndarray:
         """(m, 2) the landmarks of one kind."""
@@ -62,6 +66,13 @@ class FeatureGrid:
         np.minimum(row, h - 1, out=row)
         np.maximum(row, 0, out=row)
         return row, col
+
+    def flat_cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """As `cells`, as the flat index row * W + column into the *_flat tables."""
+        row, col = self.cells(x, y)
+        row *= self.shape[1]
+        row += col
+        return row
 
 
 def _posts_by_side(posts: np.ndarray, left: bool) -> np.ndarray:
@@ -99,8 +110,11 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
     t = np.clip((px * ab[:, 0] + py * ab[:, 1]) * inv_len2, 0.0, 1.0)
     line_d2 = (px - t * ab[:, 0]) ** 2 + (py - t * ab[:, 1]) ** 2
     all_points = np.vstack(points)
+    nearest_point = np.stack(nearest).astype(np.int16)
+    nearest_line = np.argmin(line_d2, axis=2).astype(np.int16)
     return FeatureGrid(-hl, -hw, CELL, (h, w), {k: i for i, k in enumerate(KINDS)},
-                       np.stack(nearest).astype(np.int16), all_points,
+                       nearest_point, all_points,
                        np.concatenate(angles), np.concatenate(periods),
-                       np.argmin(line_d2, axis=2).astype(np.int16), a.copy(), ab, inv_len2, rows,
-                       all_points[:, 0] + 1j * all_points[:, 1], a[:, 0] + 1j * a[:, 1], ab[:, 0] + 1j * ab[:, 1])
+                       nearest_line, a.copy(), ab, inv_len2, rows,
+                       all_points[:, 0] + 1j * all_points[:, 1], a[:, 0] + 1j * a[:, 1], ab[:, 0] + 1j * ab[:, 1],
+                       nearest_point.ravel().copy(), nearest_line.ravel().copy())

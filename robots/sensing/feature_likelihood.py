@@ -85,8 +85,10 @@ def frame_observations(percepts: GroundPercepts, grid: FeatureGrid, prm: ModelPa
             orient.append(float(line.orientation) if known else math.nan)
     points = np.array(pts, dtype=float).reshape(-1, 2)
     orientation = np.array(orient, dtype=float)
-    seen = np.array([complex(*q) for q in pts] + [complex(*a) for a, _ in segs]
-                    + [complex(*b) for _, b in segs], dtype=complex)
+    # x + iy of the points, then the segments' first and second ends: the (K, 2) floats
+    # viewed as complex (the same numbers as complex(x, y), without a Python loop of them)
+    ends = np.array(pts + [a for a, _ in segs] + [b for _, b in segs], dtype=float)
+    seen = ends.reshape(-1, 2).view(complex)[:, 0]
     return FrameObservations(kinds, np.array([grid.kind_index[k] for k in kinds], dtype=np.intp),
                              points, orientation,
                              _orientation_std(pts, orient, prm, camera, extra_angle_std),
@@ -132,13 +134,14 @@ def observation_costs(poses: np.ndarray, obs: FrameObservations, grid: FeatureGr
     # one grid lookup for the point features and the segments' midpoints
     look = f[:, :n_p] if not n_s else np.concatenate(
         [f[:, :n_p], 0.5 * (f[:, n_p:n_p + n_s] + f[:, n_p + n_s:])], axis=1)
-    row, col = grid.cells(look.real, look.imag)
+    cell = grid.flat_cells(look.real, look.imag)
     idx = None
     if n_p:
-        idx = grid.nearest_point[obs.kind_codes, row[:, :n_p], col[:, :n_p]]
+        # the flat index: kind * H * W + row * W + column
+        idx = grid.nearest_point_flat[cell[:, :n_p] + obs.kind_codes * (grid.shape[0] * grid.shape[1])]
         q[:, :n_p] = grid.points_complex[idx]
     if n_s:
-        line = grid.nearest_line[row[:, n_p:], col[:, n_p:]]
+        line = grid.nearest_line_flat[cell[:, n_p:]]
         line = np.concatenate([line, line], axis=1)    # both end points against the same line
         a, ab = grid.line_start_complex[line], grid.line_vector_complex[line]
         t = ((f[:, n_p:] - a) * ab.conj()).real

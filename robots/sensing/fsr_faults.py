@@ -11,8 +11,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from robots.nao.kinematics import FSR_MAX_FORCE
 
 FSR_NAMES = ("LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR", "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR")
@@ -33,9 +31,9 @@ class FsrFaultParams:
 class FsrFaultDetector:
     def __init__(self, params: FsrFaultParams = FsrFaultParams()) -> None:
         self.params = params
-        # The last `window` readings, oldest first, as a view into a buffer that holds
-        # every reading twice (at i and i + window): no copy of the window per tick.
-        self._buffer = np.zeros((2 * params.window, 8))
+        # The last `window` readings, as a ring of rows (Python lists: a row a tick costs
+        # less than a numpy row write); only the rare stuck test reads them.
+        self._rows = [[0.0] * 8 for _ in range(params.window)]
         self._next = 0
         self._count = 0
         self.faulty = [False] * 8
@@ -44,7 +42,7 @@ class FsrFaultDetector:
         # and the full window pass cost 60 us. |jump| of the window's window-1 steps, as a
         # ring and its sum (re-summed exactly once a window against rounding drift); the
         # number of unchanged steps in a row (span 0 <=> the whole window unchanged).
-        self._jumps = np.zeros((params.window - 1, 8))
+        self._jumps = [[0.0] * 8 for _ in range(params.window - 1)]
         self._jump_next = 0
         self._jump_sum = [0.0] * 8
         self._unchanged = [0] * 8
@@ -52,28 +50,33 @@ class FsrFaultDetector:
 
     def step(self, fsr_left, fsr_right) -> tuple[bool, ...]:
         p = self.params
-        v = [float(x) for x in fsr_left] + [float(x) for x in fsr_right]
+        v = [*map(float, fsr_left), *map(float, fsr_right)]
         for i, x in enumerate(v):
             if not math.isfinite(x) or x < p.min_force or x > p.max_force:
                 self.faulty[i] = True
                 if not math.isfinite(x):
                     v[i] = 0.0
         w, i0 = p.window, self._next
-        self._buffer[i0] = self._buffer[i0 + w] = v
+        self._rows[i0] = v
         self._next = (i0 + 1) % w
         self._count = min(self._count + 1, w)
         self._track_jumps(v)
         if self._count < w:
             return tuple(self.faulty)
+        # The usual tick: nothing constant and nothing jumping, so nothing is flagged and
+        # only the stuck counters reset (as the loop below would do). (max of the sums /
+        # (w - 1) is the max of the mean jumps: dividing by a constant keeps the order.)
+        quiet = max(self._unchanged) < w - 1 and max(self._jump_sum) / (w - 1) <= p.erratic_min_jump
+        if quiet and not any(self.faulty):
+            # ... and with every FSR healthy each has siblings: the loop below would only
+            # reset every stuck counter.
+            self._stuck_for = [0] * 8
+            return tuple(self.faulty)
         jump = [s / (w - 1) for s in self._jump_sum]
         constant = [u >= w - 1 for u in self._unchanged]
-        # The usual tick: nothing constant and nothing jumping, so nothing is flagged and
-        # only the stuck counters reset (as the loop below would do).
-        quiet = not any(constant) and max(jump) <= p.erratic_min_jump
         span = None
         if not quiet:   # rare: the window's spans, for the stuck test
-            h = self._buffer[self._next:self._next + w]
-            span = (h.max(axis=0) - h.min(axis=0)).tolist()
+            span = [max(col) - min(col) for col in zip(*self._rows)]
         for foot in (0, 4):
             for i in range(foot, foot + 4):
                 others = [j for j in range(foot, foot + 4) if j != i and not self.faulty[j]]
@@ -99,11 +102,15 @@ class FsrFaultDetector:
             return
         d = [abs(a - b) for a, b in zip(v, last)]
         k = self._jump_next
-        old = self._jumps[k].tolist()
+        old = self._jumps[k]
         self._jumps[k] = d
         self._jump_next = (k + 1) % len(self._jumps)
         if self._jump_next == 0:
-            self._jump_sum = self._jumps.sum(axis=0).tolist()
+            # the exact re-sum, row after row in ring order (as numpy's axis-0 sum)
+            total = [0.0] * 8
+            for row in self._jumps:
+                total = [t + a for t, a in zip(total, row)]
+            self._jump_sum = total
         else:
             self._jump_sum = [s + a - b for s, a, b in zip(self._jump_sum, d, old)]
         self._unchanged = [u + 1 if a == 0.0 else 0 for u, a in zip(self._unchanged, d)]

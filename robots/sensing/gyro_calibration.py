@@ -102,8 +102,9 @@ class GyroCalibrator:
             rate = ((self._lean[0] - old[0]) / lag, (self._lean[1] - old[1]) / lag)  # eq. 3.1
         else:
             rate = (math.inf, math.inf)
-        left_on = sum(fsr_left) > p.foot_contact_force
-        right_on = sum(fsr_right) > p.foot_contact_force
+        load_left, load_right = sum(fsr_left), sum(fsr_right)
+        left_on = load_left > p.foot_contact_force
+        right_on = load_right > p.foot_contact_force
         still_now = (left_on or right_on) and abs(rate[0]) < p.still_rate and abs(rate[1]) < p.still_rate
         self._still_count = self._still_count + 1 if still_now else 0
         still = self._still_count >= p.still_ticks
@@ -126,7 +127,7 @@ class GyroCalibrator:
             self._p[0] += extra
             self._p[1] += extra
             slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(self._x[2]),
-                                    sum(fsr_left), sum(fsr_right), dt)
+                                    load_left, load_right, dt)
             if slope is not None:
                 (b_roll, b_pitch), r = slope
                 for i, b in ((0, b_roll), (1, b_pitch)):
@@ -134,7 +135,8 @@ class GyroCalibrator:
                     self._x[i] += gain * (b - self._x[i])
                     self._p[i] *= (1.0 - gain)
         x = self._x
-        return GyroCalibration((x[0], x[1], x[2]), tuple(math.sqrt(v) for v in self._p), still,
+        v = self._p
+        return GyroCalibration((x[0], x[1], x[2]), (math.sqrt(v[0]), math.sqrt(v[1]), math.sqrt(v[2])), still,
                                (g[0] - x[0], g[1] - x[1], g[2] - x[2]))
 
 

@@ -161,17 +161,18 @@ class PendulumKalman:
         support foot's CoP relative to its ankle (x forward, y left), m."""
         if dt <= 0.0:
             raise ValueError(f"dt: {dt!r}; allowed: > 0")
-        acc = np.asarray(accelerometer, dtype=float)
-        if not self._started and abs(float(np.linalg.norm(acc)) - GRAVITY) > 0.3 * GRAVITY:
-            # not a reading to start from (the zero frame before physics, free fall)
-            return KalmanTilt(0.0, 0.0, 0.0, 0.0, self.params.initial_std, self.params.initial_std)
-        roll_acc, pitch_acc = tilt_from_gravity(acc)
+        if not self._started:
+            acc = np.asarray(accelerometer, dtype=float)
+            if abs(float(np.linalg.norm(acc)) - GRAVITY) > 0.3 * GRAVITY:
+                # not a reading to start from (the zero frame before physics, free fall)
+                return KalmanTilt(0.0, 0.0, 0.0, 0.0, self.params.initial_std, self.params.initial_std)
+        roll_acc, pitch_acc = tilt_from_gravity(accelerometer)
+        r, p = self._kf["roll"], self._kf["pitch"]
         if self.params.euler_rates and self._started:
             # The fix of imu_complementary (3.4.4) applies here too: body rates -> Euler rates.
-            rr, pr, _ = body_rates_to_euler_rates(self._kf["roll"].x0, self._kf["pitch"].x0, gyro)
+            rr, pr, _ = body_rates_to_euler_rates(r.x0, p.x0, gyro)
         else:
             rr, pr = float(gyro[0]), float(gyro[1])
-        z = {"roll": (roll_acc, rr), "pitch": (pitch_acc, pr)}
         cop = (float(cop_offset[0]), float(cop_offset[1]))
         if self.params.cop_highpass_time is not None:
             if not self._started:
@@ -182,13 +183,14 @@ class PendulumKalman:
             cop = (cop[0] - self._cop_mean[0], cop[1] - self._cop_mean[1])
         # A forward CoP (f > 0) is a pivot ahead of the ankle: the torso's pitch
         # (nose down positive) leans towards +x. For roll, positive roll leans to -y.
-        f = {"roll": -float(cop[1]), "pitch": float(cop[0])}
-        for axis, kf in self._kf.items():
-            if not self._started:
-                kf.x0, kf.x1 = z[axis]
-            else:
-                self._predict(kf, f[axis], dt)
-            kf.update(*z[axis])
+        # Both axes written out (not a loop over dicts): this runs every tick.
+        if self._started:
+            self._predict(r, -float(cop[1]), dt)
+            self._predict(p, float(cop[0]), dt)
+        else:
+            r.x0, r.x1 = roll_acc, rr
+            p.x0, p.x1 = pitch_acc, pr
+        r.update(roll_acc, rr)
+        p.update(pitch_acc, pr)
         self._started = True
-        r, p = self._kf["roll"], self._kf["pitch"]
         return KalmanTilt(r.x0, p.x0, r.x1, p.x1, math.sqrt(r.p00), math.sqrt(p.p00))

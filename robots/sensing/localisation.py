@@ -121,7 +121,10 @@ class _Anchor:
 
 
 def _wrap(a):
-    return (a + np.pi) % (2 * np.pi) - np.pi
+    out = a + np.pi                 # (a + pi) % 2 pi - pi, in place on one temporary
+    np.remainder(out, 2 * np.pi, out=out)
+    out -= np.pi
+    return out
 
 
 def _mirror(poses: np.ndarray) -> np.ndarray:
@@ -258,7 +261,9 @@ class Localisation:
         n = len(self.p)
         noise = self.rng.standard_normal((3, n))
         noise *= np.sqrt(self._odo_var)[:, None]
-        ndx, ndy = noise[0] + dx, noise[1] + dy
+        ndx, ndy = noise[0], noise[1]
+        ndx += dx
+        ndy += dy
         c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
         self.p[:, 0] += c * ndx - s * ndy
         self.p[:, 1] += s * ndx + c * ndy
@@ -320,10 +325,15 @@ class Localisation:
                 self._reflect_to_anchor()
             est = self._estimate.pose_field
             # The estimate rides along as row n: how much of the frame it explains.
-            poses = np.vstack([self.p, np.array([est], dtype=float)])
+            poses = np.empty((n + 1, 3))
+            poses[:n] = self.p
+            poses[n] = est
             cost = observation_costs(poses, obs, self.grid, self._model, self._camera, extra_angle_std)
-            loglik = np.log(prm.outlier_floor + np.exp(-0.5 * cost[:n])).sum(1)
-            explained = int((cost[n] < prm.quality_gate ** 2).sum())
+            lik_f = cost[:n] * -0.5          # log(floor + exp(-cost / 2)), in place
+            np.exp(lik_f, out=lik_f)
+            lik_f += prm.outlier_floor
+            loglik = np.log(lik_f, out=lik_f).sum(1)
+            explained = int(np.count_nonzero(cost[n] < prm.quality_gate ** 2))
             m = obs.count
             lik = np.exp(loglik / m)         # per feature: independent of how many were seen
             w_avg = float((self.w * lik).sum())
@@ -349,7 +359,7 @@ class Localisation:
                     # cluster at a fifth of its weight per image.
                     logw += np.log(1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p))
             logw -= logw.max()
-            self.w = np.exp(logw)
+            self.w = np.exp(logw, out=logw)
             self.w /= self.w.sum()
             self._resample(obs)
         previous = self._estimate.pose_field
@@ -399,10 +409,22 @@ class Localisation:
     def _closeness(self, poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
         """exp(-d^2/2) of poses against a centre pose, in the anchor's sigmas."""
         cx, cy, ct = centre
-        d2 = ((poses[:, 0] - cx) ** 2 + (poses[:, 1] - cy) ** 2) * (1.0 / a.std_xy ** 2)
+        # in place: the same operations as the expression d2 = ((x - cx)^2 + (y - cy)^2)
+        # / std_xy^2 + 2 (1 - cos(theta - ct)) / std_theta^2, fewer temporaries
+        d2 = poses[:, 0] - cx
+        d2 *= d2
+        dy = poses[:, 1] - cy
+        dy *= dy
+        d2 += dy
+        d2 *= 1.0 / a.std_xy ** 2
         # 2 (1 - cos) for the squared angle: no wrap, the same near 0
-        d2 += (2.0 / a.std_theta ** 2) * (1.0 - np.cos(poses[:, 2] - ct))
-        return np.exp(-0.5 * d2)
+        ang = poses[:, 2] - ct
+        np.cos(ang, out=ang)
+        np.subtract(1.0, ang, out=ang)
+        ang *= 2.0 / a.std_theta ** 2
+        d2 += ang
+        d2 *= -0.5
+        return np.exp(d2, out=d2)
 
     def _mirror_closeness(self, poses: np.ndarray) -> np.ndarray:
         """How close poses are to the mirror (-x, -y, theta + pi) of the anchor; 0 without one."""
@@ -553,8 +575,16 @@ class Localisation:
             # Hysteresis: stay with the cluster around the previous estimate unless another
             # clearly outweighs it (mirrored clusters weigh the same).
             px, py, pt = prev.pose_field
-            keep = (((x_all - px) ** 2 + (y_all - py) ** 2 < prm.cluster_radius ** 2)
-                    & (c_all * math.cos(pt) + s_all * math.sin(pt) > cos_r))
+            # (x - px)^2 + (y - py)^2 < r^2 and cos(theta - pt) > cos_r, in place
+            d2 = x_all - px
+            d2 *= d2
+            dy = y_all - py
+            dy *= dy
+            d2 += dy
+            keep = d2 < prm.cluster_radius ** 2
+            cos_d = c_all * math.cos(pt)
+            cos_d += s_all * math.sin(pt)
+            keep &= cos_d > cos_r
             keep_mass = float(self.w[keep].sum())
             if keep_mass > 1.0 / prm.switch_ratio:
                 members, mass_best = keep, keep_mass   # no other cluster can outweigh it
@@ -570,7 +600,7 @@ class Localisation:
             if prev is not None and keep_mass > 0.05 and mass_best < prm.switch_ratio * keep_mass:
                 members, mass_best = keep, keep_mass
         w = self.w * members
-        w = w / w.sum()
+        w /= w.sum()
         x = float(w @ x_all)
         y = float(w @ y_all)
         ws, wc = float(w @ s_all), float(w @ c_all)

@@ -57,12 +57,13 @@ class SensingPipeline:
         self.pose: LocalisationEstimate = self.localisation.estimate()
         self.robots: list[RobotTrack] = []
         self.team_ball: TeamBallEstimate = self.team_ball_fusion.step(0.0)
-        self._odometry = np.zeros(3)        # since the last camera frame
+        self._odometry = (0.0, 0.0, 0.0)    # since the last camera frame (scalars: every tick)
         self._camera_dt = 0.0
         self._last_camera_height: float | None = None
         self._last_head: tuple[float, float] | None = None
         self._was_fallen = False
         self._now = 0.0
+        self._fields = self._frame_fields()
 
     # ---- side information ---------------------------------------------------------
     def reset_own_half(self) -> None:
@@ -105,7 +106,8 @@ class SensingPipeline:
             self.localisation.on_fall()
         self._was_fallen = body.fallen
         self.localisation.predict(odometry_delta, dt)
-        self._odometry += odometry_delta
+        ox, oy, oth = self._odometry
+        self._odometry = (ox + odometry_delta[0], oy + odometry_delta[1], oth + odometry_delta[2])
         self._camera_dt += dt
         if sensor.percepts is not None:
             self._camera_frame(sensor, body)
@@ -143,10 +145,13 @@ class SensingPipeline:
             self.pose = self.localisation.update(ground, self.ball.ball_rel if seen else None, team_ball,
                                                  extra_angle_std=blur)
         self.robots = self.robot_filter.step(ground.robots, odo, self._camera_dt)
-        self._odometry[:] = 0.0
+        self._fields = self._frame_fields()
+        self._odometry = (0.0, 0.0, 0.0)
         self._camera_dt = 0.0
 
-    def _estimate(self, body: BodyState) -> Estimate:
+    def _frame_fields(self) -> dict:
+        """The Estimate's fields that only a camera frame changes (pose, ball, team ball):
+        made once a frame, not every tick."""
         x, y, th = self.pose.pose_field
         b = self.ball
         ball_team = None
@@ -155,9 +160,12 @@ class SensingPipeline:
             c, s = math.cos(th), math.sin(th)
             ball_team = (x + c * b.ball_rel[0] - s * b.ball_rel[1], y + s * b.ball_rel[0] + c * b.ball_rel[1])
             vel_team = (c * b.velocity_rel[0] - s * b.velocity_rel[1], s * b.velocity_rel[0] + c * b.velocity_rel[1])
-        return Estimate(body=body, fallen=body.fallen, pose_team=(x, y, th),
-                        pose_std=(self.pose.std_xy, self.pose.std_xy, self.pose.std_theta),
-                        ball_team=ball_team, ball_rel=b.ball_rel if b.valid else None,
-                        ball_velocity_team=vel_team, ball_age=b.age if b.valid else 1.0e6,
-                        team_ball_team=self.team_ball.ball_team if self.team_ball.valid else None,
-                        balls_visible_to_team=self.team_ball.balls_visible_to_team)
+        return dict(pose_team=(x, y, th),
+                    pose_std=(self.pose.std_xy, self.pose.std_xy, self.pose.std_theta),
+                    ball_team=ball_team, ball_rel=b.ball_rel if b.valid else None,
+                    ball_velocity_team=vel_team, ball_age=b.age if b.valid else 1.0e6,
+                    team_ball_team=self.team_ball.ball_team if self.team_ball.valid else None,
+                    balls_visible_to_team=self.team_ball.balls_visible_to_team)
+
+    def _estimate(self, body: BodyState) -> Estimate:
+        return Estimate(body=body, fallen=body.fallen, **self._fields)

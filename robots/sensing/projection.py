@@ -21,6 +21,7 @@ from robots.nao.joints import JOINT_INDEX
 from robots.sensing.orientation import rot_x, rot_y
 
 CAMERA_NAMES = {TOP_CAMERA: "top", 1: "bottom"}
+_EYE4 = np.eye(4)
 
 # Swappable for tests: torso -> camera (4x4) from 25 joint angles and "top"/"bottom".
 CameraPoseFn = Callable[[np.ndarray, str], np.ndarray]
@@ -112,12 +113,11 @@ def robot_to_torso(q: np.ndarray, roll: float, pitch: float,
     """robot frame -> torso (4x4): the torso tilted by the IMU's roll and pitch, the lower
     sole on the ground, origin midway between the soles."""
     tilt = rot_y(pitch) @ rot_x(roll)
-    left = tilt @ sole_pose(q, "left")[:3, 3]
-    right = tilt @ sole_pose(q, "right")[:3, 3]
-    origin = np.array([(left[0] + right[0]) / 2, (left[1] + right[1]) / 2, min(left[2], right[2])])
-    t = np.eye(4)
+    lx, ly, lz = (tilt @ sole_pose(q, "left")[:3, 3]).tolist()
+    rx, ry, rz = (tilt @ sole_pose(q, "right")[:3, 3]).tolist()
+    t = _EYE4.copy()
     t[:3, :3] = tilt
-    t[:3, 3] = -origin
+    t[:3, 3] = (-((lx + rx) / 2), -((ly + ry) / 2), -min(lz, rz))   # minus the origin
     return t
 
 
@@ -131,16 +131,30 @@ def ground_point(cam: np.ndarray, yaw: float, pitch: float, height: float,
                  params: ProjectionParams = ProjectionParams()) -> tuple[float, float] | None:
     """Where the ray (yaw, pitch) of the camera at pose `cam` (robot frame) meets the
     plane z = height; None if it points too flat or too far."""
-    d = cam[:3, :3] @ ray_from_angles(yaw, pitch)
-    origin = cam[:3, 3]
-    drop = origin[2] - height
-    if d[2] >= -math.sin(params.min_depression) or drop <= 0.0:
+    return _ground_point(_camera_view(cam), yaw, pitch, height, params)
+
+
+def _camera_view(cam: np.ndarray) -> tuple[np.ndarray, float, float, float]:
+    """A camera pose as its rotation and its origin's x, y, z: taken apart once a frame."""
+    ox, oy, oz = cam[:3, 3].tolist()
+    return cam[:3, :3], ox, oy, oz
+
+
+def _ground_point(view: tuple[np.ndarray, float, float, float], yaw: float, pitch: float, height: float,
+                  params: ProjectionParams) -> tuple[float, float] | None:
+    """ground_point of a camera taken apart by _camera_view."""
+    rot, ox, oy, oz = view
+    dx, dy, dz = (rot @ ray_from_angles(yaw, pitch)).tolist()
+    # In scalars from here (the same IEEE operations as on the numpy vectors, without
+    # their per-call cost: ~10 rays a frame).
+    drop = oz - height
+    if dz >= -math.sin(params.min_depression) or drop <= 0.0:
         return None
-    s = drop / -d[2]
-    p = origin + s * d
-    if math.hypot(p[0], p[1]) > params.max_ground_distance:
+    s = drop / -dz
+    px, py = ox + s * dx, oy + s * dy
+    if math.hypot(px, py) > params.max_ground_distance:
         return None
-    return float(p[0]), float(p[1])
+    return px, py
 
 
 class Projector:
@@ -190,9 +204,11 @@ class Projector:
         q[JOINT_INDEX["HeadYaw"]], q[JOINT_INDEX["HeadPitch"]] = head_angles
         torso = robot_to_torso(q, roll, pitch, self._sole_pose)
         if self._camera_pose is kinematics.torso_to_camera:
-            head = kinematics.link_transform(q, "Head")   # once for both cameras, its chain only
-            return {TOP_CAMERA: torso @ head @ kinematics.HEAD_TO_TOP_CAMERA,
-                    1: torso @ head @ kinematics.HEAD_TO_BOTTOM_CAMERA}
+            # the head once for both cameras, its chain only (torso @ head is what both
+            # products start with)
+            torso_head = torso @ kinematics.link_transform(q, "Head")
+            return {TOP_CAMERA: torso_head @ kinematics.HEAD_TO_TOP_CAMERA,
+                    1: torso_head @ kinematics.HEAD_TO_BOTTOM_CAMERA}
         return {c: torso @ self._camera_pose(q, name) for c, name in CAMERA_NAMES.items()}
 
     def project(self, percepts: Percepts, joint_position, head_angles,
@@ -202,33 +218,35 @@ class Projector:
     def project_with(self, percepts: Percepts, cams: dict[int, np.ndarray]) -> GroundPercepts:
         """As project, with the camera poses (robot frame) already computed."""
         p = self.params
-        top = cams[TOP_CAMERA][:3, 3]
-        out = GroundPercepts(camera_rel=(float(top[0]), float(top[1]), float(top[2])))
+        views = {c: _camera_view(cam) for c, cam in cams.items()}
+        _, tx, ty, tz = views[TOP_CAMERA]
+        out = GroundPercepts(camera_rel=(tx, ty, tz))
         for b in percepts.balls:
             ball = self._ball(cams[b.camera], b)
             if ball is not None:
                 out.balls.append(BallObservation(ball, math.hypot(*ball), b.camera))
         for post in percepts.posts:
-            pt = ground_point(cams[post.camera], post.yaw, post.pitch, 0.0, p)
+            pt = _ground_point(views[post.camera], post.yaw, post.pitch, 0.0, p)
             if pt is not None:
                 out.posts.append(PostObservation(pt, post.side))
         for line in percepts.lines:
-            pt = ground_point(cams[line.camera], line.yaw, line.pitch, 0.0, p)
+            view = views[line.camera]
+            pt = _ground_point(view, line.yaw, line.pitch, 0.0, p)
             if pt is None:
                 continue
             pt2, orientation = None, math.nan
             if line.kind == "segment":
-                pt2 = ground_point(cams[line.camera], line.yaw2, line.pitch2, 0.0, p)
+                pt2 = _ground_point(view, line.yaw2, line.pitch2, 0.0, p)
                 if pt2 is None:
                     continue
                 orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0]) % math.pi
             elif line.kind in ORIENTED_KINDS and (line.yaw2 != line.yaw or line.pitch2 != line.pitch):
-                pt2 = ground_point(cams[line.camera], line.yaw2, line.pitch2, 0.0, p)
+                pt2 = _ground_point(view, line.yaw2, line.pitch2, 0.0, p)
                 if pt2 is not None:
                     orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0])
             out.lines.append(LineObservation(line.kind, pt, pt2, orientation))
         for r in percepts.robots:
-            pt = ground_point(cams[r.camera], r.yaw, r.pitch, 0.0, p)
+            pt = _ground_point(views[r.camera], r.yaw, r.pitch, 0.0, p)
             if pt is not None:
                 out.robots.append(RobotObservation(pt, r.team))
         return out

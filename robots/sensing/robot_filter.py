@@ -39,7 +39,9 @@ class RobotTrack:
 
 class _Track:
     def __init__(self, pos, var, t):
-        self.pos = np.asarray(pos, dtype=float)
+        # odometry frame (x, y) as floats: the association below runs per observation
+        # and track, where 2-vector numpy temporaries cost more than the maths
+        self.pos = (float(pos[0]), float(pos[1]))
         self.var = var
         self.last = t
         self.hits = 1
@@ -70,12 +72,14 @@ class RobotFilter:
             if d > p.max_range:
                 continue
             z = self.odom.to_odom(ob.robot_rel)
+            zx, zy = z.tolist()
             r = self._std(d) ** 2
             best, best_cost = None, p.gate ** 2
             for i, tr in enumerate(self._tracks):
                 if i in used:
                     continue
-                cost = float(((z - tr.pos) ** 2).sum()) / (tr.var + r)
+                dx, dy = zx - tr.pos[0], zy - tr.pos[1]
+                cost = (dx * dx + dy * dy) / (tr.var + r)
                 if cost < best_cost:
                     best, best_cost = i, cost
             if best is None:
@@ -85,7 +89,7 @@ class RobotFilter:
             else:
                 tr = self._tracks[best]
                 k = tr.var / (tr.var + r)
-                tr.pos = tr.pos + k * (z - tr.pos)
+                tr.pos = (tr.pos[0] + k * (zx - tr.pos[0]), tr.pos[1] + k * (zy - tr.pos[1]))
                 tr.var = (1 - k) * tr.var
                 tr.last = self.time
                 tr.hits += 1
@@ -98,12 +102,15 @@ class RobotFilter:
     def tracks(self) -> list[RobotTrack]:
         p = self.params
         out = []
+        # OdometryFrame.to_rel for every track, its rotation and origin made once
+        rot_t = self.odom.rotation().T
+        origin = np.array([self.odom.x, self.odom.y])
         for t in self._tracks:
             if t.hits < p.confirm_hits:
                 continue
             v0, v1 = t.votes[0], t.votes[1]
             team = 0 if v0 >= v1 + p.vote_margin else (1 if v1 >= v0 + p.vote_margin else -1)
-            rel = self.odom.to_rel(t.pos)
+            rel = rot_t @ (np.asarray(t.pos, dtype=float) - origin)
             out.append(RobotTrack((float(rel[0]), float(rel[1])), math.sqrt(t.var), team,
                                   None if team < 0 else team == self.own_team, self.time - t.last))
         return out

@@ -135,3 +135,28 @@ def test_stage_clock_times_the_stages_a_runtime_has():
     assert table["motion"]["calls"] == 9 and table["behaviour"]["calls"] == 3
     assert "localisation.update" not in table            # body sensing has no localisation
     assert all(row["ms_per_tick"] >= 0.0 and row["ms_per_call"] >= row["ms_per_tick"] for row in table.values())
+
+
+def test_engine_motion_passes_the_engines_output_as_python_floats():
+    """EngineMotion takes robots/motion/engine.py's output over as it is (it already holds
+    Python floats); any other engine's output is converted."""
+    from robots.motion.request import MotionRequest
+    motion = EngineMotion(MotionEngine())
+    walk = MotionRequest(kind="walk", walk=(0.2, 0.0, 0.3))
+    for tick in range(60):     # the start-up interpolation to the stance, then walking
+        out = motion.step(walk, _sensor(tick), None, 0.01)
+        assert len(out.joint_target) == len(out.joint_stiffness) == 25
+        assert all(type(v) is float for v in out.joint_target + out.joint_stiffness)
+        assert len(out.odometry_delta) == 3 and all(type(v) is float for v in out.odometry_delta)
+        assert isinstance(out.active_motion, str)
+    assert out.active_motion == "walk"
+
+    class TupleEngine:   # an engine answering (targets, stiffnesses) as numpy-like values
+        odometry_delta = (1, 0, 0)
+        active_motion = "custom"
+
+        def step(self, request, sensor, body, dt):
+            return [0, 1], (1, 1)
+    out = EngineMotion(TupleEngine()).step(walk, _sensor(0), None, 0.01)
+    assert out.joint_target == [0.0, 1.0] and type(out.joint_target[0]) is float
+    assert out.odometry_delta == (1.0, 0.0, 0.0) and out.active_motion == "custom"
