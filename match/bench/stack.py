@@ -24,7 +24,28 @@ def _playing_packet(players: int) -> bytes:
         teams=(wire.TeamInfo(team_number=1), wire.TeamInfo(team_number=2))))
 
 
-def run(players: int, ticks: int, seed: int, state: str = "initial") -> dict:
+class CacheEvictor:
+    """What the other processes of a match do to a robot's caches between two of its ticks:
+    touch 12 MB of memory and run unrelated Python over scattered objects. With it before
+    every robot step, the in-process step costs what it costs in a real match (measured
+    14 December: 0.85 ms against 0.87 in a 5v5 match, 0.43 without it)."""
+
+    def __init__(self, seed: int) -> None:
+        import numpy as np
+        self._rng = np.random.default_rng(seed)
+        self._memory = np.zeros(12 * 1024 * 1024 // 8)
+        self._objects = [{"k": i, "v": [i, str(i)], "f": float(i)} for i in range(60000)]
+
+    def __call__(self) -> float:
+        self._memory += 1.0
+        total = 0.0
+        for i in self._rng.integers(0, len(self._objects), 4000).tolist():
+            o = self._objects[i]
+            total += o["f"] + len(o["v"][1])
+        return total
+
+
+def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool = False) -> dict:
     from match import config as mc
     from match.robot_process import build_runtime, parse_args
     from match.world.robot_senses import RobotSenses
@@ -46,24 +67,27 @@ def run(players: int, ticks: int, seed: int, state: str = "initial") -> dict:
         clock.wrap(noise, "apply", "world.sensor_noise")
     robot_total = world_senses = physics = 0.0
     packet = _playing_packet(players) if state == "playing" else None
+    evict = CacheEvictor(seed) if cold else None
     for k in range(ticks):
         gc = packet if packet is not None and k % 50 == 0 else None   # 2 Hz, as the GameController
         actuators = {}
         for rid, rt in runtimes.items():
             t0 = time.thread_time()
             data = encode(senses(rid))
+            world_senses += time.thread_time() - t0
+            if evict is not None:
+                evict()
             t1 = time.thread_time()
             frame, _, _ = rt.step(decode_sensor_frame(data), [], gc)
             t2 = time.thread_time()
             actuators[rid] = frame
-            world_senses += t1 - t0
             robot_total += t2 - t1
         t0 = time.thread_time()
         world.step(actuators)
         physics += time.thread_time() - t0
     robot_ticks = ticks * len(runtimes)
     stages = clock.table(robot_ticks)
-    return {"players_per_team": players, "ticks": ticks, "state": state,
+    return {"players_per_team": players, "ticks": ticks, "state": state, "cold": cold,
             "robot_ms_per_tick": round(1000.0 * robot_total / robot_ticks, 4),
             "world_senses_ms_per_robot_tick": round(1000.0 * world_senses / robot_ticks, 4),
             "physics_ms_per_tick": round(1000.0 * physics / ticks, 4),
@@ -80,8 +104,11 @@ def main(argv: list[str]) -> int:
     p.add_argument("--state", choices=("initial", "playing"), default="initial",
                    help="the game state the robots are told: initial (they stand) or playing "
                         "(they walk to the ball and kick, as in a match)")
+    p.add_argument("--cold", action="store_true",
+                   help="evict the caches before every robot step (CacheEvictor), as the other "
+                        "processes of a match do: the robot's CPU as in a match")
     args = p.parse_args(argv)
     for players in (int(x) for x in args.sizes.split(",")):
-        row = run(players, args.ticks, args.seed, args.state)
+        row = run(players, args.ticks, args.seed, args.state, args.cold)
         print(json.dumps(row) if args.json else row, flush=True)
     return 0
