@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import mujoco
 import numpy as np
@@ -107,6 +108,7 @@ _TARGET, _SECOND, _CIRCLE, _LINE = 0, 1, 2, 3
 # Target kinds
 _BALL, _ROBOT, _POST, _POINT = 0, 1, 2, 3
 _ORIENTED = ("L", "T", "X")
+_FIRST = np.zeros(1, dtype=np.int64)   # the first run starts at the first line sample
 
 
 class Cameras:
@@ -147,8 +149,22 @@ class Cameras:
         self._fov = (CAMERA_FOV[0] / 2, CAMERA_FOV[1] / 2)
         self._fov_tan = (math.tan(self._fov[0]), math.tan(self._fov[1]))
         self._build_rows()
+        self._layout = {ph: self._batch_layout(group) for ph, group in self._groups.items()}
         self._key = b""
         self._batches: dict[int, tuple[bytes, dict[int, Percepts]]] = {}   # phase -> (world key, frames)
+
+    def _batch_layout(self, group: np.ndarray) -> "_BatchLayout":
+        """The index arrays of a batch of robots that stay the same from frame to frame."""
+        n_cams, n_rows = 2 * len(group), len(self._pts)
+        cam_robot = np.repeat(group, 2)
+        w = np.zeros((4, n_cams, 5))
+        w[3, :, 4] = 1.0
+        return _BatchLayout(
+            group=group, robots=group.tolist(), sites=self._sites[group].reshape(-1), cam_robot=cam_robot,
+            self_entry=np.arange(n_cams) * n_rows + 1 + cam_robot,
+            plane_offset=(np.arange(4) * n_cams * n_rows)[:, None],
+            rays_from=np.tile(self._rays_from, n_cams), heads=self._head_body_ids[group],
+            edges=2 * np.arange(len(group) + 1), w=w)
 
     # ---- the point table ---------------------------------------------------------------
     def _build_rows(self) -> None:
@@ -221,6 +237,7 @@ class Cameras:
         same = np.zeros(len(pts), dtype=bool)
         same[:-1] = self._line_of[1:] == self._line_of[:-1]
         self._linked_next = same & (self._line_of >= 0)
+        self._unlinked_next = ~self._linked_next
         self._along = np.zeros(len(pts))
         self._along[self._line0:] = np.concatenate(
             [np.hypot(*(samples.points[samples.line == i, :2] - samples.points[samples.line == i][0, :2]).T)
@@ -268,73 +285,76 @@ class Cameras:
         key = self.world.data.qpos.tobytes()
         batch = self._batches.get(phase)
         if batch is None or batch[0] != key or me not in batch[1]:
-            batch = (key, self._frames(self._groups[phase], key))
+            batch = (key, self._frames(self._layout[phase], key))
             self._batches[phase] = batch
         return batch[1].pop(me)
 
-    def _frames(self, group: np.ndarray, key: bytes) -> dict[int, Percepts]:
-        """The camera frames of the robots `group` (indices) in this world state."""
-        cfg = self.config
+    def _frames(self, b: "_BatchLayout", key: bytes) -> dict[int, Percepts]:
+        """The camera frames of the batch's robots in this world state."""
         self._refresh(key)
         d = self.world.data
-        sites = self._sites[group].reshape(-1)             # camera 2j + c: camera c of group[j]
-        n_cams = len(sites)
+        sites = b.sites                                    # camera 2j + c: camera c of group[j]
+        n_cams, n_rows = len(sites), len(self._pts)
         pos = d.site_xpos[sites]                           # (C, 3)
         rot = d.site_xmat[sites].reshape(-1, 3, 3)
-        cam_robot = np.repeat(group, 2)
+        cam_robot = b.cam_robot
         origin_cam = -np.einsum("cj,cjk->ck", pos, rot)    # the world origin in each camera frame
         # one product for every row in every camera: rows c, C + c, 2C + c the camera-frame
         # x, y, z in camera c, row 3C + c the squared ground distance from camera c
-        w = np.zeros((4, n_cams, 5))
+        w = b.w                                            # the constant entries are set
         w[:3, :, :3] = rot.transpose(2, 0, 1)
         w[:3, :, 3] = origin_cam.T
         w[3, :, :2] = -2.0 * pos[:, :2]
         w[3, :, 3] = pos[:, 0] * pos[:, 0] + pos[:, 1] * pos[:, 1]
-        w[3, :, 4] = 1.0
         q = w.reshape(4 * n_cams, 5) @ self._pts_aug_t      # (4C, N)
         x, g2 = q[:n_cams], q[3 * n_cams:]
         # image-plane angles |atan(y/x)| < half FOV compared as tangents (x > 0 follows)
         mask = ((np.abs(q[n_cams:2 * n_cams]) < self._fov_tan[0] * x)
                 & (np.abs(q[2 * n_cams:3 * n_cams]) < self._fov_tan[1] * x) & (g2 <= self._range2))
-        mask[np.arange(n_cams), 1 + cam_robot] = False     # a robot does not see itself
-        cam, row = np.nonzero(mask)                        # camera-major, rows ascending
+        np.put(mask, b.self_entry, False)                  # a robot does not see itself
+        entry = np.flatnonzero(mask)                       # camera-major, rows ascending
+        cam = entry // n_rows
+        row = entry - cam * n_rows
         cat = self._cat[row]
+        # x, y, z and squared ground distance of every entry: one gather from q's 4 planes
+        xs, ys, zs, g2s = q.take(entry + b.plane_offset)
         # rays: targets; circle samples where enough are in view; line samples where 2 are
-        counts = np.bincount(cam * 4 + cat, minlength=4 * n_cams).reshape(n_cams, 4)
-        visible = (counts >= self._rays_from)[cam, cat]
+        cam_cat = cam * 4 + cat
+        counts = np.bincount(cam_cat, minlength=4 * n_cams)
+        visible = (counts >= b.rays_from)[cam_cat]
         rays = np.flatnonzero(visible)
         ray_rows = row[rays]
         own = self._own[ray_rows]
         visible[rays] = self.occlusion.clear(pos, rot, cam_robot, self._fov_tan, cam[rays], self._ray[ray_rows],
                                              own[:, 0], own[:, 1], own[:, 2])
-        xs, ys, zs = x[cam, row], q[n_cams + cam, row], q[2 * n_cams + cam, row]
-        view = _View(cam=cam, row=row, cat=cat, visible=visible, ground=np.sqrt(g2[cam, row]),
+        view = _View(cam=cam, row=row, cat=cat, visible=visible, ground=np.sqrt(g2s),
                      yaw=np.arctan2(ys, xs).tolist(), pitch=np.arctan2(-zs, np.sqrt(xs * xs + ys * ys)).tolist(),
-                     pos=pos, rot=rot, centre=origin_cam, q=q, mask=mask)
-        return self._detections(group, view)
+                     pos=pos, rot=rot, centre=origin_cam, q=q, mask=mask, entry=entry)
+        return self._detections(b, view)
 
     # ---- detections --------------------------------------------------------------------
-    def _detections(self, group: np.ndarray, v: "_View") -> dict[int, Percepts]:
+    def _detections(self, b: "_BatchLayout", v: "_View") -> dict[int, Percepts]:
         """Each robot's percepts from the batch's geometry: detection draws, noise, false
         positives, from the robot's own Generator."""
         cfg = self.config
         perfect = cfg.perfect
+        group = b.group
         n_robots = len(group)
         # the batch's candidate detections: visible targets, circles, line runs
-        tgt = np.flatnonzero(v.visible & (v.cat == _TARGET))
+        seen_cat = np.where(v.visible, v.cat, -1)          # the category of visible entries
+        tgt = np.flatnonzero(seen_cat == _TARGET)
         t_cam, t_rows, t_ground = v.cam[tgt], v.row[tgt], v.ground[tgt]
-        circles = self._circles(v)
-        runs = self._runs(v)
-        edges = 2 * np.arange(n_robots + 1)
-        t_at = np.searchsorted(t_cam, edges).tolist()
-        r_at = np.searchsorted(runs[0], edges).tolist()
+        circles = self._circles(v, seen_cat)
+        runs = self._runs(v, seen_cat)
+        t_at = np.searchsorted(t_cam, b.edges).tolist()
+        r_at = np.searchsorted(runs[0], b.edges).tolist()
         targets = list(zip(tgt.tolist(), t_cam.tolist(), t_rows.tolist(), t_ground.tolist()))
         run_list = list(zip(*(a.tolist() for a in runs)))
         if perfect:
             blur_s = [0.0] * n_robots
         else:
             # the heads' angular speeds (cvel: rotation first), as camera_angular_speed
-            spin = self.world.data.cvel[self._head_body_ids[group], :3]
+            spin = self.world.data.cvel[b.heads, :3]
             omega = np.sqrt(np.einsum("ij,ij->i", spin, spin))
             blur_p = np.maximum(0.0, 1.0 - cfg.blur_miss_per_rad_s * omega)
             blur_s = (cfg.blur_std_per_rad_s * omega).tolist()
@@ -350,7 +370,7 @@ class Cameras:
             max_fp = max(cfg.ball.false_positive_rate, cfg.post.false_positive_rate,
                          cfg.point.false_positive_rate, cfg.robot.false_positive_rate)
         out = {}
-        for r, robot in enumerate(group.tolist()):
+        for r, robot in enumerate(b.robots):
             t0, t1, r0, r1 = t_at[r], t_at[r + 1], r_at[r], r_at[r + 1]
             circ = [c for c in circles if c[0] // 2 == r]
             n_t, n_c, n_r = t1 - t0, len(circ), r1 - r0
@@ -384,11 +404,11 @@ class Cameras:
             out[robot] = frame
         return out
 
-    def _circles(self, v: "_View") -> list[tuple[int, float, float, float]]:
+    def _circles(self, v: "_View", seen_cat: np.ndarray) -> list[tuple[int, float, float, float]]:
         """(camera index, yaw, pitch, ground distance) of the centre circle's centre for the
         cameras that see enough of it unhidden, with the centre below the optical axis."""
         cfg = self.config
-        on = v.cam[v.visible & (v.cat == _CIRCLE)]
+        on = v.cam[seen_cat == _CIRCLE]
         if len(on) < cfg.circle_min_visible:
             return []
         out = []
@@ -462,17 +482,17 @@ class Cameras:
             return 1 - other.team
         return other.team
 
-    def _runs(self, v: "_View") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _runs(self, v: "_View", seen_cat: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(camera index, first entry, last entry, middle entry) of each contiguous visible
         run of line samples on one line at least segment_min_length long, by camera."""
-        li = np.flatnonzero(v.visible & (v.cat == _LINE))
+        li = np.flatnonzero(seen_cat == _LINE)
         if len(li) < 2:
             e = np.zeros(0, dtype=np.int64)
             return e, e, e, e
         cam, row = v.cam[li], v.row[li]
-        key = cam * len(self._pts) + row
-        breaks = np.flatnonzero((np.diff(key) != 1) | ~self._linked_next[row[:-1]])
-        starts = np.concatenate([[0], breaks + 1])
+        key = v.entry[li]                                  # camera * N + row
+        breaks = np.flatnonzero((np.diff(key) != 1) | self._unlinked_next[row[:-1]])
+        starts = np.concatenate((_FIRST, breaks + 1))
         ends = np.concatenate([breaks, [len(li) - 1]])
         long = np.flatnonzero(self._along[row[ends]] - self._along[row[starts]] >= self.config.segment_min_length)
         starts, ends = starts[long], ends[long]
@@ -486,7 +506,8 @@ class Cameras:
             ya, pa, yb, pb = v.yaw[a], v.pitch[a], v.yaw[b], v.pitch[b]
             if z is not None:
                 n = next(z)
-                sa, sb = self._std(row, float(v.ground[a]), blur_s), self._std(row, float(v.ground[b]), blur_s)
+                ground = v.ground_list
+                sa, sb = self._std(row, ground[a], blur_s), self._std(row, ground[b], blur_s)
                 ya, pa, yb, pb = ya + sa * n[0], pa + sa * n[1], yb + sb * n[2], pb + sb * n[3]
             frame.lines.append(LinePercept(ci % 2, "segment", ya, pa, yb, pb))
 
@@ -514,6 +535,26 @@ class Cameras:
 
 
 @dataclass(frozen=True)
+class _BatchLayout:
+    """The constant index arrays of one batch (robots of one camera phase): the robots,
+    their camera sites (camera 2j + c: camera c of robot j) and robot per camera, the entry
+    (flat index into a (C, N) array) of each camera's own robot, the offsets of the 4
+    planes of the point product, the ray thresholds per (camera, category), the heads'
+    bodies, the first camera of each robot (and one past the last), and the buffer of the
+    product's left factor (its constant entries set)."""
+    group: np.ndarray
+    robots: list[int]
+    sites: np.ndarray
+    cam_robot: np.ndarray
+    self_entry: np.ndarray
+    plane_offset: np.ndarray
+    rays_from: np.ndarray
+    heads: np.ndarray
+    edges: np.ndarray
+    w: np.ndarray
+
+
+@dataclass(frozen=True)
 class _View:
     """One batch's geometry: the in-view entries (camera index 2j + c, row of the point
     table) and, per entry, category, visibility, ground distance and camera-frame angles
@@ -532,6 +573,12 @@ class _View:
     centre: np.ndarray
     q: np.ndarray
     mask: np.ndarray
+    entry: np.ndarray     # flat index of each entry into (C, N): camera * N + row
+
+    @cached_property
+    def ground_list(self) -> list[float]:
+        """The ground distances as floats (read one by one for the line segments)."""
+        return self.ground.tolist()
 
     def angles(self, ci: int, row: int) -> tuple[float, float]:
         """(yaw, pitch) of a row in camera ci (robots.interface: yaw left, pitch below the axis)."""

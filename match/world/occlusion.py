@@ -32,7 +32,10 @@ import numpy as np
 
 from robots.nao.kinematics import CAMERA_FOV
 
-_RAY_GROUPS = np.array([1, 0, 0, 1, 0, 0], dtype=np.uint8)   # pitch/ball (0), robot collision (3)
+# The occluders are the world's geoms in groups 0 (pitch, goals, ball) and 3 (robot
+# collision geoms). The copy holds nothing else, so its rays need no group filter
+# (geomgroup None: all groups; a group array costs each mj_ray call a conversion).
+_OCCLUDER_GROUPS = (0, 3)
 _BALL_SPHERE = 0
 _TINY = 1e-12
 
@@ -59,7 +62,7 @@ class Occlusion:
         self.geom_robot = np.full(m.ngeom, -1, dtype=np.int64)
         for i, torso in enumerate(torsos):
             self.geom_robot[root == torso] = i
-        occluder = np.isin(m.geom_group, (0, 3))
+        occluder = np.isin(m.geom_group, _OCCLUDER_GROUPS)
         self.carpet_geom = m.geom("carpet").id
         self.ball_geom = m.geom("ball").id
         # static occluders grouped per goal ("goal_pos_..."), any other one alone
@@ -111,7 +114,8 @@ class Occlusion:
         self._key = b""
         self._geom_centre = np.zeros((n, k, 3))
         self._own_centre = np.zeros(self._own_geoms.shape + (3,))
-        self._geomid = np.zeros(1, dtype=np.int32)
+        self._geomid = np.zeros((0, 1), dtype=np.int32)    # mj_ray's hit geom, one row a ray
+        self._geomid_rows: list[np.ndarray] = []
 
     def _build_copy(self, occluder: np.ndarray) -> None:
         """The occluders alone in a model of their own (step 3): static bodies whose geom
@@ -129,12 +133,14 @@ class Occlusion:
                 if name not in bodies:
                     bodies[name] = spec.worldbody.add_body(name=name)
                 parent = bodies[name]
-            parent.add_geom(name=f"g{g}", type=mujoco.mjtGeom(m.geom_type[g]), size=m.geom_size[g].copy())
+            parent.add_geom(name=f"g{g}", type=mujoco.mjtGeom(m.geom_type[g]), size=m.geom_size[g].copy(),
+                            group=0)   # all in one group: the rays need no group filter
         self._copy_model = spec.compile()
         self._copy_data = mujoco.MjData(self._copy_model)
         cm = self._copy_model
         self._copy_source = np.array([int(cm.geom(i).name[1:]) for i in range(cm.ngeom)])
         self._copy_head = [cm.body(f"head{r}").id for r in range(len(self.head_body))]
+        self._copy_head_ids = np.array(self._copy_head)
         self._copy_source_or_none = np.append(self._copy_source, -1)   # index -1 (no hit) -> -1
         self._geom_robot_or_none = np.append(self.geom_robot, -1)
 
@@ -205,10 +211,14 @@ class Occlusion:
             self._goal_boxes(ray, goal, origin, vec, reach, cast)
         ray, other = np.nonzero(hit[:, self.robot_sphere0:])
         if len(ray) > self.params.direct_cast:   # 2. against the other robots' geoms' spheres
-            w = self._geom_centre[other] - origin[ray][:, None]    # (p, K, 3)
+            # geom centres from each camera (C, n, K, 3): fewer than the (ray, robot) pairs
+            from_cam = self._geom_centre[None] - cam_pos[:, None, None]
+            c = cam[ray]
+            w = from_cam[c, other]                                 # (p, K, 3)
             tt = np.einsum("pkj,pj->pk", w, vec[ray])
             tc = np.minimum(np.maximum(tt, 0.0), reach[ray][:, None])
-            inside = np.einsum("pkj,pkj->pk", w, w) - tc * (2.0 * tt - tc) < self._robot_geom_r2[other]
+            w2 = np.einsum("cnkj,cnkj->cnk", from_cam, from_cam)[c, other]
+            inside = w2 - tc * (2.0 * tt - tc) < self._robot_geom_r2[other]
             ray = ray[inside.any(axis=1)]
         cast[ray] = True
         # the own robot's geoms, for the cameras that have one in their view pyramid
@@ -253,14 +263,15 @@ class Occlusion:
         return (centre < extent @ np.abs(normals)).all(axis=2)      # extent: the world-axes box
 
     def _cast(self, origin, robot, vec, dist, cast, own_geom, own_robot, ok) -> None:
-        m, d, one, ray, groups = self._copy_model, self._copy_data, self._geomid, mujoco.mj_ray, _RAY_GROUPS
-        heads = [self._copy_head[r] for r in robot[cast].tolist()]
-        hits, ids = [], []
-        for o, v, head in zip(origin[cast], vec[cast], heads):
-            hits.append(ray(m, d, o, v, groups, 1, head, one))
-            ids.append(one.item())
-        geomid = self._copy_source_or_none[ids]              # world geom ids, -1: none
-        hit = np.array(hits)
+        m, d, ray = self._copy_model, self._copy_data, mujoco.mj_ray
+        n = len(cast)
+        if n > len(self._geomid_rows):   # each ray writes its hit geom into its own row
+            self._geomid = np.zeros((2 * n, 1), dtype=np.int32)
+            self._geomid_rows = list(self._geomid)
+        heads = self._copy_head_ids[robot[cast]].tolist()
+        hit = np.array([ray(m, d, o, v, None, 1, head, g)
+                        for o, v, head, g in zip(origin[cast], vec[cast], heads, self._geomid_rows)])
+        geomid = self._copy_source_or_none[self._geomid[:n, 0]]   # world geom ids, -1: none
         tol = self.params.tolerance
         clear = (geomid < 0) | (hit < 0) | (hit >= dist[cast] - tol) | (geomid == self.carpet_geom)
         target_robot = own_robot[cast]

@@ -52,17 +52,22 @@ class SensorNoiseConfig:
 
 
 class SensorNoise:
-    """One robot's sensor imperfections; `apply` once per tick, in tick order."""
+    """One robot's sensor imperfections; `apply` once per tick, in tick order.
+
+    The arithmetic is on Python floats (3- to 25-element vectors: numpy's per-call cost
+    would be most of the time), element by element in the order the vector form reads:
+    reading + offset + std * z."""
 
     def __init__(self, rid: RobotId, seed: int, config: SensorNoiseConfig = SensorNoiseConfig()) -> None:
         self.config = config
         self.rng = np.random.default_rng([seed, 7002, rid.team, rid.number])
         c = config
-        self._bias0 = self.rng.normal(0, c.gyro_bias_std, 3)
-        self._drift_target = self.rng.normal(0, c.gyro_drift_std, 3)
-        self._drift = np.zeros(3)
-        self._walk = np.zeros(3)
+        self._bias0 = self.rng.normal(0, c.gyro_bias_std, 3).tolist()
+        self._drift_target = self.rng.normal(0, c.gyro_drift_std, 3).tolist()
+        self._drift = [0.0, 0.0, 0.0]
+        self._walk = [0.0, 0.0, 0.0]
         self.accel_bias = self.rng.normal(0, c.accel_bias_std, 3)
+        self._accel_bias = self.accel_bias.tolist()
         self.faults = dict(config.faulty_fsrs.get(rid.key, {}))
         self._stuck_value: dict[str, float] = {}
         self._last_time: float | None = None
@@ -76,32 +81,47 @@ class SensorNoise:
         r = self.rng
         n = len(frame.joint_position)
         # one draw for every noise of the tick (a generator call costs more than its numbers)
-        z = r.standard_normal(17 + n)
+        z = r.standard_normal(17 + n).tolist()
+        drift, walk = self._drift, self._walk
         if dt > 0.0:
             # The offset creeps towards a drawn target (a warming motor board) and random-walks.
             k = 1.0 - math.exp(-dt / c.gyro_drift_time)
-            self._drift += k * (self._drift_target - self._drift)
-            self._walk += (c.gyro_random_walk * math.sqrt(dt)) * z[14:17]
-        gyro = np.asarray(frame.gyro) + self.gyro_bias + c.gyro_std * z[0:3]
-        acc = np.asarray(frame.accelerometer) + self.accel_bias + c.accel_std * z[3:6]
-        fsr = np.asarray(frame.fsr_left + frame.fsr_right, dtype=float) + c.fsr_std * z[6:14]
+            step = c.gyro_random_walk * math.sqrt(dt)
+            for i, target in enumerate(self._drift_target):
+                drift[i] += k * (target - drift[i])
+                walk[i] += step * z[14 + i]
+        bias0, acc_bias = self._bias0, self._accel_bias
+        gs, acs, fs = c.gyro_std, c.accel_std, c.fsr_std
+        gx, gy, gz = frame.gyro
+        gyro = (gx + (bias0[0] + drift[0] + walk[0]) + gs * z[0],
+                gy + (bias0[1] + drift[1] + walk[1]) + gs * z[1],
+                gz + (bias0[2] + drift[2] + walk[2]) + gs * z[2])
+        ax, ay, az = frame.accelerometer
+        acc = (ax + acc_bias[0] + acs * z[3], ay + acc_bias[1] + acs * z[4], az + acc_bias[2] + acs * z[5])
+        fsr = [float(v) + fs * zi for v, zi in zip(frame.fsr_left + frame.fsr_right, z[6:14])]
+        if self.faults:
+            self._faulty(fsr)
+        es = c.encoder_std
+        q = [float(v) + es * zi for v, zi in zip(frame.joint_position, z[17:])]
+        return SensorFrame(
+            tick=frame.tick, sim_time=frame.sim_time, joint_position=q,
+            joint_stiffness=frame.joint_stiffness, gyro=gyro,
+            accelerometer=acc, fsr_left=tuple(fsr[:4]),
+            fsr_right=tuple(fsr[4:]), camera_pose_valid=frame.camera_pose_valid,
+            head_angles=frame.head_angles, percepts=frame.percepts)
+
+    def _faulty(self, fsr: list[float]) -> None:
+        """The faulty FSRs' readings (a noisy one draws from the generator, in FSR order)."""
         for i, name in enumerate(FSR_NAMES):
             kind = self.faults.get(name)
             if kind == "dead":
                 fsr[i] = 0.0
             elif kind == "stuck":
-                fsr[i] = self._stuck_value.setdefault(name, float(fsr[i]))
+                fsr[i] = self._stuck_value.setdefault(name, fsr[i])
             elif kind == "noisy":
-                fsr[i] += r.normal(0, c.fsr_noisy_std)
-        q = np.asarray(frame.joint_position) + c.encoder_std * z[17:]
-        return SensorFrame(
-            tick=frame.tick, sim_time=frame.sim_time, joint_position=q.tolist(),
-            joint_stiffness=frame.joint_stiffness, gyro=tuple(gyro.tolist()),
-            accelerometer=tuple(acc.tolist()), fsr_left=tuple(fsr[:4].tolist()),
-            fsr_right=tuple(fsr[4:].tolist()), camera_pose_valid=frame.camera_pose_valid,
-            head_angles=frame.head_angles, percepts=frame.percepts)
+                fsr[i] += self.rng.normal(0, self.config.fsr_noisy_std)
 
     @property
     def gyro_bias(self) -> np.ndarray:
         """The gyro offset now (truth for the bench: what the calibration should find)."""
-        return self._bias0 + self._drift + self._walk
+        return np.array(self._bias0) + np.array(self._drift) + np.array(self._walk)

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import base64
+import functools
 import json
 import math
 import queue
@@ -39,6 +40,7 @@ from typing import Any, TextIO
 import msgspec
 import zenoh
 
+from gamecontroller.referee_view import VIEW_ENCODER, RefereeView, RobotView, TeamWifi
 from match.config import MatchConfig, from_json
 from match.keys import Keys
 from match.process_guard import batch_helper_threads
@@ -46,8 +48,8 @@ from match.messages import Clock, Event, RobotHello, RobotState, WorldState, dec
 from match.wifi import WifiEmulator
 from match.world.ids import RobotId
 from match.zenoh_session import open_session
-from robots.interface import (CONTROL_DT, FrameError, decode_actuator_frame, encode, is_camera_tick,
-                              validate_actuator_frame)
+from robots.interface import (CAMERA_EVERY_TICKS, CONTROL_DT, FrameError, decode_actuator_frame, encode,
+                              is_camera_tick, validate_actuator_frame)
 
 STATE_RATE = 30.0             # Hz, world/state (DESIGN.md key space)
 PROGRESS_EVERY = 0.5          # s of wall time between progress lines
@@ -55,14 +57,14 @@ MAX_REJECT_EVENTS = 10        # per robot; later rejections are only counted
 GC_COUNTED_STATES = ("STANDBY", "READY", "SET", "PLAYING")  # rulebook: budget counted in these
 
 _hello_decoder = decoder(RobotHello)
+_robot_id = functools.lru_cache(maxsize=256)(RobotId)   # the same few robots send every tick
 
 
 class FrameRejected(ValueError):
     """A robot output the world will not use, with the reason."""
 
 
-@dataclass(frozen=True)
-class RobotOutput:
+class RobotOutput(msgspec.Struct, frozen=True):   # a Struct: ten and more of them a tick
     rid: RobotId
     kind: str         # actuators, team, gc, hello
     value: Any        # ActuatorFrame, bytes, bytes, RobotHello
@@ -76,7 +78,7 @@ def parse_robot_output(keys: Keys, key: str, payload: bytes, expected_tick: int,
         team, number, kind = keys.parse_robot_out(key)
     except ValueError as exc:
         raise FrameRejected(str(exc)) from None
-    rid = RobotId(team, number)
+    rid = _robot_id(team, number)
     if rid not in robot_ids:
         raise FrameRejected(f"robot: {rid.key}; allowed: {', '.join(r.key for r in sorted(robot_ids))}")
     if kind == "actuators":
@@ -154,6 +156,12 @@ class WorldServer:
         self.sensor_source = sensor_source or world.sensor_frame
         self.slots = {rid: RobotSlot(rid) for rid in world.robot_ids}
         self.robot_ids = frozenset(self.slots)
+        self._sorted_ids = sorted(self.slots)
+        # the order of the sensor frames on each tick of the camera cycle: robots with a
+        # camera frame on the tick first (they have the most to compute: localisation),
+        # as in lockstep the tick waits for the last robot
+        self._input_order = [sorted(self.slots, key=lambda r: (not is_camera_tick(k, r.team, r.number), r))
+                             for k in range(CAMERA_EVERY_TICKS)]
         members: dict[int, list[int]] = {0: [], 1: []}
         for rid in world.robot_ids:
             members[rid.team].append(rid.number)
@@ -233,7 +241,7 @@ class WorldServer:
             k = self.world.tick
             t0 = time.perf_counter()
             self._admit()
-            truths = {rid: self.world.robot_truth(rid) for rid in self.slots}
+            truths = self._truths()
             self._fall_events(truths)
             refereed = self.gc.enabled and self.gc.alive
             if refereed:
@@ -304,6 +312,12 @@ class WorldServer:
             elif slot.hello_pid is not None:
                 slot.hello_pid = None  # a repeated hello of a live robot
 
+    def _truths(self) -> dict:
+        """Every robot's truth now (one pass over the world state when the world offers it)."""
+        if hasattr(self.world, "robot_truths"):
+            return self.world.robot_truths()
+        return {rid: self.world.robot_truth(rid) for rid in self.slots}
+
     def _fall_events(self, truths: dict) -> None:
         for rid, truth in truths.items():
             slot = self.slots[rid]
@@ -313,10 +327,9 @@ class WorldServer:
 
     def _referee_view(self, k: int, truths: dict) -> None:
         """Show the referee tick k (its decision is awaited before the world steps)."""
-        from gamecontroller.referee_view import VIEW_ENCODER, RefereeView, RobotView, TeamWifi
         ball = self.world.ball_truth()
         robots = []
-        for rid in sorted(self.slots):
+        for rid in self._sorted_ids:
             t = truths[rid]
             robots.append(RobotView(team=rid.team, number=rid.number, pose_field=tuple(t.pose_field),
                                     velocity_field=(float(t.torso_vel[0]), float(t.torso_vel[1])),
@@ -400,9 +413,7 @@ class WorldServer:
 
     def _publish_inputs(self, k: int, packet: bytes | None) -> None:
         deliveries = self.wifi.due(k)
-        # robots with a camera frame on this tick first: they have the most to compute
-        # (localisation), and in lockstep the tick waits for the last robot
-        for rid in sorted(self.slots, key=lambda r: (not is_camera_tick(k, r.team, r.number), r)):
+        for rid in self._input_order[k % CAMERA_EVERY_TICKS]:
             if not self.slots[rid].alive:
                 continue
             pubs = self._pub_in[rid]
@@ -422,7 +433,7 @@ class WorldServer:
         robots = [RobotState(team=rid.team, number=rid.number, pose_field=tuple(truths[rid].pose_field),
                              fallen=bool(truths[rid].fallen), alive=self.slots[rid].alive,
                              limp=not self.slots[rid].alive)
-                  for rid in sorted(self.slots)]
+                  for rid in self._sorted_ids]
         self._pub_state.put(encode_msg(WorldState(
             tick=k, sim_time=self.world.sim_time, qpos=self.world.data.qpos.tolist(),
             ball_position=tuple(ball.position), ball_velocity=tuple(ball.velocity), robots=robots,

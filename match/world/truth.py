@@ -3,8 +3,8 @@ spectator, the recorder and tests; never for a robot process)."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 # A robot is fallen when its torso leans more than this from upright, or is this low.
@@ -12,8 +12,9 @@ FALLEN_TILT = math.radians(50.0)
 FALLEN_TORSO_HEIGHT = 0.18   # m; standing ~0.31, the deepest squat pose ~0.24, lying < 0.12
 
 
-@dataclass(frozen=True)
-class RobotTruth:
+# msgspec Structs, not dataclasses: the world builds one per robot every tick, and a
+# Struct is built ~10x faster than a frozen dataclass
+class RobotTruth(msgspec.Struct, frozen=True):
     pose_field: tuple[float, float, float]        # between the soles on the ground; heading
     torso_pos: tuple[float, float, float]         # m, field frame
     torso_rpy: tuple[float, float, float]         # rad, roll pitch yaw (z-y-x), field frame
@@ -21,8 +22,7 @@ class RobotTruth:
     fallen: bool
 
 
-@dataclass(frozen=True)
-class BallTruth:
+class BallTruth(msgspec.Struct, frozen=True):
     position: tuple[float, float, float]   # m, centre, field frame
     velocity: tuple[float, float, float]   # m/s
 

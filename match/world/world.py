@@ -68,12 +68,18 @@ class World:
         self.robot_ids: list[RobotId] = [RobotId(t, p.number) for t, team in enumerate(config.teams)
                                          for p in team.players]
         self._index = {rid: i for i, rid in enumerate(self.robot_ids)}
+        self._all_rows = list(range(len(self.robot_ids)))
         spec = self._build_spec()
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self._substeps = int(round(CONTROL_DT / self.model.opt.timestep))
         self._bind()
         self.tick = 0
+        # the hardware readings of every robot, read in one pass when first asked for after
+        # the state changed (every method that changes it bumps the version)
+        self._version = 0
+        self._readings_version = -1
+        self._readings: tuple[list, list, list] = ([], [], [])
         self._contacts: set[tuple[int, int]] = set()
         self._ball_touched: set[int] = set()
         self._place_start()
@@ -134,6 +140,8 @@ class World:
             root = m.joint(p + "root")
             self._root_q[i], self._root_d[i] = root.qposadr[0], root.dofadr[0]
             self._soles[i] = (m.site(p + "LSole").id, m.site(p + "RSole").id)
+        self._root_vel = self._root_d[:, None] + np.arange(3)   # linear velocity of the root
+        self._imu_fsr = np.hstack([self._gyro, self._acc, self._fsr])   # one read a sensor frame
         root_of_body = m.body_rootid
         body_robot = np.full(m.nbody, -1, dtype=np.int64)
         for i in range(n):
@@ -151,6 +159,7 @@ class World:
         self._ball_q, self._ball_d = ball.qposadr[0], ball.dofadr[0]
         self._ball_geom = m.geom("ball").id
         self._geom_moving[self._ball_geom] = True
+        self._geom_moving_u8 = self._geom_moving.astype(np.uint8)
         self._carpet_geom = m.geom("carpet").id
         # actuation constants, flattened over robots
         self._act_flat = self._act.reshape(-1)
@@ -162,13 +171,18 @@ class World:
         self._target = np.tile(np.asarray(STAND, dtype=float), (n, 1))
         self._stiffness = np.ones((n, NUM_JOINTS))
         self._limp = np.zeros(n, dtype=bool)
-        self._speed_fraction = np.zeros(n * NUM_JOINTS)
+        # the torque-speed line per (actuator, [lower, upper] force limit): the limits are
+        # signed_peak * clip(1 + qvel * signed_inv_speed, 0, 1) with the signs (-, +) and
+        # (+, -): lower -clip(1 + frac) peak, upper clip(1 - frac) peak, frac = qvel / max speed
+        self._dof_pairs = np.repeat(self._dof_flat, 2).reshape(-1, 2)
+        self._signed_inv_speed = self._inv_max_speed[:, None] * np.array([1.0, -1.0])
+        self._signed_peak = np.zeros((n * NUM_JOINTS, 2))
+        self._qvel_pairs = np.zeros((n * NUM_JOINTS, 2))
         self._lo_hi = np.zeros((n * NUM_JOINTS, 2))
         contiguous = np.array_equal(self._act_flat, np.arange(n * NUM_JOINTS)) and m.nu == n * NUM_JOINTS
-        if contiguous:   # the usual case: a plain slice write, no fancy indexing per step
-            self._set_forcerange = lambda lo_hi: m.actuator_forcerange.__setitem__(slice(None), lo_hi)
-        else:
-            self._set_forcerange = lambda lo_hi: m.actuator_forcerange.__setitem__(self._act_flat, lo_hi)
+        # the usual case: the limits are computed straight into the model's array
+        self._forcerange_out = m.actuator_forcerange if contiguous else None
+        self._opt = m.opt
 
     def _place_start(self) -> None:
         """Every robot in STAND at its start pose, soles flat on the carpet, ball placed."""
@@ -199,36 +213,48 @@ class World:
         """One 10 ms control tick. Robots absent from `actuators` keep their last command."""
         if actuators:
             rows, targets, stiffnesses = self._checked_frames(actuators)
-            self._target[rows], self._stiffness[rows] = targets, stiffnesses
+            if rows == self._all_rows:   # the usual case: every robot, in order
+                self._target[:], self._stiffness[:] = targets, stiffnesses
+            else:
+                self._target[rows], self._stiffness[rows] = targets, stiffnesses
         stiffness = np.where(self._limp[:, None], 0.0, self._stiffness).reshape(-1)
         self.data.ctrl[self._act_flat] = self._target.reshape(-1)
         peak = stiffness * self._full_force
-        m, d = self.model, self.data
+        m, d, opt = self.model, self.data, self._opt
         self._contacts.clear()
         self._ball_touched.clear()
-        flags = m.opt.disableflags & ~_SENSOR_OFF
-        frac = self._speed_fraction
+        # sensors are read once a tick: computing them (touch sensors scan every contact,
+        # the accelerometer needs body accelerations) only in the last physics step saves
+        # about a third of a step's time
+        flags = opt.disableflags & ~_SENSOR_OFF
+        last = self._substeps - 1
+        if last > 0:
+            opt.disableflags = flags | _SENSOR_OFF
+        limits = self._lo_hi if self._forcerange_out is None else self._forcerange_out
+        if self.physics.torque_speed_limit:
+            np.negative(peak, out=self._signed_peak[:, 0])
+            self._signed_peak[:, 1] = peak
+        else:
+            limits[:, 0], limits[:, 1] = -peak, peak
+        qvel, pairs = d.qvel, self._qvel_pairs
         for k in range(self._substeps):
-            # sensors are read once a tick: computing them (touch sensors scan every
-            # contact, the accelerometer needs body accelerations) only in the last
-            # physics step saves about a third of a step's time
-            m.opt.disableflags = flags if k == self._substeps - 1 else flags | _SENSOR_OFF
+            if k == last:
+                opt.disableflags = flags
             if self.physics.torque_speed_limit:
                 # torque along the motion falls with speed to 0 at the no-load speed;
                 # braking against the motion keeps the full torque
-                np.multiply(d.qvel.take(self._dof_flat), self._inv_max_speed, out=frac)
-                lo_hi = self._lo_hi
-                np.subtract(1.0, frac, out=lo_hi[:, 1])
-                np.add(1.0, frac, out=lo_hi[:, 0])
-                np.clip(lo_hi, 0.0, 1.0, out=lo_hi)
-                lo_hi *= peak[:, None]
-                lo_hi[:, 0] *= -1.0
-            else:
-                self._lo_hi[:, 0], self._lo_hi[:, 1] = -peak, peak
-            self._set_forcerange(self._lo_hi)
+                np.take(qvel, self._dof_pairs, out=pairs)
+                np.multiply(pairs, self._signed_inv_speed, out=limits)
+                limits += 1.0
+                np.maximum(limits, 0.0, out=limits)
+                np.minimum(limits, 1.0, out=limits)
+                limits *= self._signed_peak
+            if self._forcerange_out is None:
+                m.actuator_forcerange[self._act_flat] = limits
             mujoco.mj_step(m, d)
             self._collect_contacts()
         self.tick += 1
+        self._version += 1
 
     def settle(self, seconds: float) -> None:
         """Step without new commands for `seconds` (robots keep their last command)."""
@@ -239,17 +265,18 @@ class World:
                         ) -> tuple[list[int], np.ndarray, np.ndarray]:
         """Rows, targets and stiffnesses of all frames, every one checked before any is
         applied (one array check for all robots; a FrameError names the robot and field)."""
-        rows = []
-        for rid in actuators:
-            i = self._index.get(rid)
-            if i is None:
-                raise WorldError(f"actuators: robot {rid!r}; allowed: {[str(r) for r in self.robot_ids]}")
-            rows.append(i)
-        frames = list(actuators.values())
+        index = self._index
         try:
-            target = np.array([f.joint_target for f in frames], dtype=float)
-            stiffness = np.array([f.joint_stiffness for f in frames], dtype=float)
-            ok = (target.shape == stiffness.shape == (len(frames), NUM_JOINTS)
+            rows = [index[rid] for rid in actuators]
+        except KeyError as exc:
+            raise WorldError(f"actuators: robot {exc.args[0]!r}; "
+                             f"allowed: {[str(r) for r in self.robot_ids]}") from None
+        frames = list(actuators.values())
+        n = len(frames)
+        try:   # one conversion: targets in the first n rows, stiffnesses in the next n
+            both = np.array([f.joint_target for f in frames] + [f.joint_stiffness for f in frames], dtype=float)
+            target, stiffness = both[:n], both[n:]
+            ok = (both.shape == (2 * n, NUM_JOINTS)
                   and bool(((stiffness >= 0.0) & (stiffness <= 1.0) & (np.abs(target) <= 10.0)).all()))
         except (TypeError, ValueError):   # ragged: some frame has the wrong joint count
             ok = False
@@ -264,8 +291,9 @@ class World:
             return
         geoms = self.data.contact.geom[:ncon]
         # only contacts between two moving things matter (robot-robot, robot-ball); most
-        # are feet on the carpet, so one lookup rules them out
-        if not self._geom_moving.take(geoms).all(axis=1).any():
+        # are feet on the carpet, so one lookup rules them out: a pair's two 0/1 bytes
+        # read as one uint16 are 0x0101 only when both geoms move
+        if self._geom_moving_u8.take(geoms).view(np.uint16).max() != 0x0101:
             return
         owners = self._geom_robot.take(geoms)
         a, b = owners[:, 0], owners[:, 1]
@@ -283,18 +311,22 @@ class World:
     def sensor_frame(self, rid: RobotId) -> SensorFrame:
         """What the robot's hardware reads now: true values, no noise."""
         i = self._robot(rid)
-        d = self.data
-        s = d.sensordata
-        fsr = s[self._fsr[i]]
-        applied = 0.0 if self._limp[i] else self._stiffness[i]
+        if self._readings_version != self._version:
+            self._read_all()
+        joints, sensors, stiffness = self._readings
+        q, s = joints[i], sensors[i]                    # s: gyro, accelerometer, FSRs left, right
         return SensorFrame(
-            tick=self.tick, sim_time=self.sim_time,
-            joint_position=d.qpos[self._qadr[i]].tolist(),
-            joint_stiffness=(np.zeros(NUM_JOINTS) + applied).tolist(),
-            gyro=tuple(s[self._gyro[i]].tolist()),
-            accelerometer=tuple(s[self._acc[i]].tolist()),
-            fsr_left=tuple(fsr[:4].tolist()), fsr_right=tuple(fsr[4:].tolist()),
-            head_angles=(float(d.qpos[self._qadr[i, 0]]), float(d.qpos[self._qadr[i, 1]])))
+            tick=self.tick, sim_time=float(self.data.time), joint_position=list(q),
+            joint_stiffness=list(stiffness[i]), gyro=tuple(s[0:3]), accelerometer=tuple(s[3:6]),
+            fsr_left=tuple(s[6:10]), fsr_right=tuple(s[10:14]), head_angles=(q[0], q[1]))
+
+    def _read_all(self) -> None:
+        """Every robot's joint angles, IMU and FSR readings and applied stiffness (a
+        commanded -0.0 reads as 0.0), as lists: a tick asks for all of them."""
+        d = self.data
+        applied = np.where(self._limp[:, None], 0.0, self._stiffness + 0.0)
+        self._readings = (d.qpos[self._qadr].tolist(), d.sensordata[self._imu_fsr].tolist(), applied.tolist())
+        self._readings_version = self._version
 
     def robot_truth(self, rid: RobotId) -> RobotTruth:
         i = self._robot(rid)
@@ -302,6 +334,17 @@ class World:
         b, v = int(self._torso[i]), int(self._root_d[i])
         return robot_truth_from_state(d.xmat[b].tolist(), d.site_xpos[self._soles[i]].tolist(),
                                       d.xpos[b].tolist(), d.qvel[v:v + 3].tolist())
+
+    def robot_truths(self) -> dict[RobotId, RobotTruth]:
+        """Every robot's truth (robot_ids order), as robot_truth gives it, read from the
+        state in one pass: the referee view and the world state need all of them every tick."""
+        d = self.data
+        xmat = d.xmat[self._torso].tolist()
+        soles = d.site_xpos[self._soles].tolist()
+        torso = d.xpos[self._torso].tolist()
+        vel = d.qvel[self._root_vel].tolist()
+        return {rid: robot_truth_from_state(xmat[i], soles[i], torso[i], vel[i])
+                for i, rid in enumerate(self.robot_ids)}
 
     def ball_truth(self) -> BallTruth:
         q, v = self._ball_q, self._ball_d
@@ -326,11 +369,13 @@ class World:
     def set_limp(self, rid: RobotId, limp: bool) -> None:
         """All of the robot's stiffness 0 regardless of its commands (a dead process)."""
         self._limp[self._robot(rid)] = bool(limp)
+        self._version += 1
 
     def place_ball(self, xy: tuple[float, float], velocity_xy: tuple[float, float] = (0.0, 0.0)
                    ) -> tuple[float, float]:
         """Put the ball on the carpet at the free spot nearest to `xy`, rolling (not
         sliding) at `velocity_xy`. Returns where it was put."""
+        self._version += 1
         xy = _finite_pair("place_ball xy", xy)
         velocity_xy = _finite_pair("place_ball velocity_xy", velocity_xy)
         d = self.preset.field
@@ -353,6 +398,7 @@ class World:
         `joint_positions` (25, official order) as hands fold a limp robot into a stance.
         Returns the pose used."""
         i = self._robot(rid)
+        self._version += 1
         if joint_positions is not None:
             q = np.asarray(joint_positions, dtype=float)
             if q.shape != (NUM_JOINTS,) or not np.all(np.isfinite(q)):
@@ -389,6 +435,7 @@ class World:
             raise WorldError(f"robot: {rid!r}; allowed: {[str(r) for r in self.robot_ids]}") from None
 
     def _set_ball(self, xy, velocity_xy) -> None:
+        self._version += 1
         r = self.preset.field.ball_radius
         q, v = self._ball_q, self._ball_d
         self.data.qpos[q:q + 7] = [xy[0], xy[1], r, 1.0, 0.0, 0.0, 0.0]
@@ -399,6 +446,7 @@ class World:
 
     def _put_upright(self, i: int, pose: tuple[float, float, float]) -> None:
         """Root placed so the soles are level and just on the carpet under `pose`."""
+        self._version += 1
         m, d = self.model, self.data
         q0 = self._root_q[i]
         yaw = pose[2]
