@@ -47,6 +47,7 @@ from match.process_guard import batch_helper_threads
 from match.messages import Clock, Event, RobotHello, RobotState, WorldState, decoder, encode as encode_msg
 from match.wifi import WifiEmulator
 from match.world.ids import RobotId
+from match.world.inbox import Inbox
 from match.zenoh_session import open_session
 from robots.interface import (CAMERA_EVERY_TICKS, CONTROL_DT, FrameError, decode_actuator_frame, encode,
                               is_camera_tick, validate_actuator_frame)
@@ -170,7 +171,7 @@ class WorldServer:
         self.stop_requested = False
         self.rejected_total = 0
         self.events: list[Event] = []
-        self._inbox: queue.SimpleQueue = queue.SimpleQueue()
+        self._inbox = Inbox()
         self._decisions: queue.SimpleQueue = queue.SimpleQueue()
         self._team_out: list[tuple[int, int, int, bytes]] = []
         self._team_seq: dict[tuple[int, int], int] = {}
@@ -184,7 +185,7 @@ class WorldServer:
         self._pub_view = pub(self.keys.referee_view)
         self._pub_team_messages = pub(self.keys.team_messages)
         self._sub = session.declare_subscriber(
-            self.keys.robots_out, lambda s: self._inbox.put((str(s.key_expr), s.payload.to_bytes())))
+            self.keys.robots_out, lambda s: self._inbox.put(str(s.key_expr), s.payload.to_bytes()))
         self._sub_decision = session.declare_subscriber(
             self.keys.referee_decision, lambda s: self._decisions.put(s.payload.to_bytes()))
         self._last_state_slot = -1
@@ -201,11 +202,8 @@ class WorldServer:
             remaining = deadline - time.monotonic()
             if remaining <= 0 or self.stop_requested:
                 return False
-            try:
-                key, payload = self._inbox.get(timeout=min(remaining, 0.2))
-            except queue.Empty:
-                continue
-            self._handle(key, payload, -1, {}, set())
+            for key, payload in self._inbox.take(0, timeout=min(remaining, 0.2)):
+                self._handle(key, payload, -1, {}, set())
         while self.gc.enabled and not self._pub_view.matching_status.matching:
             if time.monotonic() > deadline or self.stop_requested:
                 return False
@@ -447,11 +445,10 @@ class WorldServer:
             remaining = deadline - time.monotonic()
             if remaining <= 0 or self.stop_requested:
                 break
-            try:
-                key, payload = self._inbox.get(timeout=remaining)
-            except queue.Empty:
-                break
-            self._handle(key, payload, k, frames, pending)
+            # one wake-up for the whole tick's frames (match/world/inbox.py); a late,
+            # rejected or foreign frame among them means waiting again for the rest
+            for key, payload in self._inbox.take(len(pending), timeout=remaining):
+                self._handle(key, payload, k, frames, pending)
         if not self.stop_requested:
             for rid in sorted(pending):
                 self._declare_dead(rid, f"no valid actuator frame for tick {k} within "
