@@ -26,6 +26,7 @@ MARGIN = 2.0           # m around the field lines: the carpet and beyond
 # one as seen from the field (left: +y at the +x goal and -y at the -x goal).
 POST_KINDS = ("post", "post_left", "post_right")
 KINDS = POST_KINDS + POINT_KINDS
+LINE_TABLE = len(KINDS)   # the nearest line's table follows the point kinds' in `nearest_flat`
 
 
 @dataclass(frozen=True)
@@ -51,6 +52,10 @@ class FeatureGrid:
     # + row * W + column) costs less than indexing three axes, every camera frame
     nearest_point_flat: np.ndarray    # (K * H * W,)
     nearest_line_flat: np.ndarray     # (H * W,)
+    # one table for both (the lines after the K point kinds, at offset LINE_TABLE * H * W):
+    # one lookup per camera frame for the point features and the segments' midpoints
+    nearest_flat: np.ndarray          # ((K + 1) * H * W,) as intp: its results index further
+    line_conj_over_len2: np.ndarray   # (S,) conj(line vector) / |line vector|^2: projection onto a line
 
     def landmarks(self, kind: str) -> np.ndarray:
         """(m, 2) the landmarks of one kind."""
@@ -117,4 +122,6 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
                        np.concatenate(angles), np.concatenate(periods),
                        nearest_line, a.copy(), ab, inv_len2, rows,
                        all_points[:, 0] + 1j * all_points[:, 1], a[:, 0] + 1j * a[:, 1], ab[:, 0] + 1j * ab[:, 1],
-                       nearest_point.ravel().copy(), nearest_line.ravel().copy())
+                       nearest_point.ravel().copy(), nearest_line.ravel().copy(),
+                       np.concatenate([nearest_point.ravel(), nearest_line.ravel()]).astype(np.intp),
+                       (ab[:, 0] - 1j * ab[:, 1]) * inv_len2)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robots.sensing.feature_grid import FeatureGrid
+from robots.sensing.feature_grid import LINE_TABLE, FeatureGrid
 from robots.sensing.field_features import ANGLE_PERIOD, POINT_KINDS
 from robots.sensing.projection import GroundPercepts
 
@@ -43,13 +43,16 @@ class ModelParams:
 class FrameObservations:
     """One camera frame's usable observations as arrays: P point features, S segments."""
     kinds: list[str]              # (P,) point kinds, as in feature_grid.KINDS
-    kind_codes: np.ndarray        # (P,) index into FeatureGrid.kind_index
     points: np.ndarray            # (P, 2) robot frame
     orientation: np.ndarray       # (P,) rad, robot frame; NaN when not known
-    orientation_std: np.ndarray   # (P,) rad
     segments: np.ndarray          # (S, 2, 2) end points, robot frame
-    seen: np.ndarray              # (P + 2S,) points, then first and second segment ends, x + iy
+    # x + iy, robot frame: the segments' midpoints (looked up only), then the points and
+    # the segments' first and second ends (compared): (S + P + 2S, 1)
+    ground: np.ndarray
+    look_offset: np.ndarray       # (S + P, 1) the looked-up rows' table in FeatureGrid.nearest_flat
     oriented: np.ndarray          # indices of the points with a known orientation
+    # rows for the oriented points: orientation + half period, period, half period, 1 / std
+    oriented_terms: np.ndarray    # (4, len(oriented), 1)
 
     @property
     def count(self) -> int:
@@ -83,27 +86,34 @@ def frame_observations(percepts: GroundPercepts, grid: FeatureGrid, prm: ModelPa
             known = (line.kind in ORIENTED_KINDS and line.point2_rel is not None
                      and math.isfinite(line.orientation))
             orient.append(float(line.orientation) if known else math.nan)
-    points = np.array(pts, dtype=float).reshape(-1, 2)
-    orientation = np.array(orient, dtype=float)
-    # x + iy of the points, then the segments' first and second ends: the (K, 2) floats
-    # viewed as complex (the same numbers as complex(x, y), without a Python loop of them)
-    ends = np.array(pts + [a for a, _ in segs] + [b for _, b in segs], dtype=float)
-    seen = ends.reshape(-1, 2).view(complex)[:, 0]
-    return FrameObservations(kinds, np.array([grid.kind_index[k] for k in kinds], dtype=np.intp),
-                             points, orientation,
-                             _orientation_std(pts, orient, prm, camera, extra_angle_std),
-                             np.array(segs, dtype=float).reshape(-1, 2, 2), seen,
-                             np.flatnonzero(np.isfinite(orientation)))
+    n_s, n_p = len(segs), len(pts)
+    # x + iy: the (K, 2) floats viewed as complex (the same numbers as complex(x, y),
+    # without a Python loop of them); the points and segments are views of them
+    mids = [((a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5) for a, b in segs]
+    ends = np.array(mids + pts + [a for a, _ in segs] + [b for _, b in segs], dtype=float).reshape(-1, 2)
+    ground = ends.view(complex)
+    hw = grid.shape[0] * grid.shape[1]
+    codes = [grid.kind_index[k] for k in kinds]
+    look_offset = np.array([LINE_TABLE * hw] * n_s + [c * hw for c in codes], dtype=np.intp).reshape(-1, 1)
+    std = _orientation_std(pts, orient, prm, camera, extra_angle_std)
+    known = [i for i, phi in enumerate(orient) if phi == phi]
+    half = [0.5 * ANGLE_PERIOD[kinds[i]] for i in known]
+    oriented_terms = np.array([[orient[i] + hh for i, hh in zip(known, half)],
+                               [2.0 * hh for hh in half], half,
+                               [1.0 / std[i] for i in known]], dtype=float).reshape(4, -1, 1)
+    return FrameObservations(kinds, ends[n_s:n_s + n_p], np.array(orient, dtype=float),
+                             ends[n_s + n_p:].reshape(2, n_s, 2).transpose(1, 0, 2), ground, look_offset,
+                             np.array(known, dtype=np.intp), oriented_terms)
 
 
 def _orientation_std(pts: list, orient: list, prm: ModelParams,
-                     camera: tuple[float, float, float], extra_angle_std: float) -> np.ndarray:
+                     camera: tuple[float, float, float], extra_angle_std: float) -> list[float]:
     """1-sigma of a corner's seen direction: its second point, 0.25 m away, moves with its
     own angle error (the camera-pose error the two points share cancels; motion blur does
     not), along the ray d^2/h and across it d times as far; what moves it across the arm
     turns the direction. In scalars: a frame has a few corners."""
     cx, cy, h = camera
-    out = []
+    out = []   # a list: the caller takes the few it needs
     for (x, y), phi in zip(pts, orient):
         if phi != phi:                    # NaN: no direction
             out.append(math.pi)
@@ -114,75 +124,126 @@ def _orientation_std(pts: list, orient: list, prm: ModelParams,
         rel = phi - math.atan2(ry, rx)    # the arm against the ray: radial error turns it by the sine
         s_perp = math.hypot(a * (d * d + h * h) / h * math.sin(rel), a * d * math.cos(rel))
         out.append(prm.orientation_floor + math.sqrt(2.0) * s_perp / ARM_LENGTH)
-    return np.array(out, dtype=float)
+    return out
 
 
 def observation_costs(poses: np.ndarray, obs: FrameObservations, grid: FeatureGrid,
                       prm: ModelParams, camera: tuple[float, float, float],
                       extra_angle_std: float = 0.0) -> np.ndarray:
     """(N, P + S) squared normalised errors of every observation for every pose (N, 3),
-    points first, then segments. Ground points as complex numbers x + iy: a pose's
-    rotation is one multiplication, which halves the numpy passes of the inner loop."""
+    points first, then segments."""
+    n = len(poses)
+    with_identity = np.zeros((n + 1, 3))
+    with_identity[:n] = poses
+    th = with_identity[:, 2]
+    return pose_costs(with_identity[:, :2].view(complex)[:, 0], unit_complex(th), th, obs, grid, prm,
+                      camera, extra_angle_std)[:, :n].T
+
+
+def unit_complex(th: np.ndarray) -> np.ndarray:
+    """exp(i theta) as cos + i sin: two real ufuncs (no float-to-complex cast)."""
+    out = np.empty(len(th), complex)
+    np.cos(th, out=out.real)
+    np.sin(th, out=out.imag)
+    return out
+
+
+def pose_costs(pos: np.ndarray, rot: np.ndarray, th: np.ndarray, obs: FrameObservations,
+               grid: FeatureGrid, prm: ModelParams, camera: tuple[float, float, float],
+               extra_angle_std: float = 0.0) -> np.ndarray:
+    """observation_costs transposed, (P + S, N), for poses given as pos = x + iy (N,),
+    rot = exp(i theta) (N,) and theta (N,), whose last is the identity (0, 0, 0): its
+    column carries the observations themselves (their distance and depression angle from
+    the camera, computed with the rest), its costs are not meaningful. Ground points as
+    complex numbers: a pose's rotation is one multiplication. Issue 5: the particles along the last axis, so that
+    every numpy call runs one long inner loop per feature (a frame's few features along
+    it would cost a loop start per particle), and a fixed number of calls per frame: one
+    grid lookup for points and segments, one arctan2 for both angles."""
     cx, cy, h = camera
-    th = poses[:, 2]
-    rot = np.exp(1j * th)[:, None]                     # (N, 1)
-    pos = (poses[:, 0] + 1j * poses[:, 1])[:, None]
     n_p, n_s = len(obs.points), len(obs.segments)
-    o = obs.seen
-    f = pos + rot * o                                  # (N, P + 2S) team frame
-    q = np.empty_like(f)                               # the map point each is compared with
-    # one grid lookup for the point features and the segments' midpoints
-    look = f[:, :n_p] if not n_s else np.concatenate(
-        [f[:, :n_p], 0.5 * (f[:, n_p:n_p + n_s] + f[:, n_p + n_s:])], axis=1)
-    cell = grid.flat_cells(look.real, look.imag)
-    idx = None
+    k = n_p + 2 * n_s
+    ground = obs.ground
+    f = ground * rot
+    f += pos                                           # (S + P + 2S, N) team frame
+    # the grid cells of the midpoints and the points: (x, y) - origin in cells, clipped,
+    # as the flat index into the table of each one's kind
+    cell = f[:n_s + n_p] - complex(grid.x0, grid.y0)
+    xy = cell.view(float)                              # (S + P, 2N): x, y, x, y ...
+    xy *= 1.0 / grid.cell
+    ci = xy.astype(np.intp)
+    np.maximum(ci, 0, out=ci)
+    col, row = ci[:, 0::2], ci[:, 1::2]
+    np.minimum(col, grid.shape[1] - 1, out=col)
+    np.minimum(row, grid.shape[0] - 1, out=row)
+    flat = row * grid.shape[1]
+    flat += col
+    flat += obs.look_offset
+    near = grid.nearest_flat.take(flat)                # (S + P, N)
+    q = np.empty((k, len(pos)), complex)               # the map point each is compared with
     if n_p:
-        # the flat index: kind * H * W + row * W + column
-        idx = grid.nearest_point_flat[cell[:, :n_p] + obs.kind_codes * (grid.shape[0] * grid.shape[1])]
-        q[:, :n_p] = grid.points_complex[idx]
+        grid.points_complex.take(near[n_s:], out=q[:n_p])
     if n_s:
-        line = grid.nearest_line_flat[cell[:, n_p:]]
-        line = np.concatenate([line, line], axis=1)    # both end points against the same line
-        a, ab = grid.line_start_complex[line], grid.line_vector_complex[line]
-        t = ((f[:, n_p:] - a) * ab.conj()).real
-        t *= grid.line_inv_len2[line]
-        np.minimum(t, 1.0, out=t)
-        np.maximum(t, 0.0, out=t)
-        q[:, n_p:] = a + t * ab
-    cam = cx + 1j * cy
+        # both end points against the line nearest to the midpoint, each against its
+        # closest point on it
+        line = near[:n_s]
+        a = grid.line_start_complex.take(line)         # (S, N) for (2, S, N) ends
+        t = f[n_s + n_p:].reshape(2, n_s, -1) - a
+        t *= grid.line_conj_over_len2.take(line)
+        t_real = t.real                                # t stays complex (imaginary part 0):
+        np.minimum(t_real, 1.0, out=t_real)            # no float-to-complex cast below
+        np.maximum(t_real, 0.0, out=t_real)
+        t.imag = 0.0
+        q_seg = q[n_p:].reshape(2, n_s, -1)
+        np.multiply(t, grid.line_vector_complex.take(line), out=q_seg)
+        q_seg += a
+    q[:, -1:] = ground[n_s:]                           # the identity's column: the observations
     q -= pos
     q *= rot.conj()
-    q -= cam                                           # robot frame, from the camera
-    v = o - cam
-    d_o = np.maximum(np.abs(v), 1e-6)
+    q -= complex(cx, cy)                               # robot frame, from the camera
+    # one arctan2 for both angles: the map point's depression angle atan(h / d_p) and its
+    # bearing seen along the observed one (the angle of q * conj(v), v = q[:, -1])
+    z = np.empty((2, k, len(pos)), complex)
+    z_psi, z_b = z
+    d_p = z_psi.real
+    np.abs(q, out=d_p)
+    d_o = d_p[:, -1:]                                  # (K, 1) the observations' distances
+    np.maximum(d_o, 1e-6, out=d_o)
+    z_psi.imag = h
+    np.multiply(q, q[:, -1:].conj(), out=z_b)
+    ang = np.arctan2(z.imag, z.real)
+    a_psi = ang[0]
+    a_psi -= a_psi[:, -1:]                             # depression: minus the seen one's
+    # 1 / sigma of the depression angle and of the bearing, of each observation (K, 1):
+    # angle_std + obs_std_base h / (d^2 + h^2) and angle_std + obs_std_base / d
     a_std = prm.angle_std + extra_angle_std
-    s_psi = a_std + prm.obs_std_base * h / (d_o * d_o + h * h)
-    s_b = a_std + prm.obs_std_base / d_o
-    d_p = np.abs(q)
-    # depression-angle difference atan(h/d_o) - atan(h/d_p) as one arctan2, and the
-    # bearing of the map point seen along the observed one
-    dpsi = np.arctan2(h * (d_o - d_p), d_p * d_o + h * h)
-    dpsi /= s_psi
-    dpsi *= dpsi
-    z = q * v.conj()
-    db = np.arctan2(z.imag, z.real)
-    db /= s_b
-    db *= db
-    cost = dpsi
-    cost += db
-    if n_p and idx is not None:
-        known = obs.oriented
-        if len(known):
-            k_idx = idx[:, known]
-            period = grid.point_period[k_idx]
-            err = obs.orientation[known] - (grid.point_angle[k_idx] - th[:, None])
-            err = np.remainder(err + 0.5 * period, period) - 0.5 * period
-            # truncated: a corner whose direction came out wrong (far, blurred, half
-            # occluded) still counts by its position
-            cost[:, known] += np.minimum((err / obs.orientation_std[known]) ** 2, prm.orientation_cost_cap)
+    inv = np.empty((2, k, 1))
+    np.multiply(d_o, d_o, out=inv[0])
+    inv[0] += h * h
+    np.divide(prm.obs_std_base * h, inv[0], out=inv[0])
+    np.divide(prm.obs_std_base, d_o, out=inv[1])
+    inv += a_std
+    np.divide(1.0, inv, out=inv)
+    if n_s:
+        inv[:, n_p:] *= math.sqrt(0.5)                 # a segment's two ends average
+    ang *= inv
+    ang *= ang
+    cost = a_psi
+    cost += ang[1]
+    known = obs.oriented
+    if len(known):
+        plus_half, period, half, inv_std = obs.oriented_terms
+        # seen minus map direction (team frame), wrapped to +-half the kind's period
+        err = plus_half + th
+        err -= grid.point_angle.take(near[known + n_s])
+        np.remainder(err, period, out=err)
+        err -= half
+        err *= inv_std
+        err *= err
+        # truncated: a corner whose direction came out wrong (far, blurred, half
+        # occluded) still counts by its position
+        np.minimum(err, prm.orientation_cost_cap, out=err)
+        cost[known] += err
     if not n_s:
         return cost
-    out = cost[:, :n_p + n_s]
-    out[:, n_p:] += cost[:, n_p + n_s:]
-    out[:, n_p:] *= 0.5
-    return out
+    cost[n_p:n_p + n_s] += cost[n_p + n_s:]            # a segment: its two ends' mean (halved above)
+    return cost[:n_p + n_s]

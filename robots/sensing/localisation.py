@@ -35,8 +35,7 @@ import numpy as np
 
 from field.presets import FieldDims
 from robots.sensing.feature_grid import FeatureGrid, feature_grid
-from robots.sensing.feature_likelihood import (ModelParams, frame_observations,
-                                               observation_costs)
+from robots.sensing.feature_likelihood import ModelParams, frame_observations, pose_costs, unit_complex
 from robots.sensing.field_features import ANGLE_PERIOD, FieldFeatures, field_features
 from robots.sensing.projection import GroundPercepts
 
@@ -125,6 +124,11 @@ def _wrap(a):
     np.remainder(out, 2 * np.pi, out=out)
     out -= np.pi
     return out
+
+
+def _xy(poses: np.ndarray) -> np.ndarray:
+    """(N,) x + iy of C-contiguous (N, 3) poses, a view (writes move the poses)."""
+    return poses[:, :2].view(complex)[:, 0]
 
 
 def _mirror(poses: np.ndarray) -> np.ndarray:
@@ -259,15 +263,20 @@ class Localisation:
             return
         prm = self.params
         n = len(self.p)
+        vx, vy, vt = self._odo_var
         noise = self.rng.standard_normal((3, n))
-        noise *= np.sqrt(self._odo_var)[:, None]
-        ndx, ndy = noise[0], noise[1]
-        ndx += dx
-        ndy += dy
-        c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
-        self.p[:, 0] += c * ndx - s * ndy
-        self.p[:, 1] += s * ndx + c * ndy
-        self.p[:, 2] = _wrap(self.p[:, 2] + dth + noise[2])
+        # per row: sigma, then the mean (few calls on whole arrays: issue 5)
+        col = np.array(((math.sqrt(vx), dx), (math.sqrt(vy), dy), (math.sqrt(vt), dth)))
+        noise *= col[:, :1]
+        noise += col[:, 1:]
+        step = np.ascontiguousarray(noise[:2].T).view(complex)[:, 0]   # dx + i dy, robot frame
+        th = self.p[:, 2]
+        step *= unit_complex(th)
+        _xy(self.p)[:] += step
+        th += noise[2]
+        th += np.pi                  # _wrap in place
+        np.remainder(th, 2 * np.pi, out=th)
+        th -= np.pi
         a = self._anchor
         if a is not None:   # the side belief moves with the robot, less sure with every metre
             ax, ay, at = a.pose
@@ -296,12 +305,6 @@ class Localisation:
         a = prm.angle_std + self._extra_angle_std
         return math.sqrt((prm.obs_std_base + a * d * d / prm.camera_height) * (prm.obs_std_base + a * d))
 
-    def _to_team(self, rel) -> np.ndarray:
-        """(N, 2): the robot-relative point placed through every particle."""
-        c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
-        return np.stack([self.p[:, 0] + c * rel[0] - s * rel[1],
-                         self.p[:, 1] + s * rel[0] + c * rel[1]], 1)
-
     def update(self, percepts: GroundPercepts,
                ball_rel: tuple[float, float] | None = None,
                team_ball: tuple[tuple[float, float], float] | None = None,
@@ -320,23 +323,33 @@ class Localisation:
         obs = frame_observations(percepts, self.grid, self._model, self._camera, extra_angle_std)
         n = len(self.p)
         with_ball = ball_rel is not None and team_ball is not None
+        rot = None          # exp(i theta) of the particles, while they stay as they are
         if obs.count:
             if not with_ball:
                 self._reflect_to_anchor()
             est = self._estimate.pose_field
-            # The estimate rides along as row n: how much of the frame it explains.
-            poses = np.empty((n + 1, 3))
+            # The estimate rides along as row n: how much of the frame it explains; the
+            # identity as row n + 1 (see pose_costs).
+            poses = np.empty((n + 2, 3))
             poses[:n] = self.p
             poses[n] = est
-            cost = observation_costs(poses, obs, self.grid, self._model, self._camera, extra_angle_std)
-            lik_f = cost[:n] * -0.5          # log(floor + exp(-cost / 2)), in place
+            poses[n + 1] = 0.0
+            th = poses[:, 2]
+            rot = unit_complex(th)
+            cost = pose_costs(_xy(poses), rot, th, obs, self.grid, self._model,
+                              self._camera, extra_angle_std)     # (features, particles)
+            rot = rot[:n]
+            # Per particle the product over features of floor + exp(-cost / 2) (a few dozen
+            # factors >= floor: no underflow), so the weights are updated as products, not
+            # as sums of logs (fewer numpy calls: issue 5).
+            lik_f = cost[:, :n] * -0.5
             np.exp(lik_f, out=lik_f)
             lik_f += prm.outlier_floor
-            loglik = np.log(lik_f, out=lik_f).sum(1)
-            explained = int(np.count_nonzero(cost[n] < prm.quality_gate ** 2))
+            lik_prod = np.multiply.reduce(lik_f, axis=0)
+            explained = int(np.count_nonzero(cost[:, n] < prm.quality_gate ** 2))
             m = obs.count
-            lik = np.exp(loglik / m)         # per feature: independent of how many were seen
-            w_avg = float((self.w * lik).sum())
+            lik = lik_prod ** (1.0 / m)      # per feature: independent of how many were seen
+            w_avg = float(np.dot(self.w, lik))
             if self._w_slow is None:
                 self._w_slow = self._w_fast = w_avg
             self._w_slow += prm.alpha_slow * (w_avg - self._w_slow)
@@ -345,25 +358,30 @@ class Localisation:
             self.slow_quality += prm.slow_quality_alpha * (explained / m - self.slow_quality)
             # The features of one image share its camera-pose error (tilt, head angles):
             # they are not independent, so an image counts as sqrt(n) of them.
-            logw = np.log(self.w + 1e-300) + loglik / math.sqrt(m)
+            w = self.w + 1e-300
+            w *= lik_prod ** (1.0 / math.sqrt(m))
             self._ball_now = None
             if with_ball:
                 (tbx, tby), tb_std = team_ball
-                q = self._to_team(ball_rel)
                 s2 = tb_std ** 2 + prm.team_ball_extra_std ** 2 + self._std(ball_rel) ** 2
                 self._ball_now = (tuple(ball_rel), ((tbx, tby), s2))
-                d2 = (q[:, 0] - tbx) ** 2 + (q[:, 1] - tby) ** 2
-                logw += np.log(prm.team_ball_floor + np.exp(-d2 / (2 * s2)))
+                # the own ball placed through every particle, against the team ball
+                d2 = np.abs(_xy(self.p) + rot * complex(ball_rel[0], ball_rel[1]) - complex(tbx, tby))
+                d2 *= d2
+                d2 *= -1.0 / (2 * s2)
+                np.exp(d2, out=d2)
+                d2 += prm.team_ball_floor
+                w *= d2
                 if self._anchor is not None:
                     # The team ball decides the side: the anchor only keeps a mirror
                     # cluster at a fifth of its weight per image.
-                    logw += np.log(1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p))
-            logw -= logw.max()
-            self.w = np.exp(logw, out=logw)
-            self.w /= self.w.sum()
-            self._resample(obs)
+                    w *= 1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p)
+            w /= np.add.reduce(w)
+            self.w = w
+            if self._resample(obs):
+                rot = None
         previous = self._estimate.pose_field
-        self._estimate = self._compute_estimate()
+        self._estimate = self._compute_estimate(rot)
         if obs.count:
             x, y, th = self._estimate.pose_field
             jumped = (math.dist((x, y), previous[:2]) > prm.jump_distance
@@ -406,23 +424,25 @@ class Localisation:
                                       and self._confirmed >= prm.own_half_release_frames):
             self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
 
+    @staticmethod
+    def _distance2(poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
+        """d^2 = ((x - cx)^2 + (y - cy)^2) / std_xy^2 + 2 (1 - cos(theta - ct)) / std_theta^2
+        of poses against a centre pose, in the anchor's sigmas (2 (1 - cos) for the squared
+        angle: no wrap, the same near 0)."""
+        cx, cy, ct = centre
+        d2 = np.abs(np.ascontiguousarray(poses)[:, :2].view(complex)[:, 0] - complex(cx, cy))
+        d2 *= d2
+        d2 *= 1.0 / a.std_xy ** 2
+        k = 2.0 / a.std_theta ** 2
+        ang = np.cos(poses[:, 2] - ct)
+        ang *= -k
+        d2 += ang
+        d2 += k
+        return d2
+
     def _closeness(self, poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
         """exp(-d^2/2) of poses against a centre pose, in the anchor's sigmas."""
-        cx, cy, ct = centre
-        # in place: the same operations as the expression d2 = ((x - cx)^2 + (y - cy)^2)
-        # / std_xy^2 + 2 (1 - cos(theta - ct)) / std_theta^2, fewer temporaries
-        d2 = poses[:, 0] - cx
-        d2 *= d2
-        dy = poses[:, 1] - cy
-        dy *= dy
-        d2 += dy
-        d2 *= 1.0 / a.std_xy ** 2
-        # 2 (1 - cos) for the squared angle: no wrap, the same near 0
-        ang = poses[:, 2] - ct
-        np.cos(ang, out=ang)
-        np.subtract(1.0, ang, out=ang)
-        ang *= 2.0 / a.std_theta ** 2
-        d2 += ang
+        d2 = self._distance2(poses, centre, a)
         d2 *= -0.5
         return np.exp(d2, out=d2)
 
@@ -436,14 +456,16 @@ class Localisation:
 
     def _reflect_to_anchor(self) -> None:
         """Particles closer to the anchor's mirror than to the anchor take their mirror
-        image: it explains every feature as well, and the side belief prefers it."""
+        image: it explains every feature as well, and the side belief prefers it. (In
+        d^2: closeness exp(-d^2 / 2) > reflect_closeness is d^2 < -2 ln reflect_closeness.)"""
         a = self._anchor
         if a is None:
             return
-        mirror = self._mirror_closeness(self.p)
-        near = np.flatnonzero(mirror > self.params.reflect_closeness)
+        ax, ay, at = a.pose
+        mirror = self._distance2(self.p, (-ax, -ay, at + math.pi), a)
+        near = (mirror < -2.0 * math.log(self.params.reflect_closeness)).nonzero()[0]
         if len(near):
-            flip = near[mirror[near] > self._closeness(self.p[near], a.pose, a)]
+            flip = near[mirror[near] < self._distance2(self.p[near], a.pose, a)]
             self.p[flip] = _mirror(self.p[flip])
 
     # ---- resampling and new particles -------------------------------------------------
@@ -455,11 +477,12 @@ class Localisation:
                  and self.slow_quality > prm.lost_quality)
         return prm.particles_tracking if tight else prm.particles
 
-    def _resample(self, obs) -> None:
+    def _resample(self, obs) -> bool:
+        """Whether the particles were drawn anew."""
         prm = self.params
         n = len(self.p)
         target = self._target_particles()
-        ess = 1.0 / float((self.w ** 2).sum())
+        ess = 1.0 / float(np.dot(self.w, self.w))
         inject = 0.0
         if self.slow_quality < prm.inject_quality:
             # Only a robot whose estimate has not explained what it sees for a while gets
@@ -469,7 +492,7 @@ class Localisation:
                 ratio = self._w_fast / (prm.inject_ratio * self._w_slow)
                 inject = max(inject, min(prm.inject_max_fraction, 1.0 - ratio))
         if ess > n / 2 and inject == 0.0 and target >= n:
-            return
+            return False
         # Low-variance resampling, to the particle count the state calls for.
         positions = (self.rng.random() + np.arange(target)) / target
         idx = np.searchsorted(np.cumsum(self.w), positions).clip(0, n - 1)
@@ -483,6 +506,7 @@ class Localisation:
             if len(new):
                 slots = self.rng.choice(target, len(new), replace=False)
                 self.p[slots] = new
+        return True
 
     def _proposals(self, obs, k: int) -> np.ndarray:
         """Poses that explain the current observations: from pairs of point features
@@ -563,11 +587,13 @@ class Localisation:
         return w / w.sum()
 
     # ---- the estimate -----------------------------------------------------------------
-    def _compute_estimate(self) -> LocalisationEstimate:
+    def _compute_estimate(self, rot: np.ndarray | None = None) -> LocalisationEstimate:
+        """rot: exp(i theta) of the particles if the caller has it."""
         prm = self.params
         n = len(self.p)
-        x_all, y_all = self.p[:, 0], self.p[:, 1]
-        c_all, s_all = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
+        xy = _xy(self.p)
+        if rot is None:
+            rot = unit_complex(self.p[:, 2])
         cos_r = math.cos(prm.cluster_angle)
         prev = getattr(self, "_estimate", None)
         members, mass_best = None, 0.0
@@ -575,20 +601,16 @@ class Localisation:
             # Hysteresis: stay with the cluster around the previous estimate unless another
             # clearly outweighs it (mirrored clusters weigh the same).
             px, py, pt = prev.pose_field
-            # (x - px)^2 + (y - py)^2 < r^2 and cos(theta - pt) > cos_r, in place
-            d2 = x_all - px
-            d2 *= d2
-            dy = y_all - py
-            dy *= dy
-            d2 += dy
-            keep = d2 < prm.cluster_radius ** 2
-            cos_d = c_all * math.cos(pt)
-            cos_d += s_all * math.sin(pt)
-            keep &= cos_d > cos_r
-            keep_mass = float(self.w[keep].sum())
+            # |(x, y) - prev| < r and cos(theta - pt) > cos_r
+            keep = np.abs(xy - complex(px, py)) < prm.cluster_radius
+            cos_d = rot * complex(math.cos(pt), -math.sin(pt))
+            keep &= cos_d.real > cos_r
+            keep_mass = float(np.add.reduce(self.w, where=keep))
             if keep_mass > 1.0 / prm.switch_ratio:
                 members, mass_best = keep, keep_mass   # no other cluster can outweigh it
         if members is None:
+            x_all, y_all = self.p[:, 0], self.p[:, 1]
+            c_all, s_all = rot.real, rot.imag
             seeds = self.rng.choice(n, min(n, 40), replace=False, p=self.w)
             dxy = (x_all[seeds, None] - x_all[None, :]) ** 2 + (y_all[seeds, None] - y_all[None, :]) ** 2
             # |wrap(a - b)| < r is cos(a - b) > cos(r) for r < pi: no wrap of the 40 x N angles
@@ -599,15 +621,19 @@ class Localisation:
             members, mass_best = near[best], float(mass[best])
             if prev is not None and keep_mass > 0.05 and mass_best < prm.switch_ratio * keep_mass:
                 members, mass_best = keep, keep_mass
+        # the members' weighted means (their weights sum to mass_best), all in one product
         w = self.w * members
-        w /= w.sum()
-        x = float(w @ x_all)
-        y = float(w @ y_all)
-        ws, wc = float(w @ s_all), float(w @ c_all)
+        x, y, _ = (w @ self.p).tolist()
+        mean_rot = complex(np.dot(w, rot))
+        wc, ws = mean_rot.real, mean_rot.imag
+        x /= mass_best
+        y /= mass_best
         th = math.atan2(ws, wc)
-        sxy = math.sqrt(float(w @ ((x_all - x) ** 2 + (y_all - y) ** 2)) / 2.0)
+        d = np.abs(xy - complex(x, y))
+        d *= d
+        sxy = math.sqrt(float(np.dot(w, d)) / mass_best / 2.0)
         # circular spread from the mean resultant length: no wrap of N angles
-        r = math.hypot(ws, wc)
+        r = math.hypot(ws, wc) / mass_best
         sth = math.sqrt(max(0.0, -2.0 * math.log(max(r, 1e-12))))
         lost = (self.quality < prm.lost_quality or sxy > prm.lost_std_xy
                 or mass_best < prm.lost_cluster_weight)
