@@ -158,10 +158,11 @@ class WorldServer:
         self.slots = {rid: RobotSlot(rid) for rid in world.robot_ids}
         self.robot_ids = frozenset(self.slots)
         self._sorted_ids = sorted(self.slots)
-        # the order of the sensor frames on each tick of the camera cycle: robots with a
-        # camera frame on the tick first (they have the most to compute: localisation),
-        # as in lockstep the tick waits for the last robot
-        self._input_order = [sorted(self.slots, key=lambda r: (not is_camera_tick(k, r.team, r.number), r))
+        # the order of the sensor frames on each tick of the camera cycle: robots without a
+        # camera frame on the tick first. Their frames are ready at once, so the other core
+        # starts on robots while the world renders the camera robots' percepts; camera
+        # robots first left it idle for that time (7v7, interleaved: RTF 0.96 -> 1.11)
+        self._input_order = [sorted(self.slots, key=lambda r: (is_camera_tick(k, r.team, r.number), r))
                              for k in range(CAMERA_EVERY_TICKS)]
         members: dict[int, list[int]] = {0: [], 1: []}
         for rid in world.robot_ids:
