@@ -240,7 +240,7 @@ class WorldServer:
             k = self.world.tick
             t0 = time.perf_counter()
             self._admit()
-            truths = self._truths()
+            truths = self.world.robot_truths()
             self._fall_events(truths)
             refereed = self.gc.enabled and self.gc.alive
             if refereed:
@@ -310,12 +310,6 @@ class WorldServer:
                     self._emit(self._event("robot_revived", slot.rid, {"pid": slot.pid}))
             elif slot.hello_pid is not None:
                 slot.hello_pid = None  # a repeated hello of a live robot
-
-    def _truths(self) -> dict:
-        """Every robot's truth now (one pass over the world state when the world offers it)."""
-        if hasattr(self.world, "robot_truths"):
-            return self.world.robot_truths()
-        return {rid: self.world.robot_truth(rid) for rid in self.slots}
 
     def _fall_events(self, truths: dict) -> None:
         for rid, truth in truths.items():
