@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 
 import mujoco
 import numpy as np
@@ -149,6 +148,8 @@ class Cameras:
         self._fov = (CAMERA_FOV[0] / 2, CAMERA_FOV[1] / 2)
         self._fov_tan = (math.tan(self._fov[0]), math.tan(self._fov[1]))
         self._build_rows()
+        self._max_fp = max(config.ball.false_positive_rate, config.post.false_positive_rate,
+                           config.point.false_positive_rate, config.robot.false_positive_rate)
         self._layout = {ph: self._batch_layout(group) for ph, group in self._groups.items()}
         self._key = b""
         self._batches: dict[int, tuple[bytes, dict[int, Percepts]]] = {}   # phase -> (world key, frames)
@@ -163,7 +164,8 @@ class Cameras:
             group=group, robots=group.tolist(), sites=self._sites[group].reshape(-1), cam_robot=cam_robot,
             self_entry=np.arange(n_cams) * n_rows + 1 + cam_robot,
             plane_offset=(np.arange(4) * n_cams * n_rows)[:, None],
-            rays_from=np.tile(self._rays_from, n_cams), heads=self._head_body_ids[group],
+            rays_from=np.tile(self._rays_from, n_cams),
+            head_spin=self._head_body_ids[group][:, None] * 6 + np.arange(3),
             edges=2 * np.arange(len(group) + 1), w=w)
 
     # ---- the point table ---------------------------------------------------------------
@@ -230,9 +232,11 @@ class Cameras:
         # rays per category are cast from this many entries in one image: targets always,
         # second points never, the circle from circle_min_visible samples, lines from 2
         self._rays_from = np.array([0, 1 << 30, cfg.circle_min_visible, 2])
-        # every row's noise: near range, 1 / (max - near), p_near, p_at_max - p_near, angle std, per m
-        self._noise = np.array([(rw.near_range, 1.0 / max(rw.max_range - rw.near_range, 1e-9), rw.p_near,
-                                 rw.p_at_max - rw.p_near, rw.angle_std, rw.angle_std_per_metre) for rw in rows])
+        # every row's noise, one line of this (6, N) table a quantity: near range, 1 / (max - near),
+        # p_near, p_at_max - p_near, angle std, per m
+        self._noise_t = np.array([(rw.near_range, 1.0 / max(rw.max_range - rw.near_range, 1e-9), rw.p_near,
+                                   rw.p_at_max - rw.p_near, rw.angle_std, rw.angle_std_per_metre)
+                                  for rw in rows]).T.copy()
         # line samples: whether the next row is on the same line, distance along the line
         same = np.zeros(len(pts), dtype=bool)
         same[:-1] = self._line_of[1:] == self._line_of[:-1]
@@ -254,11 +258,11 @@ class Cameras:
         self._pts[0] = ball
         self._ray[0] = ball
         n = len(self._robot_ids)
-        soles = d.site_xpos[self._soles]
-        feet = (soles[:, 0] + soles[:, 1]) * 0.5
+        site_xpos = d.site_xpos
+        feet = (site_xpos.take(self._soles[:, 0], axis=0) + site_xpos.take(self._soles[:, 1], axis=0)) * 0.5
         feet[:, 2] = 0.0
         self._pts[1:1 + n] = feet
-        self._ray[1:1 + n] = d.xpos[self._torso]
+        self._ray[1:1 + n] = d.xpos.take(self._torso, axis=0)
         moving = self._pts[:1 + n]
         self._pts_aug_t[:3, :1 + n] = moving.T
         self._pts_aug_t[4, :1 + n] = moving[:, 0] * moving[:, 0] + moving[:, 1] * moving[:, 1]
@@ -295,8 +299,8 @@ class Cameras:
         d = self.world.data
         sites = b.sites                                    # camera 2j + c: camera c of group[j]
         n_cams, n_rows = len(sites), len(self._pts)
-        pos = d.site_xpos[sites]                           # (C, 3)
-        rot = d.site_xmat[sites].reshape(-1, 3, 3)
+        pos = d.site_xpos.take(sites, axis=0)              # (C, 3); take: cheaper than fancy indexing
+        rot = d.site_xmat.take(sites, axis=0).reshape(-1, 3, 3)
         cam_robot = b.cam_robot
         origin_cam = -np.einsum("cj,cjk->ck", pos, rot)    # the world origin in each camera frame
         # one product for every row in every camera: rows c, C + c, 2C + c the camera-frame
@@ -311,25 +315,21 @@ class Cameras:
         # image-plane angles |atan(y/x)| < half FOV compared as tangents (x > 0 follows)
         mask = ((np.abs(q[n_cams:2 * n_cams]) < self._fov_tan[0] * x)
                 & (np.abs(q[2 * n_cams:3 * n_cams]) < self._fov_tan[1] * x) & (g2 <= self._range2))
-        np.put(mask, b.self_entry, False)                  # a robot does not see itself
-        entry = np.flatnonzero(mask)                       # camera-major, rows ascending
-        cam = entry // n_rows
-        row = entry - cam * n_rows
-        cat = self._cat[row]
-        # x, y, z and squared ground distance of every entry: one gather from q's 4 planes
-        xs, ys, zs, g2s = q.take(entry + b.plane_offset)
+        mask.put(b.self_entry, False)                      # a robot does not see itself
+        entry = mask.reshape(-1).nonzero()[0]              # camera-major, rows ascending
+        cam, row = np.divmod(entry, n_rows)
+        cat = self._cat.take(row)
         # rays: targets; circle samples where enough are in view; line samples where 2 are
         cam_cat = cam * 4 + cat
         counts = np.bincount(cam_cat, minlength=4 * n_cams)
-        visible = (counts >= b.rays_from)[cam_cat]
-        rays = np.flatnonzero(visible)
-        ray_rows = row[rays]
-        own = self._own[ray_rows]
-        visible[rays] = self.occlusion.clear(pos, rot, cam_robot, self._fov_tan, cam[rays], self._ray[ray_rows],
-                                             own[:, 0], own[:, 1], own[:, 2])
-        view = _View(cam=cam, row=row, cat=cat, visible=visible, ground=np.sqrt(g2s),
-                     yaw=np.arctan2(ys, xs).tolist(), pitch=np.arctan2(-zs, np.sqrt(xs * xs + ys * ys)).tolist(),
-                     pos=pos, rot=rot, centre=origin_cam, q=q, mask=mask, entry=entry)
+        visible = (counts >= b.rays_from).take(cam_cat)
+        rays = visible.nonzero()[0]
+        ray_rows = row.take(rays)
+        own = self._own.take(ray_rows, axis=0)
+        visible[rays] = self.occlusion.clear(pos, w[:3, :, :4].reshape(3 * n_cams, 4), cam_robot, cam.take(rays),
+                                             self._ray.take(ray_rows, axis=0), own[:, 0], own[:, 1], own[:, 2])
+        view = _View(cam=cam, row=row, cat=cat, visible=visible, pos=pos, rot=rot, centre=origin_cam,
+                     q=q, mask=mask, entry=entry, plane_offset=b.plane_offset)
         return self._detections(b, view)
 
     # ---- detections --------------------------------------------------------------------
@@ -338,41 +338,48 @@ class Cameras:
         positives, from the robot's own Generator."""
         cfg = self.config
         perfect = cfg.perfect
-        group = b.group
-        n_robots = len(group)
+        n_robots = len(b.robots)
         # the batch's candidate detections: visible targets, circles, line runs
         seen_cat = np.where(v.visible, v.cat, -1)          # the category of visible entries
-        tgt = np.flatnonzero(seen_cat == _TARGET)
-        t_cam, t_rows, t_ground = v.cam[tgt], v.row[tgt], v.ground[tgt]
+        tgt = (seen_cat == _TARGET).nonzero()[0]
+        t_cam, t_rows = v.cam.take(tgt), v.row.take(tgt)
         circles = self._circles(v, seen_cat)
-        runs = self._runs(v, seen_cat)
-        t_at = np.searchsorted(t_cam, b.edges).tolist()
-        r_at = np.searchsorted(runs[0], b.edges).tolist()
-        targets = list(zip(tgt.tolist(), t_cam.tolist(), t_rows.tolist(), t_ground.tolist()))
-        run_list = list(zip(*(a.tolist() for a in runs)))
+        r_cam, r_first, r_last, r_mid = self._runs(v, seen_cat)
+        n_tgt, n_run = len(tgt), len(r_cam)
+        # angles and ground distances of just the entries read: the targets, the runs'
+        # middles (their noise), the runs' ends; one gather from q's 4 planes
+        xe, ye, ze, g2 = v.q.take(v.entry.take(np.concatenate((tgt, r_mid, r_first, r_last))) + v.plane_offset)
+        ground = np.sqrt(g2)
+        ends = _Ends(yaw=np.arctan2(ye, xe).tolist(), pitch=np.arctan2(-ze, np.sqrt(xe * xe + ye * ye)).tolist(),
+                     ground=ground.tolist(), first=n_tgt + n_run, last=n_tgt + 2 * n_run)
+        t_at = t_cam.searchsorted(b.edges).tolist()
+        r_at = r_cam.searchsorted(b.edges).tolist()
+        targets = list(zip(t_cam.tolist(), t_rows.tolist()))
+        run_cam = r_cam.tolist()
         if perfect:
             blur_s = [0.0] * n_robots
         else:
             # the heads' angular speeds (cvel: rotation first), as camera_angular_speed
-            spin = self.world.data.cvel[b.heads, :3]
+            spin = self.world.data.cvel.reshape(-1).take(b.head_spin)
             omega = np.sqrt(np.einsum("ij,ij->i", spin, spin))
             blur_p = np.maximum(0.0, 1.0 - cfg.blur_miss_per_rad_s * omega)
             blur_s = (cfg.blur_std_per_rad_s * omega).tolist()
             # detection probability and angle noise of the targets and (at their middle) the runs
-            ev = np.concatenate([tgt, runs[3]])
-            noise, g, robot_of = self._noise[v.row[ev]], v.ground[ev], v.cam[ev] // 2
-            f = np.minimum(np.maximum((g - noise[:, 0]) * noise[:, 1], 0.0), 1.0)
-            p = (noise[:, 2] + noise[:, 3] * f) * blur_p[robot_of]
-            s = noise[:, 4] + noise[:, 5] * g + cfg.blur_std_per_rad_s * omega[robot_of]
-            p_t, p_r = p[:len(tgt)].tolist(), p[len(tgt):].tolist()
-            s_t = s[:len(tgt)].tolist()
+            near, inv_span, p_near, p_slope, std0, per_m = self._noise_t.take(
+                np.concatenate((t_rows, v.row.take(r_mid))), axis=1)
+            g = ground[:n_tgt + n_run]
+            robot_of = np.concatenate((t_cam, r_cam)) // 2
+            f = np.minimum(np.maximum((g - near) * inv_span, 0.0), 1.0)
+            p = ((p_near + p_slope * f) * blur_p.take(robot_of)).tolist()
+            s = std0 + per_m * g + cfg.blur_std_per_rad_s * omega.take(robot_of)
+            p_t, p_r = p[:n_tgt], p[n_tgt:]
+            s_t = s[:n_tgt].tolist()
             blur_p = blur_p.tolist()
-            max_fp = max(cfg.ball.false_positive_rate, cfg.post.false_positive_rate,
-                         cfg.point.false_positive_rate, cfg.robot.false_positive_rate)
+            max_fp = self._max_fp
         out = {}
         for r, robot in enumerate(b.robots):
             t0, t1, r0, r1 = t_at[r], t_at[r + 1], r_at[r], r_at[r + 1]
-            circ = [c for c in circles if c[0] // 2 == r]
+            circ = [c for c in circles if c[0] // 2 == r] if circles else circles
             n_t, n_c, n_r = t1 - t0, len(circ), r1 - r0
             frame = Percepts(balls=[], posts=[], lines=[], robots=[])
             if perfect:
@@ -389,7 +396,7 @@ class Cameras:
                 n_det = sum(det_t) + sum(det_c) + sum(det_r)
                 z = iter(rng.standard_normal((n_det, 5)).tolist())
                 s_r = s_t[t0:t1]
-            self._targets(frame, v, targets[t0:t1], det_t, s_r, u_team, z, blur_s[r])
+            self._targets(frame, v, targets, t0, ends, det_t, s_r, u_team, z, blur_s[r])
             for (c, cy, cp, g), det in zip(circ, det_c):
                 if det:
                     if z is not None:
@@ -397,7 +404,8 @@ class Cameras:
                         n = next(z)
                         cy, cp = cy + sd * n[0], cp + sd * n[1]
                     frame.lines.append(LinePercept(c % 2, "circle", cy, cp, cy, cp))
-            self._segments(frame, v, run_list[r0:r1], det_r, z, blur_s[r])
+            if n_r:
+                self._segments(frame, run_cam, r0, ends, det_r, z, blur_s[r])
             if not perfect and min(u_fp) < max_fp:
                 for c in (0, 1):
                     self._false_positives(c, v.rot[2 * r + c], self._rngs[robot], frame, u_fp[4 * c:4 * c + 4])
@@ -408,11 +416,11 @@ class Cameras:
         """(camera index, yaw, pitch, ground distance) of the centre circle's centre for the
         cameras that see enough of it unhidden, with the centre below the optical axis."""
         cfg = self.config
-        on = v.cam[seen_cat == _CIRCLE]
+        on = v.cam.compress(seen_cat == _CIRCLE)
         if len(on) < cfg.circle_min_visible:
             return []
         out = []
-        for c in np.flatnonzero(np.bincount(on) >= cfg.circle_min_visible).tolist():
+        for c in (np.bincount(on) >= cfg.circle_min_visible).nonzero()[0].tolist():
             cx, cy, cz = v.centre[c].tolist()
             cp = math.atan2(-cz, math.sqrt(cx * cx + cy * cy))
             if cp > 0.0:
@@ -427,17 +435,22 @@ class Cameras:
     def _std(row: DetectionNoise, d: float, blur_s: float) -> float:
         return row.angle_std + row.angle_std_per_metre * d + blur_s
 
-    def _targets(self, frame: Percepts, v: "_View", targets, det_t, s_t, u_team, z, blur_s) -> None:
-        """Percepts of one robot's detected targets ((entry, camera index, row, ground distance))."""
+    def _targets(self, frame: Percepts, v: "_View", targets, t0: int, ends: "_Ends", det_t, s_t, u_team, z,
+                 blur_s) -> None:
+        """Percepts of one robot's detected targets (the batch's targets[t0 + j]: (camera
+        index, row); their angles and ground distances at t0 + j in ends)."""
         cfg = self.config
         posts: list[tuple[int, float, float, markings.GoalPost]] = []
         kinds, labels, second = self._kind, self._label, self._second_of
+        yaw, pitch, ground = ends.yaw, ends.pitch, ends.ground
         n_post0 = 1 + len(self._robot_ids)
-        for j, ((e, ci, r, g), det) in enumerate(zip(targets, det_t)):
+        for j, det in enumerate(det_t):
             if not det:
                 continue
+            e = t0 + j
+            ci, r = targets[e]
             c = ci % 2
-            y, p = v.yaw[e], v.pitch[e]
+            y, p = yaw[e], pitch[e]
             n = None
             if z is not None:
                 n = next(z)
@@ -451,7 +464,7 @@ class Cameras:
                     rad *= 1.0 + cfg.ball_size_rel_std * n[2]
                 frame.balls.append(BallPercept(c, y, p, max(rad, 1e-4)))
             elif kind == _ROBOT:
-                frame.robots.append(RobotPercept(c, y, p, self._team_of(self._robot_ids[r - 1], g, u_team, j)))
+                frame.robots.append(RobotPercept(c, y, p, self._team_of(self._robot_ids[r - 1], ground[e], u_team, j)))
             elif kind == _POST:
                 posts.append((c, y, p, self._posts[r - n_post0]))
             else:
@@ -485,31 +498,37 @@ class Cameras:
     def _runs(self, v: "_View", seen_cat: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(camera index, first entry, last entry, middle entry) of each contiguous visible
         run of line samples on one line at least segment_min_length long, by camera."""
-        li = np.flatnonzero(seen_cat == _LINE)
+        li = (seen_cat == _LINE).nonzero()[0]
         if len(li) < 2:
             e = np.zeros(0, dtype=np.int64)
             return e, e, e, e
-        cam, row = v.cam[li], v.row[li]
-        key = v.entry[li]                                  # camera * N + row
-        breaks = np.flatnonzero((np.diff(key) != 1) | self._unlinked_next[row[:-1]])
+        cam, row = v.cam.take(li), v.row.take(li)
+        key = v.entry.take(li)                             # camera * N + row
+        breaks = (((key[1:] - key[:-1]) != 1) | self._unlinked_next.take(row[:-1])).nonzero()[0]
         starts = np.concatenate((_FIRST, breaks + 1))
-        ends = np.concatenate([breaks, [len(li) - 1]])
-        long = np.flatnonzero(self._along[row[ends]] - self._along[row[starts]] >= self.config.segment_min_length)
-        starts, ends = starts[long], ends[long]
-        return cam[starts], li[starts], li[ends], li[(starts + ends) // 2]
+        ends = np.concatenate((breaks, (len(li) - 1,)))
+        along = self._along
+        length = along.take(row.take(ends)) - along.take(row.take(starts))
+        long = (length >= self.config.segment_min_length).nonzero()[0]
+        starts, ends = starts.take(long), ends.take(long)
+        return cam.take(starts), li.take(starts), li.take(ends), li.take((starts + ends) // 2)
 
-    def _segments(self, frame: Percepts, v: "_View", runs, det_r, z, blur_s) -> None:
+    def _segments(self, frame: Percepts, run_cam: list[int], r0: int, ends: "_Ends", det_r, z, blur_s) -> None:
+        """Percepts of one robot's detected line runs (the batch's runs r0, r0 + 1, ...)."""
         row = self.config.segment
-        for (ci, a, b, _), det in zip(runs, det_r):
+        std0, per_m = row.angle_std, row.angle_std_per_metre
+        yaw, pitch, ground = ends.yaw, ends.pitch, ends.ground
+        first, last = ends.first, ends.last
+        for i, det in enumerate(det_r, r0):
             if not det:
                 continue
-            ya, pa, yb, pb = v.yaw[a], v.pitch[a], v.yaw[b], v.pitch[b]
+            a, b = first + i, last + i
+            ya, pa, yb, pb = yaw[a], pitch[a], yaw[b], pitch[b]
             if z is not None:
                 n = next(z)
-                ground = v.ground_list
-                sa, sb = self._std(row, ground[a], blur_s), self._std(row, ground[b], blur_s)
+                sa, sb = std0 + per_m * ground[a] + blur_s, std0 + per_m * ground[b] + blur_s   # as _std
                 ya, pa, yb, pb = ya + sa * n[0], pa + sa * n[1], yb + sb * n[2], pb + sb * n[3]
-            frame.lines.append(LinePercept(ci % 2, "segment", ya, pa, yb, pb))
+            frame.lines.append(LinePercept(run_cam[i] % 2, "segment", ya, pa, yb, pb))
 
     def _false_positives(self, camera, rot, rng, out: Percepts, u: list[float]) -> None:
         """Rare: each kind fires with its rate per image (u: the image's 4 uniforms)."""
@@ -549,7 +568,7 @@ class _BatchLayout:
     self_entry: np.ndarray
     plane_offset: np.ndarray
     rays_from: np.ndarray
-    heads: np.ndarray
+    head_spin: np.ndarray   # (robots, 3) flat indices of the heads' angular velocities in cvel
     edges: np.ndarray
     w: np.ndarray
 
@@ -557,28 +576,21 @@ class _BatchLayout:
 @dataclass(frozen=True)
 class _View:
     """One batch's geometry: the in-view entries (camera index 2j + c, row of the point
-    table) and, per entry, category, visibility, ground distance and camera-frame angles
-    (robots.interface: yaw left, pitch below the optical axis); the cameras' poses,
-    the world origin in each camera frame, the product of Cameras._frames (every row in
-    every camera frame) and the in-view mask (C, N)."""
+    table) and, per entry, category and visibility; the cameras' poses, the world origin
+    in each camera frame, the product of Cameras._frames (every row in every camera
+    frame: x, y, z, squared ground distance, 4 planes), its in-view mask (C, N), each
+    entry's flat index into it and the offsets of its planes."""
     cam: np.ndarray
     row: np.ndarray
     cat: np.ndarray
     visible: np.ndarray
-    ground: np.ndarray
-    yaw: list[float]
-    pitch: list[float]
     pos: np.ndarray
     rot: np.ndarray
     centre: np.ndarray
     q: np.ndarray
     mask: np.ndarray
     entry: np.ndarray     # flat index of each entry into (C, N): camera * N + row
-
-    @cached_property
-    def ground_list(self) -> list[float]:
-        """The ground distances as floats (read one by one for the line segments)."""
-        return self.ground.tolist()
+    plane_offset: np.ndarray
 
     def angles(self, ci: int, row: int) -> tuple[float, float]:
         """(yaw, pitch) of a row in camera ci (robots.interface: yaw left, pitch below the axis)."""
@@ -586,3 +598,15 @@ class _View:
         q = self.q
         x, y, z = float(q[ci, row]), float(q[n + ci, row]), float(q[2 * n + ci, row])
         return math.atan2(y, x), math.atan2(-z, math.sqrt(x * x + y * y))
+
+
+@dataclass(frozen=True)
+class _Ends:
+    """Camera-frame angles (robots.interface: yaw left, pitch below the optical axis) and
+    ground distances of the entries a batch reads, as floats: its targets from 0, its line
+    runs' middles (ground distance only), first ends from `first`, last ends from `last`."""
+    yaw: list[float]
+    pitch: list[float]
+    ground: list[float]
+    first: int
+    last: int

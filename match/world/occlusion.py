@@ -8,8 +8,9 @@ while most rays of a frame pass far from everything. So:
 1. rays are culled in numpy: against bounding spheres of the ball and of each other
    robot (over its collision geoms); the box around each ray against the box around each
    goal (a ray to a field point seldom reaches behind the goal line); against the
-   sphere of each collision geom of the camera's own robot whose box reaches into the
-   camera's view pyramid (a sphere over the whole robot would hold the camera);
+   bounding sphere of each collision geom of the camera's own robot (a sphere over the
+   whole robot would hold the camera). A culling test need only be conservative (let
+   through every ray an occluder may hide): the casts decide;
 2. where more than a few rays are left near one kind of occluder, a ray near a goal is
    tested against the axis-aligned boxes of that goal's geoms (they do not move), a ray
    near a robot against its geoms' spheres;
@@ -38,6 +39,7 @@ from robots.nao.kinematics import CAMERA_FOV
 _OCCLUDER_GROUPS = (0, 3)
 _BALL_SPHERE = 0
 _TINY = 1e-12
+_CULL_MARGIN = 1e-9   # m added to every bounding radius of the culling: rounding never culls a hit
 
 
 @dataclass(frozen=True)
@@ -89,33 +91,38 @@ class Occlusion:
         self._box_hi = np.array(hi).reshape(-1, width, 3)
         self._group_lo = self._box_lo.min(axis=1)                      # (G, 3) box of each group
         self._group_hi = self._box_hi.max(axis=1)
+        self._group_lo_x = self._group_lo[:, :1].copy()                # (G, 1): the x test first
+        self._group_hi_x = self._group_hi[:, :1].copy()
+        self._group_lo_t, self._group_hi_t = self._group_lo.T.copy(), self._group_hi.T.copy()   # (3, G)
+        self._box_lo_t = self._box_lo.transpose(2, 0, 1).copy()         # (3, G, W)
+        self._box_hi_t = self._box_hi.transpose(2, 0, 1).copy()
         # robots: their collision geoms (one Nao model; padded by repetition all the same)
         self.head_body = [m.body(rid.prefix + "Head").id for rid in world.robot_ids]
         per_robot = [np.flatnonzero(occluder & (self.geom_robot == i)) for i in range(n)]
         k = max(len(g) for g in per_robot)
         self._robot_geoms = np.array([np.resize(g, k) for g in per_robot])
-        self._robot_geom_r = m.geom_rbound[self._robot_geoms]
-        self._robot_geom_r2 = self._robot_geom_r ** 2
+        self._robot_geoms_kn = self._robot_geoms.T.reshape(-1)       # geom-major: (K, n) flat
+        self._robot_geom_r_t = m.geom_rbound[self._robot_geoms].T    # (K, n)
+        self._robot_geom_r2_t = (self._robot_geom_r_t + _CULL_MARGIN) ** 2
         own = [g[m.geom_bodyid[g] != self.head_body[i]] for i, g in enumerate(per_robot)]
         self._own_geoms = np.array([np.resize(g, max(len(o) for o in own)) for g in own])
-        self._own_r = m.geom_rbound[self._own_geoms]
-        self._own_half = m.geom_aabb[self._own_geoms][..., 3:]      # box half sizes, geom frames
-        self._own_offset = m.geom_aabb[self._own_geoms][..., :3]    # box centres (0 for primitives)
-        self._own_offset_any = bool(np.any(self._own_offset))
-        th, tv = (math.tan(a / 2) for a in CAMERA_FOV)
-        # outward unit normals of the view pyramid's four side planes, camera frame
-        self._planes = np.array([[-th, 1.0, 0.0], [-th, -1.0, 0.0], [-tv, 0.0, 1.0], [-tv, 0.0, -1.0]])
-        self._planes /= np.linalg.norm(self._planes, axis=1)[:, None]
+        self._own_geoms_flat = self._own_geoms.reshape(-1)            # robot-major: (n, K) flat
+        self._own_r = m.geom_rbound[self._own_geoms] + _CULL_MARGIN    # (n, K)
+        self._own_r2 = self._own_r.reshape(-1) ** 2
+        self._fov_tan = tuple(math.tan(a / 2) for a in CAMERA_FOV)
         self.robot_sphere0 = 1
         self._centre = np.zeros((1 + n, 3))                        # ball, robots
         self._r2 = np.full(1 + n, -1.0)
-        self._r2[_BALL_SPHERE] = float(m.geom_rbound[self.ball_geom]) ** 2
+        self._r2[_BALL_SPHERE] = (float(m.geom_rbound[self.ball_geom]) + _CULL_MARGIN) ** 2
         self._build_copy(occluder)
         self._key = b""
-        self._geom_centre = np.zeros((n, k, 3))
-        self._own_centre = np.zeros(self._own_geoms.shape + (3,))
+        self._geom_centre_t = np.zeros((3, k, n))          # components first (see clear)
+        self._own_centre = np.zeros((self._own_geoms.size, 3))        # (n * K, 3)
+        self._own_aug = np.zeros((4, self._own_geoms.size))          # the same columns, and ones
+        self._own_aug[3] = 1.0
         self._geomid = np.zeros((0, 1), dtype=np.int32)    # mj_ray's hit geom, one row a ray
         self._geomid_rows: list[np.ndarray] = []
+        self._layouts: dict[bytes, _CamLayout] = {}
 
     def _build_copy(self, occluder: np.ndarray) -> None:
         """The occluders alone in a model of their own (step 3): static bodies whose geom
@@ -155,112 +162,124 @@ class Occlusion:
             return
         self._key = key
         self._centre[_BALL_SPHERE] = d.geom_xpos[self.ball_geom]
-        pos = d.geom_xpos[self._robot_geoms]                       # (n, k, 3)
-        c = pos.sum(axis=1) * (1.0 / pos.shape[1])
-        off = pos - c[:, None]
-        r = np.sqrt(np.einsum("nkj,nkj->nk", off, off)) + self._robot_geom_r
+        n, k = self._robot_geoms.shape
+        # robots' bounding spheres (culling only: any centre will do), components first
+        pos_t = d.geom_xpos.take(self._robot_geoms_kn, axis=0).T.reshape(3, k, n)   # (3, K, n)
+        c = pos_t.sum(axis=1) * (1.0 / k)                          # (3, n)
+        off = pos_t - c[:, None]
+        r = np.sqrt((off * off).sum(axis=0)) + self._robot_geom_r_t   # (K, n)
         s0 = self.robot_sphere0
-        self._centre[s0:] = c
-        self._r2[s0:] = r.max(axis=1) ** 2
-        self._geom_centre = pos
-        self._own_centre = d.geom_xpos[self._own_geoms]
+        self._centre[s0:] = c.T
+        self._r2[s0:] = (r.max(axis=0) + _CULL_MARGIN) ** 2
+        self._geom_centre_t = pos_t
+        self._own_centre = d.geom_xpos.take(self._own_geoms_flat, axis=0)
+        self._own_aug[:3] = self._own_centre.T
         np.take(d.geom_xpos, self._copy_source, axis=0, out=self._copy_data.geom_xpos)
         np.take(d.geom_xmat, self._copy_source, axis=0, out=self._copy_data.geom_xmat)
 
-    def clear(self, cam_pos: np.ndarray, cam_rot: np.ndarray, cam_robot: np.ndarray,
-              fov_tan: tuple[float, float], cam: np.ndarray, targets: np.ndarray,
-              own_sphere: np.ndarray, own_geom: np.ndarray, own_robot: np.ndarray) -> np.ndarray:
+    def clear(self, cam_pos: np.ndarray, cam_to_frame: np.ndarray, cam_robot: np.ndarray, cam: np.ndarray,
+              targets: np.ndarray, own_sphere: np.ndarray, own_geom: np.ndarray,
+              own_robot: np.ndarray) -> np.ndarray:
         """(k,) True where the ray from camera cam[i] to targets[i] is not hidden: nothing
         hit before the target (less the tolerance) but the target itself (geom
         own_geom[i], or any geom of robot own_robot[i]; -1: none). The cameras are at
-        cam_pos (C, 3), cam_rot (C, 3, 3) (site frames), on the robots (indices)
-        cam_robot (C,: a robot's two cameras side by side), with the half-FOV tangents
-        fov_tan. own_sphere[i] (-1: none) is
-        the target's own bounding sphere, left out of the culling."""
+        cam_pos (C, 3), their frames (x the optical axis) by cam_to_frame (3C, 4): row
+        i * C + c the camera-frame coordinate i of [world point, 1] in camera c; on the
+        robots (indices) cam_robot (C,: a robot's two cameras side by side). own_sphere[i]
+        (-1: none) is the target's own bounding sphere, left out of the culling."""
         k = len(targets)
         ok = np.ones(k, dtype=bool)
         if k == 0:
             return ok
-        robot = cam_robot[cam]
-        origin = cam_pos[cam]
+        lay = self._layout(cam_robot)
+        # rows gathered with take: fancy indexing costs several times more per call
+        robot = cam_robot.take(cam)
+        origin = cam_pos.take(cam, axis=0)
         vec = targets - origin
         dist = np.sqrt(np.einsum("ij,ij->i", vec, vec))
         vec /= dist[:, None]
         reach = np.maximum(dist - self.params.tolerance, 0.0)
+        # The culling works on components first, (3, k) and (S, k) arrays: numpy iterates
+        # slowly over a short last axis (3). It only has to be conservative (let through
+        # every ray an occluder may hide; the bounding radii carry a margin for rounding).
+        o_t, u_t = origin.T.copy(), vec.T.copy()
         # 1. ball and robots: closest approach of each ray (0..reach) to each sphere centre,
         # against the sphere's clearance |centre - camera|^2 - r^2 per camera
-        centre = self._centre
-        t = vec @ centre.T - np.einsum("ij,ij->i", vec, origin)[:, None]      # (k, S)
-        oc = centre[None] - cam_pos[:, None]                       # (C, S, 3)
-        clearance = np.einsum("csj,csj->cs", oc, oc) - self._r2
-        clearance[np.arange(len(cam_pos)), self.robot_sphere0 + cam_robot] = np.inf   # the own robot: by its geoms
-        tc = np.minimum(np.maximum(t, 0.0), reach[:, None])
-        hit = tc * (2.0 * t - tc) > clearance[cam]
-        has = np.flatnonzero(own_sphere >= 0)
-        hit[has, own_sphere[has]] = False
-        cast = hit[:, _BALL_SPHERE].copy()
+        centre = self._centre                                      # (S, 3)
+        t = centre @ u_t - (o_t * u_t).sum(axis=0)                 # (S, k)
+        oc = centre[:, None] - cam_pos[None]                       # (S, C, 3)
+        clearance = np.einsum("scj,scj->sc", oc, oc) - self._r2[:, None]
+        clearance.put(lay.own_sphere, np.inf)                      # the own robot: by its geoms
+        tc = np.minimum(np.maximum(t, 0.0), reach)
+        hit = tc * (2.0 * t - tc) > clearance.take(cam, axis=1)
+        has = (own_sphere >= 0).nonzero()[0]
+        hit.put(own_sphere.take(has) * k + has, False)
+        cast = hit[_BALL_SPHERE].copy()
         # goals: the ray's box against each goal's box (a ray to a field point seldom
         # reaches behind the goal line); through it, against the goal's geoms' boxes
-        lo, hi = np.minimum(origin, targets), np.maximum(origin, targets)
-        ray, goal = np.nonzero((hi[:, 0, None] >= self._group_lo[None, :, 0])
-                               & (lo[:, 0, None] <= self._group_hi[None, :, 0]))   # x first: cheap
+        targets_t = targets.T
+        lo_t, hi_t = np.minimum(o_t, targets_t), np.maximum(o_t, targets_t)
+        goal, ray = ((hi_t[0] >= self._group_lo_x) & (lo_t[0] <= self._group_hi_x)).nonzero()   # x first: cheap
         if len(ray):
-            both = ((hi[ray] >= self._group_lo[goal]) & (lo[ray] <= self._group_hi[goal])).all(axis=1)
-            ray, goal = ray[both], goal[both]
+            both = ((hi_t.take(ray, axis=1) >= self._group_lo_t.take(goal, axis=1))
+                    & (lo_t.take(ray, axis=1) <= self._group_hi_t.take(goal, axis=1))).all(axis=0)
+            ray, goal = ray.compress(both), goal.compress(both)
         if len(ray):
-            self._goal_boxes(ray, goal, origin, vec, reach, cast)
-        ray, other = np.nonzero(hit[:, self.robot_sphere0:])
+            self._goal_boxes(ray, goal, o_t, u_t, reach, cast)
+        other, ray = hit[self.robot_sphere0:].nonzero()
         if len(ray) > self.params.direct_cast:   # 2. against the other robots' geoms' spheres
-            # geom centres from each camera (C, n, K, 3): fewer than the (ray, robot) pairs
-            from_cam = self._geom_centre[None] - cam_pos[:, None, None]
-            c = cam[ray]
-            w = from_cam[c, other]                                 # (p, K, 3)
-            tt = np.einsum("pkj,pj->pk", w, vec[ray])
-            tc = np.minimum(np.maximum(tt, 0.0), reach[ray][:, None])
-            w2 = np.einsum("cnkj,cnkj->cnk", from_cam, from_cam)[c, other]
-            inside = w2 - tc * (2.0 * tt - tc) < self._robot_geom_r2[other]
-            ray = ray[inside.any(axis=1)]
+            o_r, u_r = o_t.take(ray, axis=1), u_t.take(ray, axis=1)              # (3, p)
+            w = self._geom_centre_t.take(other, axis=2) - o_r[:, None]          # (3, K, p)
+            tt = (w * u_r[:, None]).sum(axis=0)                                  # (K, p)
+            tc = np.minimum(np.maximum(tt, 0.0), reach.take(ray))
+            near = (w * w).sum(axis=0) - tc * (2.0 * tt - tc) < self._robot_geom_r2_t.take(other, axis=1)
+            ray = ray.compress(near.any(axis=0))
         cast[ray] = True
-        # the own robot's geoms, for the cameras that have one in their view pyramid
-        seen = self._own_in_view(cam_pos, cam_rot, cam_robot, fov_tan)   # (C, K)
+        # the own robot's geoms, for the cameras that may have one in their view pyramid:
+        # its bounding sphere not wholly beyond a side plane (|y| < tan * x, camera frame)
+        x, y, z = (cam_to_frame @ self._own_aug).take(lay.own_view)         # (C, K) each
+        seen = (np.abs(y) - self._fov_tan[0] * x < lay.own_rh) & (np.abs(z) - self._fov_tan[1] * x < lay.own_rv)
         if seen.any():
-            ray, geom = np.nonzero(seen[cam])
-            w = self._own_centre[robot[ray], geom] - origin[ray]
-            tt = np.einsum("ij,ij->i", w, vec[ray])
-            tc = np.minimum(np.maximum(tt, 0.0), reach[ray])
-            r = self._own_r[robot[ray], geom]
-            cast[ray[np.einsum("ij,ij->i", w, w) - tc * (2.0 * tt - tc) < r * r]] = True
-        cast = np.flatnonzero(cast)
+            ray, geom = seen.take(cam, axis=0).nonzero()
+            flat = robot.take(ray) * seen.shape[1] + geom          # into the (n * K) own geoms
+            w = self._own_centre.take(flat, axis=0) - origin.take(ray, axis=0)
+            tt = np.einsum("ij,ij->i", w, vec.take(ray, axis=0))
+            tc = np.minimum(np.maximum(tt, 0.0), reach.take(ray))
+            near = np.einsum("ij,ij->i", w, w) - tc * (2.0 * tt - tc) < self._own_r2.take(flat)
+            cast[ray.compress(near)] = True
+        cast = cast.nonzero()[0]
         if len(cast):
             self._cast(origin, robot, vec, dist, cast, own_geom, own_robot, ok)
         return ok
 
-    def _goal_boxes(self, ray, goal, origin, vec, reach, cast) -> None:
-        if len(ray) > self.params.direct_cast:   # 2. slabs against the group's geoms' boxes
-            o, v = origin[ray][:, None], vec[ray][:, None]
-            inv = 1.0 / np.where(np.abs(v) < _TINY, _TINY, v)
-            t1 = (self._box_lo[goal] - o) * inv
-            t2 = (self._box_hi[goal] - o) * inv
-            t_in = np.minimum(t1, t2).max(axis=2)
-            t_out = np.maximum(t1, t2).min(axis=2)
-            through = (t_out >= np.maximum(t_in, 0.0)) & (t_in <= reach[ray][:, None])
-            ray = ray[through.any(axis=1)]
-        cast[ray] = True
+    def _layout(self, cam_robot: np.ndarray) -> "_CamLayout":
+        """The index arrays that depend only on which robots' cameras a call has (cached:
+        a world's camera batches are few and fixed)."""
+        key = cam_robot.tobytes()
+        lay = self._layouts.get(key)
+        if lay is None:
+            n_cams, n_spheres = len(cam_robot), len(self._centre)
+            n_own, k_own = self._own_geoms.shape
+            col = cam_robot[:, None] * k_own + np.arange(k_own)               # (C, K) own geom columns
+            row = np.arange(3)[:, None, None] * n_cams + np.arange(n_cams)[None, :, None]   # (3, C, 1)
+            r = self._own_r.take(cam_robot, axis=0)
+            lay = _CamLayout(own_sphere=(self.robot_sphere0 + cam_robot) * n_cams + np.arange(n_cams),
+                             own_view=row * (n_own * k_own) + col,
+                             own_rh=r * math.hypot(1.0, self._fov_tan[0]), own_rv=r * math.hypot(1.0, self._fov_tan[1]))
+            self._layouts[key] = lay
+        return lay
 
-    def _own_in_view(self, cam_pos, cam_rot, cam_robot, fov_tan) -> np.ndarray:
-        """(C, K): may the own robot's geom reach into the camera's view pyramid? Rays
-        leave a camera only inside it. The geom's box (its bounding box along the world
-        axes) is out of view when it lies wholly beyond one of the pyramid's side planes
-        (the planes pass through the camera)."""
-        robots = cam_robot[::2]                                     # two cameras a robot
-        rot = self.world.data.geom_xmat[self._own_geoms[robots]].reshape(len(robots), -1, 3, 3)
-        box = self._own_centre[robots]
-        if self._own_offset_any:
-            box = box + (rot @ self._own_offset[robots][..., None])[..., 0]
-        extent = np.repeat((np.abs(rot) @ self._own_half[robots][..., None])[..., 0], 2, axis=0)
-        normals = cam_rot @ self._planes.T                          # (C, 3, 4) world frame
-        centre = (np.repeat(box, 2, axis=0) - cam_pos[:, None]) @ normals     # (C, K, 4)
-        return (centre < extent @ np.abs(normals)).all(axis=2)      # extent: the world-axes box
+    def _goal_boxes(self, ray, goal, o_t, u_t, reach, cast) -> None:
+        if len(ray) > self.params.direct_cast:   # 2. slabs against the group's geoms' boxes
+            o, v = o_t.take(ray, axis=1)[:, :, None], u_t.take(ray, axis=1)[:, :, None]   # (3, p, 1)
+            inv = 1.0 / np.where(np.abs(v) < _TINY, _TINY, v)
+            t1 = (self._box_lo_t.take(goal, axis=1) - o) * inv                          # (3, p, W)
+            t2 = (self._box_hi_t.take(goal, axis=1) - o) * inv
+            t_in = np.minimum(t1, t2).max(axis=0)
+            t_out = np.maximum(t1, t2).min(axis=0)
+            through = (t_out >= np.maximum(t_in, 0.0)) & (t_in <= reach.take(ray)[:, None])
+            ray = ray.compress(through.any(axis=1))
+        cast[ray] = True
 
     def _cast(self, origin, robot, vec, dist, cast, own_geom, own_robot, ok) -> None:
         m, d, ray = self._copy_model, self._copy_data, mujoco.mj_ray
@@ -268,12 +287,26 @@ class Occlusion:
         if n > len(self._geomid_rows):   # each ray writes its hit geom into its own row
             self._geomid = np.zeros((2 * n, 1), dtype=np.int32)
             self._geomid_rows = list(self._geomid)
-        heads = self._copy_head_ids[robot[cast]].tolist()
+        heads = self._copy_head_ids.take(robot.take(cast)).tolist()
         hit = np.array([ray(m, d, o, v, None, 1, head, g)
-                        for o, v, head, g in zip(origin[cast], vec[cast], heads, self._geomid_rows)])
-        geomid = self._copy_source_or_none[self._geomid[:n, 0]]   # world geom ids, -1: none
+                        for o, v, head, g in zip(origin.take(cast, axis=0), vec.take(cast, axis=0), heads,
+                                                 self._geomid_rows)])
+        geomid = self._copy_source_or_none.take(self._geomid[:n, 0])   # world geom ids, -1: none
         tol = self.params.tolerance
-        clear = (geomid < 0) | (hit < 0) | (hit >= dist[cast] - tol) | (geomid == self.carpet_geom)
-        target_robot = own_robot[cast]
-        own = (geomid == own_geom[cast]) | ((target_robot >= 0) & (self._geom_robot_or_none[geomid] == target_robot))
+        clear = (geomid < 0) | (hit < 0) | (hit >= dist.take(cast) - tol) | (geomid == self.carpet_geom)
+        target_robot = own_robot.take(cast)
+        own = (geomid == own_geom.take(cast)) | ((target_robot >= 0)
+                                                 & (self._geom_robot_or_none.take(geomid) == target_robot))
         ok[cast] = clear | own
+
+
+@dataclass(frozen=True)
+class _CamLayout:
+    """Per set of cameras (Occlusion._layout): the flat index of each camera's own robot
+    sphere in the (S, C) clearances; the flat index of each camera's robot's collision
+    geoms (3, C, K) in the product of cam_to_frame and the own geoms' columns, and their
+    bounding radii scaled to the side planes' offsets (C, K: horizontal, vertical)."""
+    own_sphere: np.ndarray
+    own_view: np.ndarray
+    own_rh: np.ndarray
+    own_rv: np.ndarray

@@ -260,8 +260,8 @@ def test_culled_ray_casts_give_what_casting_every_ray_gives():
     checked = {"rays": 0, "hidden": 0}
     clear = occ.clear
 
-    def checked_clear(cam_pos, cam_rot, cam_robot, fov_tan, cam, targets, own_sphere, own_geom, own_robot):
-        ok = clear(cam_pos, cam_rot, cam_robot, fov_tan, cam, targets, own_sphere, own_geom, own_robot)
+    def checked_clear(cam_pos, cam_to_frame, cam_robot, cam, targets, own_sphere, own_geom, own_robot):
+        ok = clear(cam_pos, cam_to_frame, cam_robot, cam, targets, own_sphere, own_geom, own_robot)
         for i in range(len(targets)):
             origin = cam_pos[cam[i]]
             dist = float(np.linalg.norm(targets[i] - origin))
