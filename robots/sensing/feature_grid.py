@@ -56,6 +56,9 @@ class FeatureGrid:
     # one lookup per camera frame for the point features and the segments' midpoints
     nearest_flat: np.ndarray          # ((K + 1) * H * W,) as intp: its results index further
     line_conj_over_len2: np.ndarray   # (S,) conj(line vector) / |line vector|^2: projection onto a line
+    # per line: start, conj(vector) / |vector|^2 and vector (x + iy): one lookup of all three,
+    # each contiguous (the lines along the last axis)
+    line_table: np.ndarray            # (3, S) complex
 
     def landmarks(self, kind: str) -> np.ndarray:
         """(m, 2) the landmarks of one kind."""
@@ -124,4 +127,6 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
                        all_points[:, 0] + 1j * all_points[:, 1], a[:, 0] + 1j * a[:, 1], ab[:, 0] + 1j * ab[:, 1],
                        nearest_point.ravel().copy(), nearest_line.ravel().copy(),
                        np.concatenate([nearest_point.ravel(), nearest_line.ravel()]).astype(np.intp),
-                       (ab[:, 0] - 1j * ab[:, 1]) * inv_len2)
+                       (ab[:, 0] - 1j * ab[:, 1]) * inv_len2,
+                       np.stack([a[:, 0] + 1j * a[:, 1], (ab[:, 0] - 1j * ab[:, 1]) * inv_len2,
+                                 ab[:, 0] + 1j * ab[:, 1]]))

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -39,24 +40,56 @@ class ModelParams:
     max_feature_range: float     # m, farther features are ignored
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)   # not frozen: a frozen init costs a call per field, every frame
 class FrameObservations:
-    """One camera frame's usable observations as arrays: P point features, S segments."""
+    """One camera frame's usable observations, P point features and S segments, with the
+    measurement model's per-observation terms (they depend only on the frame: computed once
+    here, in scalars, not for every particle). The compared rows are the points, then the
+    segments' first and second ends: K = P + 2S of them, O the points with a direction."""
     kinds: list[str]              # (P,) point kinds, as in feature_grid.KINDS
-    points: np.ndarray            # (P, 2) robot frame
-    orientation: np.ndarray       # (P,) rad, robot frame; NaN when not known
-    segments: np.ndarray          # (S, 2, 2) end points, robot frame
-    # x + iy, robot frame: the segments' midpoints (looked up only), then the points and
-    # the segments' first and second ends (compared): (S + P + 2S, 1)
+    orientation_list: list[float]  # (P,) rad, robot frame; NaN when not known
+    n_points: int
+    n_segments: int
+    # (S + P + 2S + K, 2) robot frame: the segments' midpoints (looked up only), the points,
+    # the segments' first and second ends, then conj(row - camera) of the K compared rows
+    ends: np.ndarray
+    # x + iy views of `ends`: the midpoints, points and ends (S + P + 2S, 1), and the
+    # compared rows as seen from the camera, conjugated (K, 1): the bearings' reference
     ground: np.ndarray
+    seen_conj: np.ndarray
     look_offset: np.ndarray       # (S + P, 1) the looked-up rows' table in FeatureGrid.nearest_flat
-    oriented: np.ndarray          # indices of the points with a known orientation
-    # rows for the oriented points: orientation + half period, period, half period, 1 / std
-    oriented_terms: np.ndarray    # (4, len(oriented), 1)
+    look_oriented: np.ndarray     # (O,) the looked-up rows of the points with a direction
+    # the error rows: K depression angles, K bearings, O directions (2K + O, 1): minus
+    # this, times that; the directions as orientation + half period, modulo the period
+    error_offset: np.ndarray      # the seen depression angle, 0, half the period
+    error_scale: np.ndarray       # 1 / sigma
+    oriented_plus_half: np.ndarray  # (O, 1)
+    oriented_period: np.ndarray     # (O, 1)
+    orientation_cost_cap: float
+    camera_xy: complex            # the camera's ground position, robot frame, as x + iy
+    camera_height: float          # m
+    # (P + S, 2K + O): cost_scale x each feature's sum of its squared errors (a segment:
+    # the mean of its two ends)
+    combine: np.ndarray
 
     @property
     def count(self) -> int:
-        return len(self.points) + len(self.segments)
+        return self.n_points + self.n_segments
+
+    @property
+    def points(self) -> np.ndarray:
+        """(P, 2) robot frame."""
+        return self.ends[self.n_segments:self.n_segments + self.n_points]
+
+    @property
+    def segments(self) -> np.ndarray:
+        """(S, 2, 2) end points, robot frame."""
+        n_s, start = self.n_segments, self.n_segments + self.n_points
+        return self.ends[start:start + 2 * n_s].reshape(2, n_s, 2).transpose(1, 0, 2)
+
+    @property
+    def orientation(self) -> np.ndarray:
+        return np.array(self.orientation_list, dtype=float)
 
 
 def _post_kind(side: int) -> str:
@@ -64,7 +97,10 @@ def _post_kind(side: int) -> str:
 
 
 def frame_observations(percepts: GroundPercepts, grid: FeatureGrid, prm: ModelParams,
-                       camera: tuple[float, float, float], extra_angle_std: float = 0.0) -> FrameObservations:
+                       camera: tuple[float, float, float], extra_angle_std: float = 0.0,
+                       cost_scale: float = 1.0) -> FrameObservations:
+    """cost_scale: the factor of pose_costs' costs (the localisation takes -1/2: the log of
+    the Gaussian part of the likelihood, without a multiplication per particle)."""
     kinds, pts, orient, segs = [], [], [], []
     r_max = prm.max_feature_range
     for post in percepts.posts:
@@ -87,57 +123,94 @@ def frame_observations(percepts: GroundPercepts, grid: FeatureGrid, prm: ModelPa
                      and math.isfinite(line.orientation))
             orient.append(float(line.orientation) if known else math.nan)
     n_s, n_p = len(segs), len(pts)
-    # x + iy: the (K, 2) floats viewed as complex (the same numbers as complex(x, y),
-    # without a Python loop of them); the points and segments are views of them
-    mids = [((a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5) for a, b in segs]
-    ends = np.array(mids + pts + [a for a, _ in segs] + [b for _, b in segs], dtype=float).reshape(-1, 2)
-    ground = ends.view(complex)
-    hw = grid.shape[0] * grid.shape[1]
-    codes = [grid.kind_index[k] for k in kinds]
-    look_offset = np.array([LINE_TABLE * hw] * n_s + [c * hw for c in codes], dtype=np.intp).reshape(-1, 1)
-    std = _orientation_std(pts, orient, prm, camera, extra_angle_std)
+    compared = pts + [a for a, _ in segs] + [b for _, b in segs]
+    # per compared row, from the camera: the bearing's reference, the seen depression
+    # angle atan(h / d) and the two angles' 1 / sigma, angle_std + obs_std_base h / (d^2 + h^2)
+    # and angle_std + obs_std_base / d
+    cx, cy, h = camera
+    a_std = prm.angle_std + extra_angle_std
+    base, base_h, h2 = prm.obs_std_base, prm.obs_std_base * h, h * h
+    seen_conj, depression, inv_depression, inv_bearing = [], [], [], []
+    for x, y in compared:
+        vx, vy = x - cx, y - cy
+        d = max(math.hypot(vx, vy), 1e-6)
+        seen_conj.append(complex(vx, -vy))
+        depression.append(math.atan2(h, d))
+        inv_depression.append(1.0 / (a_std + base_h / (d * d + h2)))
+        inv_bearing.append(1.0 / (a_std + base / d))
     known = [i for i, phi in enumerate(orient) if phi == phi]
     half = [0.5 * ANGLE_PERIOD[kinds[i]] for i in known]
-    oriented_terms = np.array([[orient[i] + hh for i, hh in zip(known, half)],
-                               [2.0 * hh for hh in half], half,
-                               [1.0 / std[i] for i in known]], dtype=float).reshape(4, -1, 1)
-    return FrameObservations(kinds, ends[n_s:n_s + n_p], np.array(orient, dtype=float),
-                             ends[n_s + n_p:].reshape(2, n_s, 2).transpose(1, 0, 2), ground, look_offset,
-                             np.array(known, dtype=np.intp), oriented_terms)
+    k, n_o = len(compared), len(known)
+    # x + iy as Python complex numbers: numpy makes an array of them 4x faster than of
+    # (x, y) pairs; `ends` is the same memory as (rows, 2) floats
+    mids = [complex((a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5) for a, b in segs]
+    as_complex = np.array(mids + [complex(x, y) for x, y in compared] + seen_conj, dtype=complex).reshape(-1, 1)
+    ends = as_complex.view(float)
+    hw = grid.shape[0] * grid.shape[1]
+    # the looked-up rows' table offsets, then the looked-up rows of the oriented points
+    look = np.array([LINE_TABLE * hw] * n_s + [grid.kind_index[kd] * hw for kd in kinds]
+                    + [n_s + i for i in known], dtype=np.intp)
+    terms = np.array(depression + [0.0] * k + half
+                     + inv_depression + inv_bearing
+                     + [1.0 / _orientation_std(pts[i], orient[i], prm, camera, extra_angle_std) for i in known]
+                     + [orient[i] + hh for i, hh in zip(known, half)] + [2.0 * hh for hh in half],
+                     dtype=float).reshape(-1, 1)
+    e = 2 * k + n_o
+    return FrameObservations(kinds, orient, n_p, n_s, ends, as_complex[:n_s + k], as_complex[n_s + k:],
+                             look[:n_s + n_p].reshape(-1, 1), look[n_s + n_p:],
+                             terms[:e], terms[e:2 * e], terms[2 * e:2 * e + n_o], terms[2 * e + n_o:],
+                             prm.orientation_cost_cap, complex(cx, cy), h,
+                             _combination(n_p, n_s, tuple(known), cost_scale))
 
 
-def _orientation_std(pts: list, orient: list, prm: ModelParams,
-                     camera: tuple[float, float, float], extra_angle_std: float) -> list[float]:
+@lru_cache(maxsize=512)
+def _combination(n_p: int, n_s: int, known: tuple[int, ...], scale: float) -> np.ndarray:
+    """(P + S, 2K + O) the matrix that sums the squared error rows into the features' costs
+    (one matrix product per frame for the sums, the segments' means and the scale). Frames
+    share few layouts: cached (read-only)."""
+    k = n_p + 2 * n_s
+    m = np.zeros((n_p + n_s, 2 * k + len(known)))
+    for i in range(n_p):
+        m[i, i] = m[i, k + i] = scale
+    for j in range(n_s):
+        for r in (n_p + j, n_p + n_s + j):
+            m[n_p + j, r] = m[n_p + j, k + r] = 0.5 * scale
+    for o, i in enumerate(known):
+        m[i, 2 * k + o] = scale
+    m.flags.writeable = False
+    return m
+
+
+@lru_cache(maxsize=16)
+def _cell_limits(shape: tuple[int, int], n: int) -> np.ndarray:
+    """(2n,) the last column and row of a grid of `shape` (rows, columns), interleaved
+    as x, y for n points (cached: the particle counts are few)."""
+    out = np.tile([shape[1] - 1.0, shape[0] - 1.0], n)
+    out.flags.writeable = False
+    return out
+
+
+def _orientation_std(pt: tuple[float, float], phi: float, prm: ModelParams,
+                     camera: tuple[float, float, float], extra_angle_std: float) -> float:
     """1-sigma of a corner's seen direction: its second point, 0.25 m away, moves with its
     own angle error (the camera-pose error the two points share cancels; motion blur does
     not), along the ray d^2/h and across it d times as far; what moves it across the arm
     turns the direction. In scalars: a frame has a few corners."""
     cx, cy, h = camera
-    out = []   # a list: the caller takes the few it needs
-    for (x, y), phi in zip(pts, orient):
-        if phi != phi:                    # NaN: no direction
-            out.append(math.pi)
-            continue
-        rx, ry = x - cx, y - cy
-        d = max(math.hypot(rx, ry), 1e-6)
-        a = prm.orientation_angle_std + prm.orientation_angle_per_metre * d + extra_angle_std
-        rel = phi - math.atan2(ry, rx)    # the arm against the ray: radial error turns it by the sine
-        s_perp = math.hypot(a * (d * d + h * h) / h * math.sin(rel), a * d * math.cos(rel))
-        out.append(prm.orientation_floor + math.sqrt(2.0) * s_perp / ARM_LENGTH)
-    return out
+    rx, ry = pt[0] - cx, pt[1] - cy
+    d = max(math.hypot(rx, ry), 1e-6)
+    a = prm.orientation_angle_std + prm.orientation_angle_per_metre * d + extra_angle_std
+    rel = phi - math.atan2(ry, rx)    # the arm against the ray: radial error turns it by the sine
+    s_perp = math.hypot(a * (d * d + h * h) / h * math.sin(rel), a * d * math.cos(rel))
+    return prm.orientation_floor + math.sqrt(2.0) * s_perp / ARM_LENGTH
 
 
-def observation_costs(poses: np.ndarray, obs: FrameObservations, grid: FeatureGrid,
-                      prm: ModelParams, camera: tuple[float, float, float],
-                      extra_angle_std: float = 0.0) -> np.ndarray:
-    """(N, P + S) squared normalised errors of every observation for every pose (N, 3),
-    points first, then segments."""
-    n = len(poses)
-    with_identity = np.zeros((n + 1, 3))
-    with_identity[:n] = poses
-    th = with_identity[:, 2]
-    return pose_costs(with_identity[:, :2].view(complex)[:, 0], unit_complex(th), th, obs, grid, prm,
-                      camera, extra_angle_std)[:, :n].T
+def observation_costs(poses: np.ndarray, obs: FrameObservations, grid: FeatureGrid) -> np.ndarray:
+    """(N, P + S) squared normalised errors (times the observations' cost_scale) of every
+    observation for every pose (N, 3), points first, then segments."""
+    poses = np.ascontiguousarray(poses, dtype=float)
+    th = poses[:, 2]
+    return pose_costs(poses[:, :2].view(complex)[:, 0], unit_complex(th), th, obs, grid).T
 
 
 def unit_complex(th: np.ndarray) -> np.ndarray:
@@ -149,34 +222,31 @@ def unit_complex(th: np.ndarray) -> np.ndarray:
 
 
 def pose_costs(pos: np.ndarray, rot: np.ndarray, th: np.ndarray, obs: FrameObservations,
-               grid: FeatureGrid, prm: ModelParams, camera: tuple[float, float, float],
-               extra_angle_std: float = 0.0) -> np.ndarray:
+               grid: FeatureGrid) -> np.ndarray:
     """observation_costs transposed, (P + S, N), for poses given as pos = x + iy (N,),
-    rot = exp(i theta) (N,) and theta (N,), whose last is the identity (0, 0, 0): its
-    column carries the observations themselves (their distance and depression angle from
-    the camera, computed with the rest), its costs are not meaningful. Ground points as
-    complex numbers: a pose's rotation is one multiplication. Issue 5: the particles along the last axis, so that
+    rot = exp(i theta) (N,) and theta (N,). Ground points as complex numbers: a pose's
+    rotation is one multiplication. Issue 5: the particles along the last axis, so that
     every numpy call runs one long inner loop per feature (a frame's few features along
-    it would cost a loop start per particle), and a fixed number of calls per frame: one
-    grid lookup for points and segments, one arctan2 for both angles."""
-    cx, cy, h = camera
-    n_p, n_s = len(obs.points), len(obs.segments)
+    it would cost a loop start per particle), and a fixed, small number of calls per frame:
+    one grid lookup for points and segments, one error array for all angles and one
+    matrix product that sums them into the costs."""
+    n_p, n_s = obs.n_points, obs.n_segments
     k = n_p + 2 * n_s
-    ground = obs.ground
-    f = ground * rot
+    n_look = n_s + n_p
+    f = obs.ground * rot
     f += pos                                           # (S + P + 2S, N) team frame
     # the grid cells of the midpoints and the points: (x, y) - origin in cells, clipped,
     # as the flat index into the table of each one's kind
-    cell = f[:n_s + n_p] - complex(grid.x0, grid.y0)
+    cell = f[:n_look] - complex(grid.x0, grid.y0)
+    cell *= 1.0 / grid.cell
     xy = cell.view(float)                              # (S + P, 2N): x, y, x, y ...
-    xy *= 1.0 / grid.cell
+    # against (W - 1, H - 1, W - 1, ...): one long inner loop (a (2,) operand would make
+    # the iterator loop over pairs)
+    np.minimum(xy, _cell_limits(grid.shape, len(pos)), out=xy)
     ci = xy.astype(np.intp)
     np.maximum(ci, 0, out=ci)
-    col, row = ci[:, 0::2], ci[:, 1::2]
-    np.minimum(col, grid.shape[1] - 1, out=col)
-    np.minimum(row, grid.shape[0] - 1, out=row)
-    flat = row * grid.shape[1]
-    flat += col
+    flat = ci[:, 1::2] * grid.shape[1]                 # row * W + column
+    flat += ci[:, 0::2]
     flat += obs.look_offset
     near = grid.nearest_flat.take(flat)                # (S + P, N)
     q = np.empty((k, len(pos)), complex)               # the map point each is compared with
@@ -184,66 +254,36 @@ def pose_costs(pos: np.ndarray, rot: np.ndarray, th: np.ndarray, obs: FrameObser
         grid.points_complex.take(near[n_s:], out=q[:n_p])
     if n_s:
         # both end points against the line nearest to the midpoint, each against its
-        # closest point on it
-        line = near[:n_s]
-        a = grid.line_start_complex.take(line)         # (S, N) for (2, S, N) ends
-        t = f[n_s + n_p:].reshape(2, n_s, -1) - a
-        t *= grid.line_conj_over_len2.take(line)
-        t_real = t.real                                # t stays complex (imaginary part 0):
-        np.minimum(t_real, 1.0, out=t_real)            # no float-to-complex cast below
+        # closest point on it: start + clip(t, 0, 1) (end - start)
+        start, projection, vector = grid.line_table.take(near[:n_s], axis=1)   # (3, S, N)
+        t = f[n_look:].reshape(2, n_s, -1) - start     # (2, S, N) for both ends
+        t *= projection
+        t_real = t.real
+        np.minimum(t_real, 1.0, out=t_real)
         np.maximum(t_real, 0.0, out=t_real)
-        t.imag = 0.0
         q_seg = q[n_p:].reshape(2, n_s, -1)
-        np.multiply(t, grid.line_vector_complex.take(line), out=q_seg)
-        q_seg += a
-    q[:, -1:] = ground[n_s:]                           # the identity's column: the observations
+        np.multiply(t_real, vector, out=q_seg)         # real times complex: cast in the loop
+        q_seg += start
     q -= pos
     q *= rot.conj()
-    q -= complex(cx, cy)                               # robot frame, from the camera
-    # one arctan2 for both angles: the map point's depression angle atan(h / d_p) and its
-    # bearing seen along the observed one (the angle of q * conj(v), v = q[:, -1])
-    z = np.empty((2, k, len(pos)), complex)
-    z_psi, z_b = z
-    d_p = z_psi.real
-    np.abs(q, out=d_p)
-    d_o = d_p[:, -1:]                                  # (K, 1) the observations' distances
-    np.maximum(d_o, 1e-6, out=d_o)
-    z_psi.imag = h
-    np.multiply(q, q[:, -1:].conj(), out=z_b)
-    ang = np.arctan2(z.imag, z.real)
-    a_psi = ang[0]
-    a_psi -= a_psi[:, -1:]                             # depression: minus the seen one's
-    # 1 / sigma of the depression angle and of the bearing, of each observation (K, 1):
-    # angle_std + obs_std_base h / (d^2 + h^2) and angle_std + obs_std_base / d
-    a_std = prm.angle_std + extra_angle_std
-    inv = np.empty((2, k, 1))
-    np.multiply(d_o, d_o, out=inv[0])
-    inv[0] += h * h
-    np.divide(prm.obs_std_base * h, inv[0], out=inv[0])
-    np.divide(prm.obs_std_base, d_o, out=inv[1])
-    inv += a_std
-    np.divide(1.0, inv, out=inv)
-    if n_s:
-        inv[:, n_p:] *= math.sqrt(0.5)                 # a segment's two ends average
-    ang *= inv
-    ang *= ang
-    cost = a_psi
-    cost += ang[1]
-    known = obs.oriented
-    if len(known):
-        plus_half, period, half, inv_std = obs.oriented_terms
-        # seen minus map direction (team frame), wrapped to +-half the kind's period
-        err = plus_half + th
-        err -= grid.point_angle.take(near[known + n_s])
-        np.remainder(err, period, out=err)
-        err -= half
-        err *= inv_std
-        err *= err
+    q -= obs.camera_xy                                 # robot frame, from the camera
+    # the error rows: the map point's depression angle atan(h / d_p) and its bearing seen
+    # along the observed one (the angle of q * conj(seen)), then the seen minus the map
+    # direction (team frame) of the oriented points
+    err = np.empty((2 * k + len(obs.look_oriented), len(pos)))
+    np.arctan2(obs.camera_height, np.abs(q), out=err[:k])
+    q *= obs.seen_conj
+    np.arctan2(q.imag, q.real, out=err[k:2 * k])
+    if len(obs.look_oriented):
+        oriented = err[2 * k:]
+        np.add(obs.oriented_plus_half, th, out=oriented)
+        oriented -= grid.point_angle.take(near.take(obs.look_oriented, axis=0))
+        np.remainder(oriented, obs.oriented_period, out=oriented)   # - half: in error_offset
+    err -= obs.error_offset
+    err *= obs.error_scale
+    err *= err
+    if len(obs.look_oriented):
         # truncated: a corner whose direction came out wrong (far, blurred, half
         # occluded) still counts by its position
-        np.minimum(err, prm.orientation_cost_cap, out=err)
-        cost[known] += err
-    if not n_s:
-        return cost
-    cost[n_p:n_p + n_s] += cost[n_p + n_s:]            # a segment: its two ends' mean (halved above)
-    return cost[:n_p + n_s]
+        np.minimum(oriented, obs.orientation_cost_cap, out=oriented)
+    return obs.combine @ err

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -131,6 +132,15 @@ def _xy(poses: np.ndarray) -> np.ndarray:
     return poses[:, :2].view(complex)[:, 0]
 
 
+@lru_cache(maxsize=64)
+def _root_exponents(m: int) -> np.ndarray:
+    """(2, 1): 1 / m and 1 / sqrt(m), the likelihood product's roots per feature and per
+    image, in one power call (cached: a frame has at most a few dozen features)."""
+    out = np.array([[1.0 / m], [1.0 / math.sqrt(m)]])
+    out.flags.writeable = False
+    return out
+
+
 def _mirror(poses: np.ndarray) -> np.ndarray:
     out = poses.copy()
     out[:, :2] *= -1.0
@@ -151,7 +161,7 @@ class Localisation:
                                   params.orientation_angle_per_metre, params.orientation_floor,
                                   params.orientation_cost_cap, params.max_feature_range)
         n = params.particles
-        self.p = np.zeros((n, 3))
+        self._set_particles(np.zeros((n, 3)))
         self.w = np.full(n, 1.0 / n)
         self._w_slow = None
         self._w_fast = None
@@ -172,9 +182,41 @@ class Localisation:
             self.reset_uniform()
         self._estimate = self._compute_estimate()
 
+    # ---- the particles ----------------------------------------------------------------
+    def _set_particles(self, poses: np.ndarray) -> None:
+        """self.p (n, 3): the first n rows of a buffer whose last row carries the estimate
+        through the measurement model (update), with the views of it and the particles'
+        exp(i theta) that every camera frame uses, made once here (issue 5: fewer numpy
+        calls per frame). Writes to self.p in place must clear _rot_valid."""
+        n = len(poses)
+        buf = np.zeros((n + 1, 3))
+        buf[:n] = poses
+        self._poses = buf
+        self.p = buf[:n]
+        self._xy_all = _xy(buf)                 # (n + 1,) x + iy
+        self._xy = self._xy_all[:n]
+        self._th_all = buf[:, 2]
+        self._th = buf[:n, 2]
+        self._rot_all = np.empty(n + 1, complex)   # exp(i theta), valid when _rot_valid
+        self._rot = self._rot_all[:n]
+        self._rot_parts = (self._rot_all.real, self._rot_all.imag)
+        self._rot_valid = False
+        self._noise = np.ones((4, n))           # odometry: the draws, and a row of ones
+        self._step = np.empty((n, 3))           # ... the particles' steps, robot frame
+        self._step_xy = _xy(self._step)
+        self._step_th = self._step[:, 2]
+
+    def _rotations(self) -> np.ndarray:
+        """exp(i theta) of every buffer row (the particles and the estimate's row)."""
+        cos, sin = self._rot_parts
+        np.cos(self._th_all, out=cos)
+        np.sin(self._th_all, out=sin)
+        self._rot_valid = True
+        return self._rot_all
+
     # ---- resets from the GameController's side information ------------------------
     def _reset_particles(self, n: int) -> None:
-        self.p = np.zeros((n, 3))
+        self._set_particles(np.zeros((n, 3)))
         self.w = np.full(n, 1.0 / n)
         self._clear_odometry()
         self._w_slow = self._w_fast = None
@@ -202,7 +244,7 @@ class Localisation:
         self._reset_particles(n)
         idx = np.arange(n) % len(poses)
         base = np.asarray(poses, dtype=float)[idx]
-        self.p = base + self.rng.normal(0, 1, (n, 3)) * np.array([std_xy, std_xy, std_theta])
+        self._set_particles(base + self.rng.normal(0, 1, (n, 3)) * np.array([std_xy, std_xy, std_theta]))
         self.p[:, 2] = _wrap(self.p[:, 2])
         self.quality = self.slow_quality = 0.5
         self._confirmed = prm.confirm_frames  # a pose given by the rules is trusted
@@ -227,6 +269,7 @@ class Localisation:
         n = len(self.p)
         self.p[:, :2] += self.rng.normal(0, 0.1, (n, 2))
         self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, 0.4, n))
+        self._rot_valid = False
         if self._anchor is not None:
             self._anchor.std_xy += 0.1
             self._anchor.std_theta += 0.4
@@ -264,19 +307,21 @@ class Localisation:
         prm = self.params
         n = len(self.p)
         vx, vy, vt = self._odo_var
-        noise = self.rng.standard_normal((3, n))
-        # per row: sigma, then the mean (few calls on whole arrays: issue 5)
-        col = np.array(((math.sqrt(vx), dx), (math.sqrt(vy), dy), (math.sqrt(vt), dth)))
-        noise *= col[:, :1]
-        noise += col[:, 1:]
-        step = np.ascontiguousarray(noise[:2].T).view(complex)[:, 0]   # dx + i dy, robot frame
-        th = self.p[:, 2]
-        step *= unit_complex(th)
-        _xy(self.p)[:] += step
-        th += noise[2]
-        th += np.pi                  # _wrap in place
-        np.remainder(th, 2 * np.pi, out=th)
+        noise = self._noise              # (4, n): the draws of dx, dy, dtheta, then ones
+        self.rng.standard_normal(out=noise[:3])
+        # per particle: sigma times the noise plus the mean (+ pi: _wrap's), transposed to
+        # rows of (dx, dy, dtheta): one product with the ones row (few calls: issue 5)
+        step = self._step
+        np.matmul(noise.T, np.array(((math.sqrt(vx), 0.0, 0.0), (0.0, math.sqrt(vy), 0.0),
+                                     (0.0, 0.0, math.sqrt(vt)), (dx, dy, dth + np.pi))), out=step)
+        step_xy = self._step_xy                          # dx + i dy, robot frame
+        step_xy *= self._rot if self._rot_valid else unit_complex(self._th)
+        self._xy += step_xy
+        th = self._th
+        th += self._step_th
+        np.remainder(th, 2 * np.pi, out=th)              # _wrap in place
         th -= np.pi
+        self._rot_valid = False
         a = self._anchor
         if a is not None:   # the side belief moves with the robot, less sure with every metre
             ax, ay, at = a.pose
@@ -320,36 +365,31 @@ class Localisation:
         self._age_anchor(dt)
         self._extra_angle_std = extra_angle_std
         self._camera = tuple(getattr(percepts, "camera_rel", (0.0, 0.0, prm.camera_height)))
-        obs = frame_observations(percepts, self.grid, self._model, self._camera, extra_angle_std)
+        obs = frame_observations(percepts, self.grid, self._model, self._camera, extra_angle_std,
+                                 cost_scale=-0.5)
         n = len(self.p)
         with_ball = ball_rel is not None and team_ball is not None
         rot = None          # exp(i theta) of the particles, while they stay as they are
         if obs.count:
+            # The estimate rides along as row n: how much of the frame it explains.
+            self._poses[n] = self._estimate.pose_field
+            rot = self._rotations()
             if not with_ball:
                 self._reflect_to_anchor()
-            est = self._estimate.pose_field
-            # The estimate rides along as row n: how much of the frame it explains; the
-            # identity as row n + 1 (see pose_costs).
-            poses = np.empty((n + 2, 3))
-            poses[:n] = self.p
-            poses[n] = est
-            poses[n + 1] = 0.0
-            th = poses[:, 2]
-            rot = unit_complex(th)
-            cost = pose_costs(_xy(poses), rot, th, obs, self.grid, self._model,
-                              self._camera, extra_angle_std)     # (features, particles)
-            rot = rot[:n]
+            # -cost / 2: the log of each feature's Gaussian likelihood (features, particles)
+            log_lik = pose_costs(self._xy_all, rot, self._th_all, obs, self.grid)
+            rot = self._rot
+            explained = sum(c > -0.5 * prm.quality_gate ** 2 for c in log_lik[:, n].tolist())
             # Per particle the product over features of floor + exp(-cost / 2) (a few dozen
             # factors >= floor: no underflow), so the weights are updated as products, not
             # as sums of logs (fewer numpy calls: issue 5).
-            lik_f = cost[:, :n] * -0.5
-            np.exp(lik_f, out=lik_f)
-            lik_f += prm.outlier_floor
-            lik_prod = np.multiply.reduce(lik_f, axis=0)
-            explained = int(np.count_nonzero(cost[:, n] < prm.quality_gate ** 2))
+            np.exp(log_lik, out=log_lik)
+            log_lik += prm.outlier_floor
+            lik_prod = np.multiply.reduce(log_lik, axis=0)[:n]
             m = obs.count
-            lik = lik_prod ** (1.0 / m)      # per feature: independent of how many were seen
-            w_avg = float(np.dot(self.w, lik))
+            # per feature (1 / m: independent of how many were seen) and per image (below)
+            per_feature, per_image = lik_prod ** _root_exponents(m)
+            w_avg = float(self.w @ per_feature)
             if self._w_slow is None:
                 self._w_slow = self._w_fast = w_avg
             self._w_slow += prm.alpha_slow * (w_avg - self._w_slow)
@@ -359,14 +399,14 @@ class Localisation:
             # The features of one image share its camera-pose error (tilt, head angles):
             # they are not independent, so an image counts as sqrt(n) of them.
             w = self.w + 1e-300
-            w *= lik_prod ** (1.0 / math.sqrt(m))
+            w *= per_image
             self._ball_now = None
             if with_ball:
                 (tbx, tby), tb_std = team_ball
                 s2 = tb_std ** 2 + prm.team_ball_extra_std ** 2 + self._std(ball_rel) ** 2
                 self._ball_now = (tuple(ball_rel), ((tbx, tby), s2))
                 # the own ball placed through every particle, against the team ball
-                d2 = np.abs(_xy(self.p) + rot * complex(ball_rel[0], ball_rel[1]) - complex(tbx, tby))
+                d2 = np.abs(self._xy + rot * complex(ball_rel[0], ball_rel[1]) - complex(tbx, tby))
                 d2 *= d2
                 d2 *= -1.0 / (2 * s2)
                 np.exp(d2, out=d2)
@@ -375,7 +415,7 @@ class Localisation:
                 if self._anchor is not None:
                     # The team ball decides the side: the anchor only keeps a mirror
                     # cluster at a fifth of its weight per image.
-                    w *= 1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p)
+                    w *= 1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p, rot)
             w /= np.add.reduce(w)
             self.w = w
             if self._resample(obs):
@@ -425,48 +465,56 @@ class Localisation:
             self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
 
     @staticmethod
-    def _distance2(poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
-        """d^2 = ((x - cx)^2 + (y - cy)^2) / std_xy^2 + 2 (1 - cos(theta - ct)) / std_theta^2
-        of poses against a centre pose, in the anchor's sigmas (2 (1 - cos) for the squared
-        angle: no wrap, the same near 0)."""
+    def _scaled_distance2(xy: np.ndarray, rot: np.ndarray, centre, a: _Anchor) -> np.ndarray:
+        """std_xy^2 (d^2 - k) of poses (x + iy and exp(i theta)) against a centre pose,
+        where d^2 = |xy - c|^2 / std_xy^2 + k (1 - cos(theta - ct)), k = 2 / std_theta^2, is
+        the distance in the anchor's sigmas (2 (1 - cos) for the squared angle: no wrap,
+        the same near 0). Scaled, it is one call shorter: cos(theta - ct) is
+        Re(exp(i theta) exp(-i ct)), times -k std_xy^2 in the same product."""
         cx, cy, ct = centre
-        d2 = np.abs(np.ascontiguousarray(poses)[:, :2].view(complex)[:, 0] - complex(cx, cy))
+        d2 = np.abs(xy - complex(cx, cy))
         d2 *= d2
-        d2 *= 1.0 / a.std_xy ** 2
-        k = 2.0 / a.std_theta ** 2
-        ang = np.cos(poses[:, 2] - ct)
-        ang *= -k
-        d2 += ang
-        d2 += k
+        ks2 = 2.0 * a.std_xy ** 2 / a.std_theta ** 2
+        d2 += (rot * complex(-ks2 * math.cos(ct), ks2 * math.sin(ct))).real
         return d2
 
-    def _closeness(self, poses: np.ndarray, centre, a: _Anchor) -> np.ndarray:
+    def _closeness(self, xy: np.ndarray, rot: np.ndarray, centre, a: _Anchor) -> np.ndarray:
         """exp(-d^2/2) of poses against a centre pose, in the anchor's sigmas."""
-        d2 = self._distance2(poses, centre, a)
-        d2 *= -0.5
+        d2 = self._scaled_distance2(xy, rot, centre, a)
+        d2 *= -0.5 / a.std_xy ** 2
+        d2 -= 1.0 / a.std_theta ** 2                   # - k / 2
         return np.exp(d2, out=d2)
 
-    def _mirror_closeness(self, poses: np.ndarray) -> np.ndarray:
-        """How close poses are to the mirror (-x, -y, theta + pi) of the anchor; 0 without one."""
+    def _mirror_closeness(self, poses: np.ndarray, rot: np.ndarray | None = None) -> np.ndarray:
+        """How close poses (C-contiguous (N, 3); rot: their exp(i theta) if known) are to the
+        mirror (-x, -y, theta + pi) of the anchor; 0 without one."""
         a = self._anchor
         if a is None:
             return np.zeros(len(poses))
+        if rot is None:
+            rot = unit_complex(poses[:, 2])
         ax, ay, at = a.pose
-        return self._closeness(poses, (-ax, -ay, at + math.pi), a)
+        return self._closeness(_xy(poses), rot, (-ax, -ay, at + math.pi), a)
 
     def _reflect_to_anchor(self) -> None:
         """Particles closer to the anchor's mirror than to the anchor take their mirror
         image: it explains every feature as well, and the side belief prefers it. (In
-        d^2: closeness exp(-d^2 / 2) > reflect_closeness is d^2 < -2 ln reflect_closeness.)"""
+        d^2: closeness exp(-d^2 / 2) > reflect_closeness is d^2 < -2 ln reflect_closeness.)
+        Uses and keeps the particles' exp(i theta) (self._rot, valid)."""
         a = self._anchor
         if a is None:
             return
         ax, ay, at = a.pose
-        mirror = self._distance2(self.p, (-ax, -ay, at + math.pi), a)
-        near = (mirror < -2.0 * math.log(self.params.reflect_closeness)).nonzero()[0]
-        if len(near):
-            flip = near[mirror[near] < self._distance2(self.p[near], a.pose, a)]
-            self.p[flip] = _mirror(self.p[flip])
+        rot = self._rot
+        mirror = self._scaled_distance2(self._xy, rot, (-ax, -ay, at + math.pi), a)
+        # d^2 < limit in the scaled distance: std_xy^2 (limit - k)
+        limit = a.std_xy ** 2 * (-2.0 * math.log(self.params.reflect_closeness) - 2.0 / a.std_theta ** 2)
+        if np.minimum.reduce(mirror) >= limit:
+            return
+        near = (mirror < limit).nonzero()[0]
+        flip = near[mirror[near] < self._scaled_distance2(self._xy[near], rot[near], a.pose, a)]
+        self.p[flip] = _mirror(self.p[flip])
+        rot[flip] = unit_complex(self.p[flip, 2])
 
     # ---- resampling and new particles -------------------------------------------------
     def _target_particles(self) -> int:
@@ -482,7 +530,7 @@ class Localisation:
         prm = self.params
         n = len(self.p)
         target = self._target_particles()
-        ess = 1.0 / float(np.dot(self.w, self.w))
+        ess = 1.0 / float(self.w @ self.w)
         inject = 0.0
         if self.slow_quality < prm.inject_quality:
             # Only a robot whose estimate has not explained what it sees for a while gets
@@ -496,7 +544,7 @@ class Localisation:
         # Low-variance resampling, to the particle count the state calls for.
         positions = (self.rng.random() + np.arange(target)) / target
         idx = np.searchsorted(np.cumsum(self.w), positions).clip(0, n - 1)
-        self.p = self.p[idx]
+        self._set_particles(self.p[idx])
         self.p[:, :2] += self.rng.normal(0, prm.diffusion_xy, (target, 2))
         self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, prm.diffusion_theta, target))
         self.w = np.full(target, 1.0 / target)
@@ -514,7 +562,8 @@ class Localisation:
         corner whose direction is known matched to each map corner of its kind; else one
         point feature and a random heading."""
         prm = self.params
-        pts = [(kind, obs.points[i], obs.orientation[i]) for i, kind in enumerate(obs.kinds)]
+        points = obs.points
+        pts = [(kind, points[i], obs.orientation_list[i]) for i, kind in enumerate(obs.kinds)]
         if not pts:
             return np.zeros((0, 3))
         cands = []
@@ -575,7 +624,7 @@ class Localisation:
         a robot that just lost track is almost never at the mirror of where it last was
         sure, so candidates there are rare (a kidnapped robot anywhere else recovers)."""
         prm = self.params
-        w = 1.0 - (1.0 - prm.mirror_floor) * self._mirror_closeness(pool)
+        w = 1.0 - (1.0 - prm.mirror_floor) * self._mirror_closeness(np.ascontiguousarray(pool))
         if self._ball_now is not None:
             # The team ball tells a candidate from its mirror: the own ball, placed through
             # the candidate, must land near it.
@@ -591,9 +640,9 @@ class Localisation:
         """rot: exp(i theta) of the particles if the caller has it."""
         prm = self.params
         n = len(self.p)
-        xy = _xy(self.p)
+        xy = self._xy
         if rot is None:
-            rot = unit_complex(self.p[:, 2])
+            rot = self._rot if self._rot_valid else self._rotations()[:n]
         cos_r = math.cos(prm.cluster_angle)
         prev = getattr(self, "_estimate", None)
         members, mass_best = None, 0.0
@@ -605,9 +654,11 @@ class Localisation:
             keep = np.abs(xy - complex(px, py)) < prm.cluster_radius
             cos_d = rot * complex(math.cos(pt), -math.sin(pt))
             keep &= cos_d.real > cos_r
-            keep_mass = float(np.add.reduce(self.w, where=keep))
+            w_keep = self.w * keep
+            keep_mass = float(np.add.reduce(w_keep))
             if keep_mass > 1.0 / prm.switch_ratio:
-                members, mass_best = keep, keep_mass   # no other cluster can outweigh it
+                # no other cluster can outweigh it
+                members, mass_best, w = keep, keep_mass, w_keep
         if members is None:
             x_all, y_all = self.p[:, 0], self.p[:, 1]
             c_all, s_all = rot.real, rot.imag
@@ -621,17 +672,17 @@ class Localisation:
             members, mass_best = near[best], float(mass[best])
             if prev is not None and keep_mass > 0.05 and mass_best < prm.switch_ratio * keep_mass:
                 members, mass_best = keep, keep_mass
-        # the members' weighted means (their weights sum to mass_best), all in one product
-        w = self.w * members
-        x, y, _ = (w @ self.p).tolist()
-        mean_rot = complex(np.dot(w, rot))
+            w = self.w * members
+        # the members' weighted means (w: their weights, summing to mass_best)
+        mean_xy = complex(w @ xy)
+        mean_rot = complex(w @ rot)
         wc, ws = mean_rot.real, mean_rot.imag
-        x /= mass_best
-        y /= mass_best
+        x = mean_xy.real / mass_best
+        y = mean_xy.imag / mass_best
         th = math.atan2(ws, wc)
-        d = np.abs(xy - complex(x, y))
-        d *= d
-        sxy = math.sqrt(float(np.dot(w, d)) / mass_best / 2.0)
+        u = xy - complex(x, y)
+        # sum of w |u|^2 as sum of conj(u) w u: one call
+        sxy = math.sqrt(np.vdot(u, w * u).real / mass_best / 2.0)
         # circular spread from the mean resultant length: no wrap of N angles
         r = math.hypot(ws, wc) / mass_best
         sth = math.sqrt(max(0.0, -2.0 * math.log(max(r, 1e-12))))

@@ -84,8 +84,8 @@ def test_corner_direction_tells_corners_apart():
     with_dir = frame_observations(_corner_frame("L", rel, seen), loc.grid, loc._model, (0.0, 0.0, 0.5))
     no_dir = frame_observations(GroundPercepts(lines=[LineObservation("L", rel, None, math.nan)]),
                                 loc.grid, loc._model, (0.0, 0.0, 0.5))
-    c_dir = observation_costs(poses, with_dir, loc.grid, loc._model, (0.0, 0.0, 0.5))[:, 0]
-    c_none = observation_costs(poses, no_dir, loc.grid, loc._model, (0.0, 0.0, 0.5))[:, 0]
+    c_dir = observation_costs(poses, with_dir, loc.grid)[:, 0]
+    c_none = observation_costs(poses, no_dir, loc.grid)[:, 0]
     assert c_none[0] < 0.01 and c_none[1] < 0.01          # the point alone: both fit
     # with its direction the turned pose pays the full (capped) direction cost
     cap = loc.params.orientation_cost_cap
@@ -112,7 +112,7 @@ def test_vectorised_costs_match_the_per_landmark_costs():
     obs = frame_observations(gp, loc.grid, loc._model, (0.0, 0.0, 0.5))
     assert len(obs.points) >= 2 and len(obs.segments) >= 1
     poses = np.array(truth) + rng.normal(0, 1, (50, 3)) * np.array([0.15, 0.15, 0.05])
-    got = observation_costs(poses, obs, loc.grid, loc._model, (0.0, 0.0, 0.5))
+    got = observation_costs(poses, obs, loc.grid)
     a, h = loc.params.angle_std, 0.5
     for j, (kind, o) in enumerate(zip(obs.kinds, obs.points)):
         marks = loc.grid.landmarks(kind)
