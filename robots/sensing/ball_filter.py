@@ -19,7 +19,17 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+import msgspec
 import numpy as np
+# The LAPACK gufuncs behind np.linalg.solve / inv / eigvalsh: the wrappers' checks cost
+# several times the 2x2 solve itself, a few times a camera frame in every robot. The
+# matrices here are covariances (positive definite by construction), so the wrappers'
+# singular-matrix errors cannot occur. A private module: a numpy without it gets the
+# public wrappers (the same values).
+try:
+    from numpy.linalg import _umath_linalg
+except ImportError:  # pragma: no cover - numpy's layout changed
+    _umath_linalg = None
 
 from robots.sensing.odometry_frame import OdometryFrame
 from robots.sensing.projection import BallObservation
@@ -33,6 +43,37 @@ def _norm(v: np.ndarray) -> float:
     """np.linalg.norm of a contiguous 1-D float vector, without its wrapper (the same dot
     product and square root, so the same value): the filter takes a few a frame."""
     return math.sqrt(v.dot(v))
+
+
+def _near(a: tuple[float, float], bx: float, by: float, radius: float) -> bool:
+    """|a - b| < radius, in scalars: only compared, never used in the filter's maths (the
+    distance may differ from _norm's in the last bit, which no comparison meets in practice)."""
+    dx, dy = a[0] - bx, a[1] - by
+    return math.sqrt(dx * dx + dy * dy) < radius
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.linalg.solve(a, b), b a vector or a matrix (the same LAPACK call)."""
+    if b.ndim == 1:
+        return _umath_linalg.solve1(a, b, signature="dd->d")
+    return _umath_linalg.solve(a, b, signature="dd->d")
+
+
+def _inv(a: np.ndarray) -> np.ndarray:
+    """np.linalg.inv(a) (the same LAPACK call)."""
+    return _umath_linalg.inv(a, signature="d->d")
+
+
+def _largest_eigenvalue(sym: np.ndarray) -> float:
+    """np.linalg.eigvalsh(sym)[-1] (the same LAPACK call, lower triangle)."""
+    return float(_umath_linalg.eigvalsh_lo(sym, signature="d->d")[-1])
+
+
+if _umath_linalg is None:  # pragma: no cover
+    _solve, _inv = np.linalg.solve, np.linalg.inv
+
+    def _largest_eigenvalue(sym: np.ndarray) -> float:
+        return float(np.linalg.eigvalsh(sym)[-1])
 
 
 @dataclass(frozen=True)
@@ -61,8 +102,9 @@ class BallFilterParams:
     lost_after: float = BALL_LOST_AFTER
 
 
-@dataclass(frozen=True)
-class BallEstimate:
+# A frozen Struct, not a frozen dataclass: made every camera frame, and built
+# several times faster (no object.__setattr__ per field).
+class BallEstimate(msgspec.Struct, frozen=True):
     valid: bool                          # a confirmed track exists
     seen_recently: bool                  # seen within lost_after
     ball_rel: tuple[float, float]        # m, robot frame
@@ -84,27 +126,33 @@ class BallFilter:
         self.hits = 0
         self.last_seen = -math.inf
         self._initialised = False
-        self._candidates: deque = deque()
-        self._recent: deque = deque()     # (time, position odom, std)
+        self._candidates: deque = deque()   # (time, position odom (x, y))
+        self._recent: deque = deque()       # (time, position odom (x, y), std)
         self._moving_votes = 0
         self._last_vote_velocity: np.ndarray | None = None
         self._extra_angle_std = 0.0
 
-    def _obs_cov(self, rel, inflate: float) -> np.ndarray:
-        """2x2 observation covariance in the odometry frame for a ball seen at rel."""
+    def _observation(self, rel, rot: np.ndarray, origin: tuple[float, float], inflate: float
+                     ) -> tuple[tuple[float, float], np.ndarray, float]:
+        """A ball seen at rel in the odometry frame (rot, origin: the frame's rotation and
+        origin): its position, 2x2 covariance and 1-sigma (sqrt of half the trace)."""
         p = self.params
-        d = max(float(np.hypot(*rel)), 1e-6)
+        rx, ry = float(rel[0]), float(rel[1])
+        d = max(float(np.hypot(rx, ry)), 1e-6)
         a = p.angle_std + self._extra_angle_std
         sr = p.obs_std_base + a * d * d / p.camera_height
         st = p.obs_std_base + a * d
-        u = self.odom.rotation() @ (np.asarray(rel, dtype=float) / d)
-        v = np.array([-u[1], u[0]])
-        # np.outer(u, u) is u[:, None] * u[None, :]; written out without its wrapper
-        return inflate ** 2 * (sr * sr * (u[:, None] * u[None, :]) + st * st * (v[:, None] * v[None, :]))
-
-    @staticmethod
-    def _std_of(cov: np.ndarray) -> float:
-        return math.sqrt(float(cov.trace()) / 2.0)
+        # rot @ rel (OdometryFrame.to_odom, + origin) and rot @ (rel / d) (the direction) in
+        # one stacked product: numpy computes each the same way as the single one
+        (zx, zy), (u0, u1) = np.matmul(rot, np.array([[rx, ry], [rx / d, ry / d]])[:, :, None])[:, :, 0].tolist()
+        z = (zx + origin[0], zy + origin[1])
+        # inflate^2 (sr^2 u u' + st^2 v v') with v = (-u1, u0), element by element as
+        # numpy would compute it (each entry is the same products and sum)
+        f2, ss, tt = inflate ** 2, sr * sr, st * st
+        c00 = f2 * (ss * (u0 * u0) + tt * (u1 * u1))
+        c01 = f2 * (ss * (u0 * u1) + tt * (-u1 * u0))
+        c11 = f2 * (ss * (u1 * u1) + tt * (u0 * u0))
+        return z, np.array([[c00, c01], [c01, c11]]), math.sqrt((c00 + c11) / 2.0)
 
     def _predict(self, dt: float) -> None:
         p = self.params
@@ -116,14 +164,10 @@ class BallFilter:
                 # Move with the mean speed over the step, then slow down.
                 self.x[:2] += v * dt * (1.0 - dec / (2.0 * speed))
                 self.x[2:] = v * (1.0 - dec / speed)
-            F = _EYE4.copy()
-            F[0, 2] = F[1, 3] = dt
+            F = np.array([[1.0, 0.0, dt, 0.0], [0.0, 1.0, 0.0, dt], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
             q = p.moving_accel_std ** 2
-            Q = np.zeros((4, 4))
-            for i in (0, 1):
-                Q[i, i] = q * dt ** 4 / 4
-                Q[i, i + 2] = Q[i + 2, i] = q * dt ** 3 / 2
-                Q[i + 2, i + 2] = q * dt ** 2
+            q4, q3, q2 = q * dt ** 4 / 4, q * dt ** 3 / 2, q * dt ** 2
+            Q = np.array([[q4, 0.0, q3, 0.0], [0.0, q4, 0.0, q3], [q3, 0.0, q2, 0.0], [0.0, q3, 0.0, q2]])
             self.P = F @ self.P @ F.T + Q
             if _norm(self.x[2:]) < p.stop_speed:
                 self._set_stationary()
@@ -137,7 +181,7 @@ class BallFilter:
         self.P[:, 2:] = 0.0
         self.P[2:, 2:] = _EYE2 * 1e-6
 
-    def _init_track(self, pos: np.ndarray, cov: np.ndarray) -> None:
+    def _init_track(self, pos: tuple[float, float], cov: np.ndarray) -> None:
         self.x = np.array([pos[0], pos[1], 0.0, 0.0])
         self.P = np.diag([1.0, 1.0, 1e-6, 1e-6])
         self.P[:2, :2] = cov
@@ -145,30 +189,34 @@ class BallFilter:
         self._initialised = True
         self.hits = 1
         self._moving_votes = 0
-        self._recent = deque(r for r in self._recent if _norm(r[1] - pos) < self.params.fit_radius)
+        px, py = pos
+        self._recent = deque(r for r in self._recent if _near(r[1], px, py, self.params.fit_radius))
 
-    def _nis(self, z: np.ndarray, cov: np.ndarray) -> float:
+    def _nis(self, z: tuple[float, float], cov: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+        """The observation's normalised innovation squared, its innovation covariance S
+        and its innovation r = z - x[:2]."""
         S = self.P[:2, :2] + cov
-        r = z - self.x[:2]
-        return float(r @ np.linalg.solve(S, r))
+        x0, x1 = self.x[:2].tolist()
+        r = np.array([z[0] - x0, z[1] - x1])
+        return float(r @ _solve(S, r)), S, r
 
-    def _update(self, z: np.ndarray, cov: np.ndarray) -> None:
+    def _update(self, r: np.ndarray, S: np.ndarray) -> None:
+        """r, S: the innovation and its covariance (from _nis, with the same x and P)."""
         # H = [I 0] (position observed) written out: H P H' = P[:2, :2], P H' = P[:, :2],
         # H x = x[:2] and K H = [K 0] select exactly what the products would give.
-        S = self.P[:2, :2] + cov
-        K = self.P[:, :2].copy() @ np.linalg.inv(S)
-        self.x = self.x + K @ (z - self.x[:2])
-        KH = np.zeros((4, 4))
-        KH[:, :2] = K
-        self.P = (_EYE4 - KH) @ self.P
+        K = self.P[:, :2].copy() @ _inv(S)
+        self.x = self.x + K @ r
+        I_KH = _EYE4.copy()   # I - [K 0]
+        I_KH[:, :2] -= K
+        self.P = I_KH @ self.P
         if not self.moving:
             self.x[2:] = 0.0
 
     def _moving_evidence(self) -> tuple[bool, np.ndarray | None, np.ndarray | None]:
         """Is the recent track a line with a significant speed? Returns (evidence, pos, vel)."""
         p = self.params
-        x = self.x[:2]
-        pts = [r for r in self._recent if _norm(r[1] - x) < p.fit_radius]
+        x0, x1 = float(self.x[0]), float(self.x[1])
+        pts = [r for r in self._recent if _near(r[1], x0, x1, p.fit_radius)]
         if len(pts) < p.fit_min_obs:
             return False, None, None
         t = np.array([r[0] for r in pts]) - self.time
@@ -180,11 +228,11 @@ class BallFilter:
         A[:, 1] = t
         Aw = A * w[:, None]
         normal = A.T @ Aw
-        coef = np.linalg.solve(normal, Aw.T @ z)   # rows: position now, velocity
+        coef = _solve(normal, Aw.T @ z)   # rows: position now, velocity
         resid = z - A @ coef
         chi_line = float((w * (resid ** 2).sum(1)).sum()) / max(2 * n - 4, 1)
         speed = _norm(coef[1])
-        speed_std = math.sqrt(float(np.linalg.inv(normal)[1, 1]))
+        speed_std = math.sqrt(float(_inv(normal)[1, 1]))
         evidence = (speed > p.moving_speed and speed > p.speed_significance * speed_std
                     and chi_line < p.line_accept_chi2)
         if evidence and self._last_vote_velocity is not None:
@@ -212,27 +260,31 @@ class BallFilter:
         while self._candidates and self._candidates[0][0] < self.time - p.candidate_window:
             self._candidates.popleft()
         inflate = p.unstable_std_factor if camera_unstable else 1.0
-        obs = [(self.odom.to_odom(o.ball_rel), self._obs_cov(o.ball_rel, inflate)) for o in observations]
-        if obs:
+        if observations:
+            # the odometry frame's rotation and origin once for all observations
+            rot, origin = self.odom.rotation(), (self.odom.x, self.odom.y)
+            obs = [self._observation(o.ball_rel, rot, origin, inflate) for o in observations]
             if not self._initialised:
-                z, cov = obs[0]
+                z, cov, std = obs[0]
                 self._init_track(z, cov)
                 self.last_seen = self.time
-                self._recent.append((self.time, z, self._std_of(cov)))
+                self._recent.append((self.time, z, std))
             else:
-                nis = [self._nis(z, cov) for z, cov in obs]
-                best = 0 if len(nis) == 1 else int(np.argmin(nis))
-                z, cov = obs[best]
+                gated = [self._nis(z, cov) for z, cov, _ in obs]
+                best = 0 if len(gated) == 1 else int(np.argmin([g[0] for g in gated]))
+                z, cov, std = obs[best]
+                nis, S, r = gated[best]
+                zx, zy = z
                 if not camera_unstable:
-                    self._recent.append((self.time, z, self._std_of(cov)))
-                if nis[best] < p.gate_chi2:
-                    self._update(z, cov)
+                    self._recent.append((self.time, z, std))
+                if nis < p.gate_chi2:
+                    self._update(r, S)
                     self.hits += 1
                     self.last_seen = self.time
                 else:
-                    self._candidates.append((self.time, z, cov))
-                    radius = max(p.candidate_radius, 2.0 * self._std_of(cov))
-                    close = [c for c in self._candidates if _norm(c[1] - z) < radius]
+                    self._candidates.append((self.time, z))
+                    radius = max(p.candidate_radius, 2.0 * std)
+                    close = [c for c in self._candidates if _near(c[1], zx, zy, radius)]
                     if len(close) >= p.candidate_hits:
                         self._init_track(z, cov)
                         self.last_seen = self.time
@@ -249,17 +301,21 @@ class BallFilter:
         p = self.params
         age = self.time - self.last_seen
         rot = self.odom.rotation()   # once, for what to_rel and vector_to_rel compute
-        rel = rot.T @ (self.x[:2] - np.array([self.odom.x, self.odom.y]))
-        vel = rot.T @ self.x[2:]
-        cov = rot.T @ self.P[:2, :2] @ rot
-        unc = math.sqrt(max(float(np.linalg.eigvalsh(cov)[-1]), 0.0)) if self._initialised else math.inf
+        rot_t = rot.T
+        # to_rel of the position and vector_to_rel of the velocity as one stacked product
+        # (numpy computes each the same way as one rot_t @ vector; x - 0.0 is x)
+        offsets = self.x.reshape(2, 2) - np.array([[self.odom.x, self.odom.y], [0.0, 0.0]])
+        (rx, ry), (vx, vy) = np.matmul(rot_t, offsets[:, :, None])[:, :, 0].tolist()
+        cov = rot_t @ self.P[:2, :2] @ rot
+        unc = math.sqrt(max(_largest_eigenvalue(cov), 0.0)) if self._initialised else math.inf
+        (c00, c01), (c10, c11) = cov.tolist()
         return BallEstimate(
             valid=self._initialised and self.hits >= p.confirm_hits,
             seen_recently=self._initialised and age < p.lost_after,
-            ball_rel=(float(rel[0]), float(rel[1])),
-            velocity_rel=(float(vel[0]), float(vel[1])),
+            ball_rel=(rx, ry),
+            velocity_rel=(vx, vy),
             ball_moving=self.moving,
             uncertainty=unc,
-            covariance_rel=((float(cov[0, 0]), float(cov[0, 1])), (float(cov[1, 0]), float(cov[1, 1]))),
+            covariance_rel=((c00, c01), (c10, c11)),
             age=age if self._initialised else math.inf,
         )

@@ -8,6 +8,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import msgspec
 import numpy as np
 
 from robots.interface import SensorFrame
@@ -39,8 +40,9 @@ class BodyStateParams:
     fsr: FsrFaultParams = field(default_factory=FsrFaultParams)
 
 
-@dataclass(frozen=True)
-class BodyState:
+# A frozen Struct, not a frozen dataclass: made every tick, and built
+# several times faster (no object.__setattr__ per field).
+class BodyState(msgspec.Struct, frozen=True):
     roll: float                 # rad, torso (BodyStateParams.primary, see there)
     pitch: float
     roll_rate: float            # rad/s
@@ -52,17 +54,16 @@ class BodyState:
     fall_side: str | None       # "front", "back", "left", "right" while fallen
     support_foot: str           # "left", "right", "both", "none"
     # The centre of pressure (property cop_rel) needs both legs' kinematics, and nothing in
-    # the per-tick pipeline reads it: it is computed on first read, from this tick's values.
-    cop_source: Callable[[], tuple[float, float] | None] = field(repr=False, compare=False)
+    # the per-tick pipeline reads it: it is computed on first read, from this tick's values
+    # (cop_source keeps what it computed).
+    cop_source: Callable[[], tuple[float, float] | None]
     gyro_offset: tuple[float, float, float]
     faulty_fsrs: tuple[str, ...]
 
     @property
     def cop_rel(self) -> tuple[float, float] | None:
         """Robot frame, m; None without ground contact."""
-        if "_cop_rel" not in self.__dict__:
-            object.__setattr__(self, "_cop_rel", self.cop_source())
-        return self.__dict__["_cop_rel"]
+        return self.cop_source()
 
 
 def _fsr_positions(side: str) -> list[np.ndarray]:
@@ -88,10 +89,27 @@ def support_cop_offset(fsr: dict[str, list[float]],
     main = "left" if totals["left"] >= totals["right"] else "right"
     if totals[main] <= 0.0:
         return 0.0, 0.0
-    forces, pos = fsr[main], _FSR_XYZ[main]
-    x = sum(w * p[0] for w, p in zip(forces, pos)) / totals[main]
-    y = sum(w * p[1] for w, p in zip(forces, pos)) / totals[main]
+    (f0, f1, f2, f3), (p0, p1, p2, p3) = fsr[main], _FSR_XYZ[main]
+    # sum() of the four products written out (every tick): the same additions in the same
+    # order, from sum()'s start 0 (which also keeps the sign of a zero the same)
+    x = (0.0 + f0 * p0[0] + f1 * p1[0] + f2 * p2[0] + f3 * p3[0]) / totals[main]
+    y = (0.0 + f0 * p0[1] + f1 * p1[1] + f2 * p2[1] + f3 * p3[1]) / totals[main]
     return float(x), float(y)
+
+
+def _centre_of_pressure(joint_position, roll: float, pitch: float, fsr: dict[str, list[float]],
+                        total: float) -> tuple[float, float]:
+    """The centre of pressure of both feet, robot frame (torso tilted by roll and pitch)."""
+    q = np.asarray(joint_position, dtype=float)
+    soles = {side: torso_to_sole(q, side) for side in ("left", "right")}
+    to_torso = robot_to_torso(q, roll, pitch, lambda _q, side: soles[side])
+    acc = np.zeros(3)
+    for side in ("left", "right"):
+        ankle = soles[side] @ _SOLE_TO_ANKLE   # FSRs are in the ankle frame
+        # sum of force x FSR position, all four at once (an unloaded FSR weighs 0)
+        acc += (to_torso @ ankle @ (_FSR_HOMOGENEOUS[side] @ np.array(fsr[side])))[:3]
+    c = acc / total
+    return (float(c[0]), float(c[1]))
 
 
 class BodyStateEstimator:
@@ -114,9 +132,9 @@ class BodyStateEstimator:
         if any_faulty:
             fsr = {"left": [0.0 if faulty[i] else max(0.0, sensor.fsr_left[i]) for i in range(4)],
                    "right": [0.0 if faulty[4 + i] else max(0.0, sensor.fsr_right[i]) for i in range(4)]}
-        else:   # the usual tick
-            fsr = {"left": [max(0.0, v) for v in sensor.fsr_left],
-                   "right": [max(0.0, v) for v in sensor.fsr_right]}
+        else:   # the usual tick (v if v > 0 else 0.0 is max(0.0, v), NaN and -0.0 included)
+            fsr = {"left": [v if v > 0.0 else 0.0 for v in sensor.fsr_left],
+                   "right": [v if v > 0.0 else 0.0 for v in sensor.fsr_right]}
         cal = self.gyro_calibration.step(sensor.gyro, sensor.accelerometer,
                                          fsr["left"], fsr["right"], dt, self._tilt)
         tilt = self.complementary.step(cal.calibrated_gyro, sensor.accelerometer, dt, velocity_body)
@@ -134,20 +152,13 @@ class BodyStateEstimator:
         k = self.kalman.step(cal.calibrated_gyro, sensor.accelerometer, dt, f)
         contact = total >= p.foot_contact_force
         joint_position, kalman_roll, kalman_pitch = sensor.joint_position, k.roll, k.pitch
+        computed: list = []   # cop_rel's value, once computed
 
         def cop_rel() -> tuple[float, float] | None:
-            if not contact:
-                return None
-            q = np.asarray(joint_position, dtype=float)
-            soles = {side: torso_to_sole(q, side) for side in ("left", "right")}
-            to_torso = robot_to_torso(q, kalman_roll, kalman_pitch, lambda _q, side: soles[side])
-            acc = np.zeros(3)
-            for side in ("left", "right"):
-                ankle = soles[side] @ _SOLE_TO_ANKLE   # FSRs are in the ankle frame
-                # sum of force x FSR position, all four at once (an unloaded FSR weighs 0)
-                acc += (to_torso @ ankle @ (_FSR_HOMOGENEOUS[side] @ np.array(fsr[side])))[:3]
-            c = acc / total
-            return (float(c[0]), float(c[1]))
+            if not computed:
+                computed.append(_centre_of_pressure(joint_position, kalman_roll, kalman_pitch, fsr, total)
+                                if contact else None)
+            return computed[0]
         tilt_max = max(abs(tilt.roll), abs(tilt.pitch))
         if p.primary == "kalman" and tilt_max < p.kalman_max_tilt:
             roll, pitch, roll_rate, pitch_rate = k.roll, k.pitch, k.roll_rate, k.pitch_rate

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from operator import add, sub
 
 from robots.nao.kinematics import FSR_MAX_FORCE
 
@@ -51,11 +52,14 @@ class FsrFaultDetector:
     def step(self, fsr_left, fsr_right) -> tuple[bool, ...]:
         p = self.params
         v = [*map(float, fsr_left), *map(float, fsr_right)]
-        for i, x in enumerate(v):
-            if not math.isfinite(x) or x < p.min_force or x > p.max_force:
-                self.faulty[i] = True
-                if not math.isfinite(x):
-                    v[i] = 0.0
+        # All eight finite and in range (a NaN or an infinity makes the sum non-finite):
+        # the usual tick, where the loop below would change nothing.
+        if not (p.min_force <= min(v) and max(v) <= p.max_force and math.isfinite(sum(v))):
+            for i, x in enumerate(v):
+                if not math.isfinite(x) or x < p.min_force or x > p.max_force:
+                    self.faulty[i] = True
+                    if not math.isfinite(x):
+                        v[i] = 0.0
         w, i0 = p.window, self._next
         self._rows[i0] = v
         self._next = (i0 + 1) % w
@@ -100,7 +104,9 @@ class FsrFaultDetector:
         last, self._last = self._last, v
         if last is None:
             return
-        d = [abs(a - b) for a, b in zip(v, last)]
+        # element-wise over the eight FSRs with map (the loops run in C, every tick):
+        # d = |v - last|
+        d = list(map(abs, map(sub, v, last)))
         k = self._jump_next
         old = self._jumps[k]
         self._jumps[k] = d
@@ -109,8 +115,9 @@ class FsrFaultDetector:
             # the exact re-sum, row after row in ring order (as numpy's axis-0 sum)
             total = [0.0] * 8
             for row in self._jumps:
-                total = [t + a for t, a in zip(total, row)]
+                total = list(map(add, total, row))
             self._jump_sum = total
         else:
-            self._jump_sum = [s + a - b for s, a, b in zip(self._jump_sum, d, old)]
+            # (sum + new) - old
+            self._jump_sum = list(map(sub, map(add, self._jump_sum, d), old))
         self._unchanged = [u + 1 if a == 0.0 else 0 for u, a in zip(self._unchanged, d)]

@@ -24,6 +24,7 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 from robots.sensing.orientation import body_rates_to_euler_rates, tilt_from_gravity
@@ -60,8 +61,9 @@ class GyroCalibrationParams:
                              "allowed: 0 < cycle_min < cycle_max")
 
 
-@dataclass(frozen=True)
-class GyroCalibration:
+# A frozen Struct, not a frozen dataclass: made every tick, and built
+# several times faster (no object.__setattr__ per field).
+class GyroCalibration(msgspec.Struct, frozen=True):
     offset: tuple[float, float, float]   # rad/s, subtract from the raw gyro
     offset_std: tuple[float, float, float]
     still: bool
@@ -79,6 +81,16 @@ class GyroCalibrator:
         self._x = [0.0, 0.0, 0.0]
         self._p = [params.initial_std ** 2] * 3
         self._walk = _GaitCycleOffset(params)
+        self._dt_cache = (None,)   # _dt_terms(dt) of the last step: dt rarely changes
+
+    def _dt_terms(self, dt: float) -> tuple[float, float, float, float]:
+        """(dt, the lean low-pass gain, the offset's random-walk variance over dt and the
+        walking estimate's extra variance): what depends on dt alone."""
+        if self._dt_cache[0] != dt:
+            p = self.params
+            self._dt_cache = (dt, 1.0 - math.exp(-dt / p.lean_filter_time), p.offset_drift_std ** 2 * dt,
+                              (p.walk_drift_std ** 2 - p.offset_drift_std ** 2) * dt)
+        return self._dt_cache
 
     def step(self, gyro, accelerometer, fsr_left, fsr_right, dt: float,
              tilt: tuple[float, float] | None = None) -> GyroCalibration:
@@ -89,10 +101,10 @@ class GyroCalibrator:
             raise ValueError(f"dt: {dt!r}; allowed: > 0")
         g = (float(gyro[0]), float(gyro[1]), float(gyro[2]))
         roll, pitch = tilt_from_gravity(accelerometer)
+        _, k, drift, extra = self._dt_terms(dt)
         if self._lean is None:
             self._lean = (roll, pitch)
         else:
-            k = 1.0 - math.exp(-dt / p.lean_filter_time)
             self._lean = (self._lean[0] + k * (roll - self._lean[0]),
                           self._lean[1] + k * (pitch - self._lean[1]))
         self._history.append(self._lean)
@@ -109,8 +121,8 @@ class GyroCalibrator:
         self._still_count = self._still_count + 1 if still_now else 0
         still = self._still_count >= p.still_ticks
         # Random walk of the true offset between ticks.
-        drift = p.offset_drift_std ** 2 * dt
-        self._p = [v + drift for v in self._p]
+        v = self._p
+        self._p = [v[0] + drift, v[1] + drift, v[2] + drift]
         if still:
             axes = (0, 1, 2) if (left_on and right_on) else (0, 1)
             for i in axes:
@@ -123,7 +135,6 @@ class GyroCalibrator:
                 self._p[i] *= (1.0 - gain)
             self._walk.reset()
         elif p.walk:
-            extra = (p.walk_drift_std ** 2 - p.offset_drift_std ** 2) * dt
             self._p[0] += extra
             self._p[1] += extra
             slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(self._x[2]),

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 from robots.sensing.orientation import GRAVITY, body_rates_to_euler_rates, tilt_from_gravity
@@ -45,8 +46,9 @@ class ComplementaryParams:
             raise ValueError(f"ComplementaryParams.alpha: {self.alpha!r}; allowed: 0 < alpha < 1")
 
 
-@dataclass(frozen=True)
-class TiltEstimate:
+# A frozen Struct, not a frozen dataclass: made every tick, and built
+# several times faster (no object.__setattr__ per field).
+class TiltEstimate(msgspec.Struct, frozen=True):
     roll: float         # rad
     pitch: float        # rad
     roll_rate: float    # rad/s, Euler-angle rates
@@ -59,11 +61,16 @@ class ComplementaryFilter:
         self._roll = 0.0
         self._pitch = 0.0
         self._up = None  # gravity direction in the torso frame (x, y, z); mode seed: a started flag
+        self._alpha_of = (None, 0.0)   # (dt, _alpha(dt)) of the last step: dt rarely changes
 
     def _alpha(self, dt: float) -> float:
         # Same time constant as the seed's alpha at its cycle, for any dt.
-        p = self.params
-        return 1.0 - (1.0 - p.alpha) ** (dt / p.alpha_dt)
+        last_dt, alpha = self._alpha_of
+        if dt != last_dt:
+            p = self.params
+            alpha = 1.0 - (1.0 - p.alpha) ** (dt / p.alpha_dt)
+            self._alpha_of = (dt, alpha)
+        return alpha
 
     def step(self, gyro, accelerometer, dt: float,
              velocity_body: tuple[float, float, float] | None = None) -> TiltEstimate:
@@ -102,7 +109,7 @@ class ComplementaryFilter:
             # Centripetal acceleration of a path curving at the yaw rate (w . up) about the
             # vertical. Only the turn counts: the gait's rocking does not bend the path.
             ux, uy, uz = self._up
-            vx, vy, vz = (float(v) for v in velocity_body)
+            vx, vy, vz = float(velocity_body[0]), float(velocity_body[1]), float(velocity_body[2])
             turn = wx * ux + wy * uy + wz * uz
             ax -= turn * (uy * vz - uz * vy)
             ay -= turn * (uz * vx - ux * vz)

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 from robots.sensing.orientation import GRAVITY, body_rates_to_euler_rates, tilt_from_gravity
@@ -40,8 +41,9 @@ class KalmanImuParams:
     backend: str = "scalar"         # "scalar" (the 100 Hz default) or "filterpy" (the reference)
 
 
-@dataclass(frozen=True)
-class KalmanTilt:
+# A frozen Struct, not a frozen dataclass: made every tick, and built
+# several times faster (no object.__setattr__ per field).
+class KalmanTilt(msgspec.Struct, frozen=True):
     roll: float
     pitch: float
     roll_rate: float
@@ -145,15 +147,26 @@ class PendulumKalman:
         self._kf = {"roll": axis(params), "pitch": axis(params)}
         self._started = False
         self._cop_mean = (0.0, 0.0)
+        self._dt_cache = (None,)   # _dt_terms(dt) of the last step: dt rarely changes
 
-    def _predict(self, kf: _AxisFilter, f: float, dt: float) -> None:
+    def _dt_terms(self, dt: float) -> tuple:
+        """(dt, the CoP high-pass gain, dt^2/2 and the process noise Q's entries): what
+        depends on dt alone, computed again only when dt changes."""
+        if self._dt_cache[0] != dt:
+            p = self.params
+            q = p.accel_disturbance_std ** 2
+            gain = None if p.cop_highpass_time is None else 1.0 - math.exp(-dt / p.cop_highpass_time)
+            self._dt_cache = (dt, gain, dt * dt / 2.0, q * (dt ** 4 / 4.0), q * (dt ** 3 / 2.0), q * (dt * dt))
+        return self._dt_cache
+
+    def _predict(self, kf: _AxisFilter, f: float, dt: float, terms: tuple) -> None:
         h = self.params.torso_height
         alpha = math.atan2(f, h)
         k = GRAVITY / math.hypot(f, h)
         # theta'' = k * (theta - alpha): linear in theta plus a constant input -k*alpha.
-        q = self.params.accel_disturbance_std ** 2
-        kf.predict(1.0 + k * dt * dt / 2.0, dt, k * dt, 1.0, dt * dt / 2.0, dt, -k * alpha,
-                   q * (dt ** 4 / 4.0), q * (dt ** 3 / 2.0), q * (dt * dt))
+        _, _, half_dt2, q00, q01, q11 = terms
+        kdt = k * dt
+        kf.predict(1.0 + kdt * dt / 2.0, dt, kdt, 1.0, half_dt2, dt, -k * alpha, q00, q01, q11)
 
     def step(self, gyro, accelerometer, dt: float,
              cop_offset: tuple[float, float] = (0.0, 0.0)) -> KalmanTilt:
@@ -173,20 +186,21 @@ class PendulumKalman:
             rr, pr, _ = body_rates_to_euler_rates(r.x0, p.x0, gyro)
         else:
             rr, pr = float(gyro[0]), float(gyro[1])
-        cop = (float(cop_offset[0]), float(cop_offset[1]))
+        cx, cy = float(cop_offset[0]), float(cop_offset[1])
+        terms = self._dt_terms(dt)
         if self.params.cop_highpass_time is not None:
             if not self._started:
-                self._cop_mean = cop
-            g = 1.0 - math.exp(-dt / self.params.cop_highpass_time)
+                self._cop_mean = (cx, cy)
+            g = terms[1]
             mx, my = self._cop_mean
-            self._cop_mean = (mx + g * (cop[0] - mx), my + g * (cop[1] - my))
-            cop = (cop[0] - self._cop_mean[0], cop[1] - self._cop_mean[1])
+            mx, my = self._cop_mean = (mx + g * (cx - mx), my + g * (cy - my))
+            cx, cy = cx - mx, cy - my
         # A forward CoP (f > 0) is a pivot ahead of the ankle: the torso's pitch
         # (nose down positive) leans towards +x. For roll, positive roll leans to -y.
         # Both axes written out (not a loop over dicts): this runs every tick.
         if self._started:
-            self._predict(r, -float(cop[1]), dt)
-            self._predict(p, float(cop[0]), dt)
+            self._predict(r, -cy, dt, terms)
+            self._predict(p, cx, dt, terms)
         else:
             r.x0, r.x1 = roll_acc, rr
             p.x0, p.x1 = pitch_acc, pr

@@ -130,7 +130,8 @@ class SensingPipeline:
         self._last_head = tuple(sensor.head_angles)
         omega = head_rate + math.sqrt(body.roll_rate ** 2 + body.pitch_rate ** 2 + body.yaw_rate ** 2)
         blur = p.blur_std_per_rad_s * omega
-        odo = tuple(float(v) for v in self._odometry)
+        ox, oy, oth = self._odometry
+        odo = (float(ox), float(oy), float(oth))
         self.ball = self.ball_filter.step(ground.balls, odo, self._camera_dt, camera_unstable=unstable,
                                           extra_angle_std=blur)
         own = self._own_report()

@@ -10,9 +10,11 @@ pitch = atan2(-d_z, hypot(d_x, d_y)) (below the axis positive).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from operator import itemgetter
 from typing import Callable
 
+import msgspec
 import numpy as np
 
 from robots.interface import TOP_CAMERA, Percepts
@@ -37,15 +39,15 @@ class ProjectionParams:
     size_rel_std: float = 0.05          # relative error of the ball's apparent radius
 
 
-@dataclass(frozen=True)
-class BallObservation:
+# The observation types below are frozen Structs, not frozen dataclasses: made every camera
+# frame, and built several times faster (no object.__setattr__ per field).
+class BallObservation(msgspec.Struct, frozen=True):
     ball_rel: tuple[float, float]
     distance: float
     camera: int
 
 
-@dataclass(frozen=True)
-class PostObservation:
+class PostObservation(msgspec.Struct, frozen=True):
     post_rel: tuple[float, float]
     side: int
 
@@ -53,8 +55,7 @@ class PostObservation:
 ORIENTED_KINDS = ("L", "T", "X")   # line intersections whose percepts carry a direction
 
 
-@dataclass(frozen=True)
-class LineObservation:
+class LineObservation(msgspec.Struct, frozen=True):
     """A line feature on the ground, robot frame.
 
     segment: point_rel and point2_rel are its end points; orientation is the segment's
@@ -72,24 +73,49 @@ class LineObservation:
     orientation: float
 
 
-@dataclass(frozen=True)
-class RobotObservation:
+class RobotObservation(msgspec.Struct, frozen=True):
     robot_rel: tuple[float, float]
     team: int
 
 
-@dataclass(frozen=True)
-class GroundPercepts:
-    balls: list[BallObservation] = field(default_factory=list)
-    posts: list[PostObservation] = field(default_factory=list)
-    lines: list[LineObservation] = field(default_factory=list)
-    robots: list[RobotObservation] = field(default_factory=list)
+class GroundPercepts(msgspec.Struct, frozen=True):
+    balls: list[BallObservation] = msgspec.field(default_factory=list)
+    posts: list[PostObservation] = msgspec.field(default_factory=list)
+    lines: list[LineObservation] = msgspec.field(default_factory=list)
+    robots: list[RobotObservation] = msgspec.field(default_factory=list)
     camera_rel: tuple[float, float, float] = (0.0, 0.0, 0.5)  # top camera, robot frame (m)
 
 
 def ray_from_angles(yaw: float, pitch: float) -> np.ndarray:
+    return np.array(_ray_components(yaw, pitch))
+
+
+def _ray_components(yaw: float, pitch: float) -> tuple[float, float, float]:
     cp = math.cos(pitch)
-    return np.array([cp * math.cos(yaw), cp * math.sin(yaw), -math.sin(pitch)])
+    return cp * math.cos(yaw), cp * math.sin(yaw), -math.sin(pitch)
+
+
+def _frame_rays(percepts: Percepts, views: dict) -> dict:
+    """Every ray of a frame's percepts in the robot frame, per camera an iterator over them
+    in percept order (balls, posts, lines: both points, robots). One stacked product of
+    the camera's rotation with all its rays (numpy computes each the same way as one
+    rotation @ ray) instead of ~10 small products a frame."""
+    angles: dict = {c: [] for c in views}
+    for b in percepts.balls:
+        angles[b.camera].append(_ray_components(b.yaw, b.pitch))
+    for post in percepts.posts:
+        angles[post.camera].append(_ray_components(post.yaw, post.pitch))
+    for line in percepts.lines:
+        rays = angles[line.camera]
+        rays.append(_ray_components(line.yaw, line.pitch))
+        rays.append(_ray_components(line.yaw2, line.pitch2))
+    for r in percepts.robots:
+        angles[r.camera].append(_ray_components(r.yaw, r.pitch))
+    out = {}
+    for c, rays in angles.items():
+        if rays:
+            out[c] = iter(np.matmul(views[c][0], np.array(rays)[:, :, None])[:, :, 0].tolist())
+    return out
 
 
 def angles_from_ray(d) -> tuple[float, float]:
@@ -102,10 +128,13 @@ _LEG_JOINTS = {side: [JOINT_INDEX["LHipYawPitch"]] + [JOINT_INDEX[f"{p}{j}"] for
     for side, p in (("left", "L"), ("right", "R"))}
 
 
+_LEG_ANGLES = {side: itemgetter(*joints) for side, joints in _LEG_JOINTS.items()}   # q -> the six angles
+
+
 def torso_to_sole(q: np.ndarray, side: str) -> np.ndarray:
     """torso -> sole (4x4) from the leg's six angles only (kinematics.leg_to_sole: the
     whole-body chain costs ten times as much and runs every tick here)."""
-    return kinematics.leg_to_sole(side, *(float(q[i]) for i in _LEG_JOINTS[side]))
+    return kinematics.leg_to_sole(side, *map(float, _LEG_ANGLES[side](q)))
 
 
 def robot_to_torso(q: np.ndarray, roll: float, pitch: float,
@@ -121,6 +150,22 @@ def robot_to_torso(q: np.ndarray, roll: float, pitch: float,
     return t
 
 
+# The chain torso -> Neck (HeadYaw) -> Head (HeadPitch) as kinematics.link_transform walks
+# it: (joint, unit axis, offset) per link.
+_HEAD_CHAIN = tuple((link.joint, kinematics._UNIT_AXIS[link.joint], link.offset)
+                    for link in kinematics.LINKS if link.name in ("Neck", "Head"))
+_HEAD_YAW, _HEAD_PITCH = JOINT_INDEX["HeadYaw"], JOINT_INDEX["HeadPitch"]
+_HEAD_TO_CAMERAS = np.stack([kinematics.HEAD_TO_TOP_CAMERA, kinematics.HEAD_TO_BOTTOM_CAMERA])   # top, bottom
+
+
+def torso_to_head(head_yaw: float, head_pitch: float) -> np.ndarray:
+    """kinematics.link_transform(q, "Head") from the two head angles alone: the same
+    products in the same order, without its table of all 25 angles (every camera frame)."""
+    (_, yaw_axis, yaw_offset), (_, pitch_axis, pitch_offset) = _HEAD_CHAIN
+    return (_EYE4 @ kinematics._joint_transform(yaw_axis, head_yaw, yaw_offset)
+            @ kinematics._joint_transform(pitch_axis, head_pitch, pitch_offset))
+
+
 def robot_to_camera(q: np.ndarray, roll: float, pitch: float, camera: int,
                     camera_pose: CameraPoseFn = kinematics.torso_to_camera,
                     sole_pose: SolePoseFn = torso_to_sole) -> np.ndarray:
@@ -134,6 +179,11 @@ def ground_point(cam: np.ndarray, yaw: float, pitch: float, height: float,
     return _ground_point(_camera_view(cam), yaw, pitch, height, params)
 
 
+def _ray_rel(view: tuple[np.ndarray, float, float, float], yaw: float, pitch: float) -> list[float]:
+    """The ray (yaw, pitch) of a camera taken apart by _camera_view, in the robot frame."""
+    return (view[0] @ ray_from_angles(yaw, pitch)).tolist()
+
+
 def _camera_view(cam: np.ndarray) -> tuple[np.ndarray, float, float, float]:
     """A camera pose as its rotation and its origin's x, y, z: taken apart once a frame."""
     ox, oy, oz = cam[:3, 3].tolist()
@@ -143,8 +193,14 @@ def _camera_view(cam: np.ndarray) -> tuple[np.ndarray, float, float, float]:
 def _ground_point(view: tuple[np.ndarray, float, float, float], yaw: float, pitch: float, height: float,
                   params: ProjectionParams) -> tuple[float, float] | None:
     """ground_point of a camera taken apart by _camera_view."""
-    rot, ox, oy, oz = view
-    dx, dy, dz = (rot @ ray_from_angles(yaw, pitch)).tolist()
+    dx, dy, dz = _ray_rel(view, yaw, pitch)
+    return _ray_ground(view, dx, dy, dz, height, params)
+
+
+def _ray_ground(view: tuple[np.ndarray, float, float, float], dx: float, dy: float, dz: float,
+                height: float, params: ProjectionParams) -> tuple[float, float] | None:
+    """_ground_point of the ray (dx, dy, dz), robot frame."""
+    _, ox, oy, oz = view
     # In scalars from here (the same IEEE operations as on the numpy vectors, without
     # their per-call cost: ~10 rays a frame).
     drop = oz - height
@@ -167,28 +223,29 @@ class Projector:
         self._camera_pose = camera_pose
         self._sole_pose = sole_pose
 
-    def _ball(self, cam: np.ndarray, b) -> tuple[float, float] | None:
+    def _ball(self, view: tuple[np.ndarray, float, float, float], b,
+              ray: list[float]) -> tuple[float, float] | None:
         """Ground position of a ball percept: the ray's bearing, and a range fusing the
         ray's ground intersection (error ~ d^2/h * angle error) with the apparent size
         (error ~ d * relative size error) by their variances. Choosing one of the two by a
         distance threshold would select the noise and bias far balls."""
         p = self.params
-        d = cam[:3, :3] @ ray_from_angles(b.yaw, b.pitch)
-        origin = cam[:3, 3]
-        horiz = math.hypot(d[0], d[1])
+        _, ox, oy, oz = view
+        dx, dy, dz = ray   # the percept's ray, robot frame
+        horiz = math.hypot(dx, dy)
         if horiz < 1e-9:
             return None
-        bearing = (d[0] / horiz, d[1] / horiz)
+        bearing = (dx / horiz, dy / horiz)
         estimates = []
-        plane = ground_point(cam, b.yaw, b.pitch, p.ball_radius, p)
+        plane = _ray_ground(view, dx, dy, dz, p.ball_radius, p)
         if plane is not None:
-            r_plane = math.hypot(plane[0] - origin[0], plane[1] - origin[1])
-            drop = max(origin[2] - p.ball_radius, 1e-3)
+            r_plane = math.hypot(plane[0] - ox, plane[1] - oy)
+            drop = max(oz - p.ball_radius, 1e-3)
             sd = p.angle_std * (r_plane * r_plane + drop * drop) / drop
             estimates.append((r_plane, sd))
         if b.radius_angle > 1e-4:
             dist3 = p.ball_radius / math.sin(min(b.radius_angle, 1.5))
-            r_size = math.sqrt(max(dist3 * dist3 - (origin[2] - p.ball_radius) ** 2, 0.0))
+            r_size = math.sqrt(max(dist3 * dist3 - (oz - p.ball_radius) ** 2, 0.0))
             estimates.append((r_size, max(p.size_rel_std * dist3, 1e-3)))
         if not estimates:
             return None
@@ -196,19 +253,28 @@ class Projector:
         r = sum(wi * ri for wi, (ri, _) in zip(w, estimates)) / sum(w)
         if r > p.max_ground_distance:
             return None
-        return float(origin[0] + r * bearing[0]), float(origin[1] + r * bearing[1])
+        return float(ox + r * bearing[0]), float(oy + r * bearing[1])
 
     def camera_poses(self, joint_position, head_angles, roll: float, pitch: float) -> dict[int, np.ndarray]:
-        q = np.array(joint_position, dtype=float)
         # The head angles the frame was taken at, not the encoders' latest reading.
-        q[JOINT_INDEX["HeadYaw"]], q[JOINT_INDEX["HeadPitch"]] = head_angles
-        torso = robot_to_torso(q, roll, pitch, self._sole_pose)
+        head_yaw, head_pitch = head_angles
+        if self._sole_pose is torso_to_sole:
+            # it reads the leg angles only (the encoders): no 25-vector needed
+            torso = robot_to_torso(joint_position, roll, pitch)
+            q = None
+        else:
+            q = np.array(joint_position, dtype=float)
+            q[_HEAD_YAW], q[_HEAD_PITCH] = head_yaw, head_pitch
+            torso = robot_to_torso(q, roll, pitch, self._sole_pose)
         if self._camera_pose is kinematics.torso_to_camera:
             # the head once for both cameras, its chain only (torso @ head is what both
             # products start with)
-            torso_head = torso @ kinematics.link_transform(q, "Head")
-            return {TOP_CAMERA: torso_head @ kinematics.HEAD_TO_TOP_CAMERA,
-                    1: torso_head @ kinematics.HEAD_TO_BOTTOM_CAMERA}
+            # (one stacked product for both: numpy computes each as the single one)
+            top, bottom = np.matmul(torso @ torso_to_head(head_yaw, head_pitch), _HEAD_TO_CAMERAS)
+            return {TOP_CAMERA: top, 1: bottom}
+        if q is None:
+            q = np.array(joint_position, dtype=float)
+            q[_HEAD_YAW], q[_HEAD_PITCH] = head_yaw, head_pitch
         return {c: torso @ self._camera_pose(q, name) for c, name in CAMERA_NAMES.items()}
 
     def project(self, percepts: Percepts, joint_position, head_angles,
@@ -221,32 +287,34 @@ class Projector:
         views = {c: _camera_view(cam) for c, cam in cams.items()}
         _, tx, ty, tz = views[TOP_CAMERA]
         out = GroundPercepts(camera_rel=(tx, ty, tz))
+        rays = _frame_rays(percepts, views)   # consumed below in the same order
         for b in percepts.balls:
-            ball = self._ball(cams[b.camera], b)
+            ball = self._ball(views[b.camera], b, next(rays[b.camera]))
             if ball is not None:
                 out.balls.append(BallObservation(ball, math.hypot(*ball), b.camera))
         for post in percepts.posts:
-            pt = _ground_point(views[post.camera], post.yaw, post.pitch, 0.0, p)
+            pt = _ray_ground(views[post.camera], *next(rays[post.camera]), 0.0, p)
             if pt is not None:
                 out.posts.append(PostObservation(pt, post.side))
         for line in percepts.lines:
-            view = views[line.camera]
-            pt = _ground_point(view, line.yaw, line.pitch, 0.0, p)
+            view, camera_rays = views[line.camera], rays[line.camera]
+            ray, ray2 = next(camera_rays), next(camera_rays)
+            pt = _ray_ground(view, *ray, 0.0, p)
             if pt is None:
                 continue
             pt2, orientation = None, math.nan
             if line.kind == "segment":
-                pt2 = _ground_point(view, line.yaw2, line.pitch2, 0.0, p)
+                pt2 = _ray_ground(view, *ray2, 0.0, p)
                 if pt2 is None:
                     continue
                 orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0]) % math.pi
             elif line.kind in ORIENTED_KINDS and (line.yaw2 != line.yaw or line.pitch2 != line.pitch):
-                pt2 = _ground_point(view, line.yaw2, line.pitch2, 0.0, p)
+                pt2 = _ray_ground(view, *ray2, 0.0, p)
                 if pt2 is not None:
                     orientation = math.atan2(pt2[1] - pt[1], pt2[0] - pt[0])
             out.lines.append(LineObservation(line.kind, pt, pt2, orientation))
         for r in percepts.robots:
-            pt = _ground_point(views[r.camera], r.yaw, r.pitch, 0.0, p)
+            pt = _ray_ground(views[r.camera], *next(rays[r.camera]), 0.0, p)
             if pt is not None:
                 out.robots.append(RobotObservation(pt, r.team))
         return out

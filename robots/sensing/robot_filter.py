@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 from robots.sensing.odometry_frame import OdometryFrame
@@ -28,8 +29,9 @@ class RobotFilterParams:
     vote_margin: int = 2              # team votes ahead by this many before a team is named
 
 
-@dataclass(frozen=True)
-class RobotTrack:
+# A frozen Struct, not a frozen dataclass: made every camera frame, and built
+# several times faster (no object.__setattr__ per field).
+class RobotTrack(msgspec.Struct, frozen=True):
     robot_rel: tuple[float, float]
     uncertainty: float                # m
     team: int                         # -1 unknown, else team index
@@ -46,6 +48,10 @@ class _Track:
         self.last = t
         self.hits = 1
         self.votes = {0: 0, 1: 0}
+
+
+def _first(pair: tuple) -> float:
+    return pair[0]
 
 
 class RobotFilter:
@@ -67,12 +73,18 @@ class RobotFilter:
         for tr in self._tracks:
             tr.var += p.motion_std ** 2 * dt
         used: set[int] = set()
-        for ob in sorted(observations, key=lambda o: math.hypot(*o.robot_rel)):
-            d = math.hypot(*ob.robot_rel)
+        # nearest first; each distance once (a stable sort on it, as sorting by it)
+        ranked = sorted([(math.hypot(*ob.robot_rel), ob) for ob in observations], key=_first)
+        odom: list = []
+        if ranked:
+            # OdometryFrame.to_odom of every observation in one stacked product (numpy
+            # computes each the same way as one rotation @ vector)
+            rel = np.array([ob.robot_rel for _, ob in ranked], dtype=float)
+            odom = (np.matmul(self.odom.rotation(), rel[:, :, None])[:, :, 0]
+                    + np.array([self.odom.x, self.odom.y])).tolist()
+        for (d, ob), (zx, zy) in zip(ranked, odom):
             if d > p.max_range:
                 continue
-            z = self.odom.to_odom(ob.robot_rel)
-            zx, zy = z.tolist()
             r = self._std(d) ** 2
             best, best_cost = None, p.gate ** 2
             for i, tr in enumerate(self._tracks):
@@ -83,7 +95,7 @@ class RobotFilter:
                 if cost < best_cost:
                     best, best_cost = i, cost
             if best is None:
-                self._tracks.append(_Track(z, r, self.time))
+                self._tracks.append(_Track((zx, zy), r, self.time))
                 tr = self._tracks[-1]
                 used.add(len(self._tracks) - 1)
             else:
@@ -101,16 +113,17 @@ class RobotFilter:
 
     def tracks(self) -> list[RobotTrack]:
         p = self.params
+        confirmed = [t for t in self._tracks if t.hits >= p.confirm_hits]
+        if not confirmed:
+            return []
+        # OdometryFrame.to_rel of every track in one stacked product (numpy computes each
+        # the same way as one rotation.T @ vector)
+        offset = np.array([t.pos for t in confirmed]) - np.array([self.odom.x, self.odom.y])
+        rel = np.matmul(self.odom.rotation().T, offset[:, :, None])[:, :, 0].tolist()
         out = []
-        # OdometryFrame.to_rel for every track, its rotation and origin made once
-        rot_t = self.odom.rotation().T
-        origin = np.array([self.odom.x, self.odom.y])
-        for t in self._tracks:
-            if t.hits < p.confirm_hits:
-                continue
+        for t, (rx, ry) in zip(confirmed, rel):
             v0, v1 = t.votes[0], t.votes[1]
             team = 0 if v0 >= v1 + p.vote_margin else (1 if v1 >= v0 + p.vote_margin else -1)
-            rel = rot_t @ (np.asarray(t.pos, dtype=float) - origin)
-            out.append(RobotTrack((float(rel[0]), float(rel[1])), math.sqrt(t.var), team,
+            out.append(RobotTrack((rx, ry), math.sqrt(t.var), team,
                                   None if team < 0 else team == self.own_team, self.time - t.last))
         return out

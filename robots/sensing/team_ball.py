@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import msgspec
+
 TEAM_BALL_SEEN_RECENTLY = 1.0  # s; as the ball filter's 30 cycles at 30 fps (seed 5.x)
 
 
@@ -23,8 +25,9 @@ class TeamBallParams:
     seen_recently: float = TEAM_BALL_SEEN_RECENTLY
 
 
-@dataclass(frozen=True)
-class BallReport:
+# Reports and estimates are frozen Structs, not frozen dataclasses: made every camera frame,
+# and built several times faster (no object.__setattr__ per field).
+class BallReport(msgspec.Struct, frozen=True):
     player: int                        # jersey number (own reports included)
     ball_team: tuple[float, float]     # m, team frame
     std: float                         # m, 1-sigma, the sender's ball and pose uncertainty
@@ -32,8 +35,7 @@ class BallReport:
     received_at: float                 # s, receiver's clock
 
 
-@dataclass(frozen=True)
-class TeamBallEstimate:
+class TeamBallEstimate(msgspec.Struct, frozen=True):
     valid: bool
     ball_team: tuple[float, float]
     std: float
@@ -66,9 +68,9 @@ class TeamBall:
         if not items:
             return TeamBallEstimate(False, (0.0, 0.0), math.inf, 0, ())
         best_group, best_info = None, -1.0
+        gate2 = p.consistency_sigmas ** 2
         for _, anchor, avar in items:
-            group = [it for it in items
-                     if math.dist(it[1], anchor) ** 2 <= p.consistency_sigmas ** 2 * (it[2] + avar)]
+            group = [it for it in items if math.dist(it[1], anchor) ** 2 <= gate2 * (it[2] + avar)]
             info = sum(1.0 / it[2] for it in group)
             if info > best_info:
                 best_group, best_info = group, info
