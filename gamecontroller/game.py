@@ -201,10 +201,13 @@ class Game:
         if self.clock_paused:
             return
         while dt > EPS:
-            step = min(dt, self._next_expiry())
+            # the conditions and timers the next expiry is found from are the ones that
+            # run now (nothing changes in between): computed once
             conditions = self.run_conditions()
+            timers = self.timers()
+            step = min(dt, self._next_expiry(conditions, timers))
             released: list = []
-            for timer in self.timers():
+            for timer in timers:
                 if not conditions[timer.run]:
                     continue
                 if timer.at_zero is AtZero.CLIP:
@@ -235,25 +238,24 @@ class Game:
             if getattr(self, name) is timer:
                 setattr(self, name, None)
 
-    def _next_expiry(self) -> float:
-        conditions = self.run_conditions()
-        waits = [t.remaining for t in self.timers()
+    def _next_expiry(self, conditions: dict[Run, bool], timers: list[Timer]) -> float:
+        waits = [t.remaining for t in timers
                  if t.at_zero is AtZero.EXPIRE and conditions[t.run]]
-        auto_wait = self._automatic_wait()
+        auto_wait = self._automatic_wait(conditions)
         if auto_wait is not None:
             waits.append(auto_wait)
         return max(min(waits), EPS) if waits else float("inf")
 
     # ------------------------------------------------------------ the automatic operator
 
-    def _automatic(self) -> tuple[float, str, Action] | None:
+    def _automatic(self, conditions: dict[Run, bool] | None = None) -> tuple[float, str, Action] | None:
         """(seconds until, reason, action) of the automatic operator's next click, if any."""
         if not self.config.auto_operator:
             return None
         from gamecontroller import actions as a
         c = self.config
         s, shootout = self.state, self.phase == Phase.PENALTY_SHOOTOUT
-        main_running = self.run_conditions()[Run.MAIN]
+        main_running = (conditions if conditions is not None else self.run_conditions())[Run.MAIN]
         candidate: tuple[float, str, Action] | None = None
         if s == State.INITIAL and shootout:
             candidate = (c.shot_wait, "auto: first penalty shot", a.WaitForPenaltyShot())
@@ -288,8 +290,9 @@ class Game:
             return None
         return (candidate[0] - self.state_time, candidate[1], candidate[2])
 
-    def _automatic_wait(self) -> float | None:
-        auto = self._automatic()
+    def _automatic_wait(self, conditions: dict[Run, bool] | None = None) -> float | None:
+        """`conditions`: the run conditions as they are now, if already known."""
+        auto = self._automatic(conditions)
         return None if auto is None else auto[0]
 
     def _automatic_action(self) -> tuple[str, Action] | None:

@@ -19,7 +19,7 @@ from field.markings import penalty_box_dims
 from field.presets import RulePreset, preset as rule_preset
 from gamecontroller import actions as a
 from gamecontroller.config import GameConfig
-from gamecontroller.game import EPS, Game, Phase, SetPlayKind, State
+from gamecontroller.game import EPS, Game, Phase, Player, SetPlayKind, State
 from gamecontroller.packet import control_data
 from gamecontroller.referee_view import (Event, PenaltyNotice, Placement, RefereeDecision,
                                          RefereeView, RobotView, parse_robot_key, robot_key)
@@ -28,6 +28,10 @@ from gamecontroller.wire import (Penalty, RejectCounter, decode_counted, decode_
 
 # Penalties served in place (no removal from the field), rulebook "Forbidden Motion".
 IN_PLACE_PENALTIES = (Penalty.ILLEGAL_MOTION_IN_SET, Penalty.ILLEGAL_MOTION_IN_STANDBY)
+# Tuples, not sets, of enum members: `in` on a tuple tests identity first, a set would call
+# the enum's Python-level __hash__ (the referee asks these for every player every tick)
+_NOT_SERVING = (Penalty.NONE, Penalty.SUBSTITUTE)
+_RETURN_STATES = (State.READY, State.PLAYING, State.SET)
 
 
 @dataclass(frozen=True)
@@ -108,6 +112,10 @@ class Referee:
         self._ball_still_since: float | None = None
         self._summary_seen = self._game_summary()
         self._snapshot = self._penalty_snapshot()
+        # penalties change only through actions (Game.apply bumps the revision): the
+        # snapshot is compared again only after one
+        self._snapshot_revision = (id(self.game), self.game.revision)
+        self._players: dict[str, tuple[Game, Player]] = {}   # key -> its game and Player
 
     # ------------------------------------------------------------ the tick
 
@@ -190,7 +198,10 @@ class Referee:
                             {"team": wifi.team})
 
     def _track(self, key: str) -> _Track:
-        return self._tracks.setdefault(key, _Track())
+        track = self._tracks.get(key)
+        if track is None:   # not setdefault: that would build a _Track on every call
+            track = self._tracks[key] = _Track()
+        return track
 
     def _track_touch(self, view: RefereeView, robots: dict[str, RobotView]) -> None:
         active = [k for k in view.ball_contacts if k in robots and not self._penalized(k)]
@@ -257,8 +268,12 @@ class Referee:
         return -1 if self.game.defends_negative_x(team) else 1
 
     def _penalized(self, key: str) -> bool:
-        team, number = parse_robot_key(key)
-        return self.game.teams[team].player(number).penalty != Penalty.NONE
+        # the robot's Player, found once per game (Players stay the same objects all game)
+        hit = self._players.get(key)
+        if hit is None or hit[0] is not self.game:
+            team, number = parse_robot_key(key)   # ValueError for a bad key
+            hit = self._players[key] = (self.game, self.game.teams[team].player(number))
+        return hit[1].penalty != Penalty.NONE
 
     def _penalize(self, key: str, penalty: Penalty, reason: str,
                   then: SetPlayKind = SetPlayKind.NONE) -> bool:
@@ -280,10 +295,9 @@ class Referee:
         only once its process is alive again)."""
         for t, team in enumerate(self.game.teams):
             for n, player in enumerate(team.players, start=1):
-                if player.penalty in (Penalty.NONE, Penalty.SUBSTITUTE) \
-                        or player.penalty_remaining > EPS:
+                if player.penalty in _NOT_SERVING or player.penalty_remaining > EPS:
                     continue
-                if self.game.state not in (State.READY, State.PLAYING, State.SET):
+                if self.game.state not in _RETURN_STATES:
                     continue
                 key = robot_key(t, n)
                 if player.penalty == Penalty.REQUEST_FOR_PICKUP and (
@@ -358,7 +372,7 @@ class Referee:
             sign = self._own_sign(team)
             inside = []
             for key, robot in robots.items():
-                if parse_robot_key(key)[0] != team or self._penalized(key):
+                if robot.team != team or self._penalized(key):   # key is robot's own key
                     continue
                 track = self._track(key)
                 if self._in_goal_area(robot, sign):
@@ -384,7 +398,15 @@ class Referee:
     def _in_goal_area(self, robot: RobotView, sign: int) -> bool:
         m = self.params.goal_area_foot_margin
         x, y = robot.pose_field[0], robot.pose_field[1]
-        return any(zones.in_goal_area(self.rules.field, (x + dx, y + dy), sign)
+        d = self.rules.field
+        # most robots are far from the area: none of the five points can be in it when the
+        # torso is more than the margin (and a rounding guard) outside the area's box
+        h, reach = d.line_width / 2.0, m + 1e-6
+        depth = sign * x
+        if depth < d.half_length - d.goal_area_length - h - reach or depth > d.half_length + h + reach \
+                or abs(y) > d.goal_area_width / 2.0 + h + reach:
+            return False
+        return any(zones.in_goal_area(d, (x + dx, y + dy), sign)
                    for dx, dy in ((0, 0), (m, 0), (-m, 0), (0, m), (0, -m)))
 
     def _depth_in_goal_area(self, robot: RobotView, sign: int) -> float:
@@ -488,9 +510,11 @@ class Referee:
             return
         dims = self.rules.field
         x, y = robot.pose_field[0], robot.pose_field[1]
+        if zones.on_carpet(dims, (x, y), self.params.leaving_field_margin):
+            return   # every robot every tick: the goal test only for one off the carpet
         in_goal = (abs(x) > dims.half_length and abs(y) < dims.goal_inner_width / 2.0
                    and abs(x) < dims.half_length + dims.goal_depth + dims.line_width)
-        if not zones.on_carpet(dims, (x, y), self.params.leaving_field_margin) and not in_goal:
+        if not in_goal:
             if self.game.phase == Phase.PENALTY_SHOOTOUT and self.game.state != State.PLAYING:
                 return
             self._penalize(key, Penalty.LEAVING_THE_FIELD,
@@ -618,11 +642,12 @@ class Referee:
     def _after_actions(self) -> None:
         """Turn what changed in the game into notices, placements and events."""
         g = self.game
-        for entry in g.log[self._log_seen:]:
-            if entry.action not in ("TeamMessages",):
-                self._event("action", entry.reason or entry.action,
-                            {"action": entry.action})
-        self._log_seen = len(g.log)
+        if len(g.log) != self._log_seen:
+            for entry in g.log[self._log_seen:]:
+                if entry.action not in ("TeamMessages",):
+                    self._event("action", entry.reason or entry.action,
+                                {"action": entry.action})
+            self._log_seen = len(g.log)
         now_summary, before = self._game_summary(), self._summary_seen
         self._summary_seen = now_summary
         if now_summary != before:
@@ -637,6 +662,10 @@ class Referee:
             if phase == Phase.SECOND_HALF and before[0] == Phase.FIRST_HALF \
                     and self.params.place_for_second_half:
                 self._place_for_second_half()
+        revision = (id(g), g.revision)
+        if revision == self._snapshot_revision:
+            return   # no action since the last snapshot: no penalty has changed
+        self._snapshot_revision = revision
         snapshot = self._penalty_snapshot()
         for key, penalty in snapshot.items():
             old = self._snapshot.get(key, Penalty.NONE)

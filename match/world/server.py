@@ -40,7 +40,9 @@ from typing import Any, TextIO
 import msgspec
 import zenoh
 
-from gamecontroller.referee_view import VIEW_ENCODER, RefereeView, RobotView, TeamWifi
+from gamecontroller import wire
+from gamecontroller.referee_view import (DECISION_DECODER, VIEW_ENCODER, RefereeView, RobotView, TeamWifi,
+                                         parse_robot_key)
 from match.config import MatchConfig, from_json
 from match.keys import Keys
 from match.process_guard import batch_helper_threads
@@ -51,6 +53,7 @@ from match.world.inbox import Inbox
 from match.zenoh_session import open_session
 from robots.interface import (CAMERA_EVERY_TICKS, CONTROL_DT, FrameError, decode_actuator_frame, encode,
                               is_camera_tick, validate_actuator_frame)
+from robots.nao.joints import NUM_JOINTS
 
 STATE_RATE = 30.0             # Hz, world/state (DESIGN.md key space)
 PROGRESS_EVERY = 0.5          # s of wall time between progress lines
@@ -58,7 +61,30 @@ MAX_REJECT_EVENTS = 10        # per robot; later rejections are only counted
 GC_COUNTED_STATES = ("STANDBY", "READY", "SET", "PLAYING")  # rulebook: budget counted in these
 
 _hello_decoder = decoder(RobotHello)
-_robot_id = functools.lru_cache(maxsize=256)(RobotId)   # the same few robots send every tick
+
+
+@functools.lru_cache(maxsize=1024)   # the same few keys arrive every tick
+def _route(keys: Keys, key: str, robot_ids: frozenset[RobotId]) -> tuple[RobotId, str]:
+    """(robot, kind) of a key `robot/<team>/<n>/out/<kind>`; ValueError otherwise. The robot
+    is the very RobotId object of `robot_ids` when it is one of them: the world's tables
+    then find it by identity, without RobotId's Python-level __eq__ (tens of lookups a tick)."""
+    team, number, kind = keys.parse_robot_out(key)
+    rid = RobotId(team, number)
+    return next((known for known in robot_ids if known == rid), rid), kind
+
+
+def _check_actuator_frame(frame, expected_tick: int) -> None:
+    """validate_actuator_frame, with the usual valid frame passed by a few C builtins
+    (min, max, sum) instead of a Python loop over its 50 values; anything else goes through
+    validate_actuator_frame for its reason. NaN makes min/max meaningless but the sums NaN."""
+    target, stiffness = frame.joint_target, frame.joint_stiffness
+    if (frame.tick == expected_tick and len(target) == NUM_JOINTS and len(stiffness) == NUM_JOINTS
+            and min(stiffness) >= 0.0 and max(stiffness) <= 1.0
+            and min(target) >= -10.0 and max(target) <= 10.0):
+        total = sum(stiffness) + sum(target)
+        if total == total:
+            return
+    validate_actuator_frame(frame, expected_tick)
 
 
 class FrameRejected(ValueError):
@@ -76,16 +102,15 @@ def parse_robot_output(keys: Keys, key: str, payload: bytes, expected_tick: int,
     """Decode one message a robot published under `robot/<team>/<n>/out/<kind>`;
     FrameRejected naming what is wrong (key, robot, frame field, tick, size)."""
     try:
-        team, number, kind = keys.parse_robot_out(key)
+        rid, kind = _route(keys, key, robot_ids)
     except ValueError as exc:
         raise FrameRejected(str(exc)) from None
-    rid = _robot_id(team, number)
     if rid not in robot_ids:
         raise FrameRejected(f"robot: {rid.key}; allowed: {', '.join(r.key for r in sorted(robot_ids))}")
     if kind == "actuators":
         try:
             frame = decode_actuator_frame(payload)
-            validate_actuator_frame(frame, expected_tick)
+            _check_actuator_frame(frame, expected_tick)
         except FrameError as exc:
             raise FrameRejected(str(exc)) from None
         return RobotOutput(rid, kind, frame)
@@ -98,10 +123,31 @@ def parse_robot_output(keys: Keys, key: str, payload: bytes, expected_tick: int,
             hello = _hello_decoder.decode(payload)
         except (msgspec.DecodeError, msgspec.ValidationError) as exc:
             raise FrameRejected(f"hello: undecodable ({exc})") from None
-        if (hello.team, hello.number) != (team, number):
+        if (hello.team, hello.number) != (rid.team, rid.number):
             raise FrameRejected(f"hello: robot {hello.team}/{hello.number}; allowed: {rid.key} (its key)")
         return RobotOutput(rid, kind, hello)
     raise FrameRejected(f"kind: {kind!r}; allowed: actuators, team, gc, hello")
+
+
+class Interest:
+    """Whether anyone subscribes to a publisher's key, kept current by a zenoh matching
+    listener (a spectator may attach at any time): what only a spectator or a recorder
+    reads (clock, world/state, team/messages) is neither built nor put while nobody does."""
+
+    def __init__(self, pub: Any) -> None:
+        self._pub = pub
+        self.matching = False
+        self._listener = pub.declare_matching_listener(self._changed)
+        self.refresh()   # after the listener: a change from here on is reported
+
+    def _changed(self, status: Any) -> None:
+        self.matching = bool(status.matching)
+
+    def refresh(self) -> None:
+        self.matching = bool(self._pub.matching_status.matching)
+
+    def close(self) -> None:
+        self._listener.undeclare()
 
 
 @dataclass
@@ -158,6 +204,7 @@ class WorldServer:
         self.slots = {rid: RobotSlot(rid) for rid in world.robot_ids}
         self.robot_ids = frozenset(self.slots)
         self._sorted_ids = sorted(self.slots)
+        self._sorted_slots = [(rid, self.slots[rid]) for rid in self._sorted_ids]
         # the order of the sensor frames on each tick of the camera cycle: robots without a
         # camera frame on the tick first. Their frames are ready at once, so the other core
         # starts on robots while the world renders the camera robots' percepts; camera
@@ -185,6 +232,9 @@ class WorldServer:
         self._pub_events = pub(self.keys.events)
         self._pub_view = pub(self.keys.referee_view)
         self._pub_team_messages = pub(self.keys.team_messages)
+        self._interest = {name: Interest(p) for name, p in (
+            ("clock", self._pub_clock), ("state", self._pub_state), ("team_messages", self._pub_team_messages))}
+        self._ball_contacts = getattr(world, "ball_contacts", None)
         self._sub = session.declare_subscriber(
             self.keys.robots_out, lambda s: self._inbox.put(str(s.key_expr), s.payload.to_bytes()))
         self._sub_decision = session.declare_subscriber(
@@ -228,6 +278,8 @@ class WorldServer:
         self._emit(Event(tick=self.world.tick, sim_time=self.world.sim_time, kind="match_start",
                          data={"seed": self.conf.seed, "robots": [r.key for r in sorted(self.slots)]}))
         self._line({"started": {"tick": self.world.tick}})
+        for interest in self._interest.values():
+            interest.refresh()   # a recorder waited for above sees the first tick
         wall_start = time.monotonic()
         last_progress = 0.0
         finished = False
@@ -298,6 +350,8 @@ class WorldServer:
     def close(self) -> None:
         self._sub.undeclare()
         self._sub_decision.undeclare()
+        for interest in self._interest.values():
+            interest.close()
 
     # ------------------------------------------------------------------ per tick
     def _admit(self) -> None:
@@ -322,17 +376,16 @@ class WorldServer:
         """Show the referee tick k (its decision is awaited before the world steps)."""
         ball = self.world.ball_truth()
         robots = []
-        for rid in self._sorted_ids:
-            t = truths[rid]
-            robots.append(RobotView(team=rid.team, number=rid.number, pose_field=tuple(t.pose_field),
-                                    velocity_field=(float(t.torso_vel[0]), float(t.torso_vel[1])),
-                                    fallen=bool(t.fallen), alive=self.slots[rid].alive))
+        for rid, slot in self._sorted_slots:
+            t = truths[rid]   # tuples of floats and a bool already (match/world/truth.py)
+            robots.append(RobotView(rid.team, rid.number, t.pose_field, (t.torso_vel[0], t.torso_vel[1]),
+                                    t.fallen, slot.alive))
         contacts = [(a.key, b.key) for a, b in self.world.robot_contacts()]
-        ball_contacts = [r.key for r in self.world.ball_contacts()] if hasattr(self.world, "ball_contacts") else []
+        ball_contacts = [r.key for r in self._ball_contacts()] if self._ball_contacts is not None else []
         wifi = [TeamWifi(team=c.team, messages_sent=c.counted, oversize_messages=c.oversize)
                 for c in self.wifi.teams.values()]
-        view = RefereeView(tick=k, sim_time=self.world.sim_time, ball_position=tuple(ball.position),
-                           ball_velocity=tuple(ball.velocity), robots=robots, contacts=contacts,
+        view = RefereeView(tick=k, sim_time=self.world.sim_time, ball_position=ball.position,
+                           ball_velocity=ball.velocity, robots=robots, contacts=contacts,
                            ball_contacts=ball_contacts, wifi=wifi, gc_returns=self.gc.returns)
         self.gc.returns = []
         self._pub_view.put(VIEW_ENCODER.encode(view))
@@ -341,8 +394,6 @@ class WorldServer:
         """The referee's decision for tick k: placements applied now (between physics
         steps, as a referee's hands), events recorded; its packet is returned to ride
         the next tick's input streams."""
-        from gamecontroller import wire
-        from gamecontroller.referee_view import DECISION_DECODER, parse_robot_key
         deadline = time.monotonic() + max(self.conf.dead_timeout, 5.0)
         decision = None
         while decision is None:
@@ -406,22 +457,27 @@ class WorldServer:
 
     def _publish_inputs(self, k: int, packet: bytes | None) -> None:
         deliveries = self.wifi.due(k)
+        slots, source = self.slots, self.sensor_source
         for rid in self._input_order[k % CAMERA_EVERY_TICKS]:
-            if not self.slots[rid].alive:
+            if not slots[rid].alive:
                 continue
             pubs = self._pub_in[rid]
-            for data in deliveries.get((rid.team, rid.number), ()):
-                pubs["team"].put(data)
+            if deliveries:
+                for data in deliveries.get((rid.team, rid.number), ()):
+                    pubs["team"].put(data)
             if packet is not None:
                 pubs["gc"].put(packet)
-            pubs["sensors"].put(encode(self.sensor_source(rid)))
+            pubs["sensors"].put(encode(source(rid)))
 
     def _publish_clock_and_state(self, k: int, truths: dict) -> None:
-        self._pub_clock.put(encode_msg(Clock(tick=k, sim_time=self.world.sim_time)))
+        if self._interest["clock"].matching:
+            self._pub_clock.put(encode_msg(Clock(tick=k, sim_time=self.world.sim_time)))
         slot = math.floor(self.world.sim_time * STATE_RATE + 1e-9)
         if slot == self._last_state_slot:
             return
         self._last_state_slot = slot
+        if not self._interest["state"].matching:
+            return   # the whole model's qpos, the robots and the WiFi counters: for nobody
         ball = self.world.ball_truth()
         robots = [RobotState(team=rid.team, number=rid.number, pose_field=tuple(truths[rid].pose_field),
                              fallen=bool(truths[rid].fallen), alive=self.slots[rid].alive,
@@ -481,6 +537,8 @@ class WorldServer:
         from match.recording.schemas import Delivery, TeamMessageRecord
         seq = self._team_seq.get((team, number), 0)
         self._team_seq[(team, number)] = seq + 1
+        if not self._interest["team_messages"].matching:
+            return   # numbered all the same: a recorder that attaches later sees the true ids
         record = TeamMessageRecord(
             sim_time=self.world.sim_time, team=team, sender=number, msg_id=seq, size_bytes=len(data),
             deliveries=[Delivery(receiver=r, fate=f, latency_s=d * CONTROL_DT) for r, f, d in fates],

@@ -49,3 +49,19 @@ def test_frames_already_in_return_at_once():
     t0 = time.monotonic()
     assert len(inbox.take(3, timeout=5.0)) == 3
     assert time.monotonic() - t0 < 0.5
+
+
+def test_a_timed_out_take_leaves_the_inbox_ready_for_the_next_wake_up():
+    inbox = Inbox()
+    for _ in range(3):
+        assert inbox.take(1, timeout=0.01) == []    # nothing came: each wait times out
+    threading.Timer(0.05, lambda: inbox.put("robot/0/1/out/actuators", b"a")).start()
+    t0 = time.monotonic()
+    assert inbox.take(1, timeout=5.0) == [("robot/0/1/out/actuators", b"a")]
+    assert time.monotonic() - t0 < 2.0               # woken by the frame, not the timeout
+    inbox.put("robot/0/2/out/actuators", b"b")       # nobody waits: no wake-up is kept
+    assert inbox.take(1, timeout=5.0) == [("robot/0/2/out/actuators", b"b")]
+    threading.Timer(0.05, lambda: inbox.put("robot/0/3/out/team", b"t")).start()
+    t0 = time.monotonic()
+    assert inbox.take(1, timeout=0.3) == [("robot/0/3/out/team", b"t")]   # not a frame: no wake
+    assert time.monotonic() - t0 >= 0.25
