@@ -16,18 +16,22 @@ import sys
 import threading
 import time
 
+import msgspec
 import zenoh
 
+from field import frames
 from field.presets import preset as rule_preset
 from match.keys import Keys
 from match.messages import RobotHello, encode as encode_message
-from match.zenoh_session import open_session
-from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame, encode
+from match.recording.schemas import RobotDebug, encode_msgpack
+from match.zenoh_session import config as session_config
+from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame
 from robots.runtime import RobotRuntime, TeamSendPolicy
 
 DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (DESIGN.md key space)
 DEFAULT_IDLE_TIMEOUT = 60.0  # s without input after the first frame: the match is gone
 MIN_AUTO_INTERVAL = 0.5      # s: an automatic send interval never exceeds 2 Hz a robot
+INPUT_KINDS = ("team", "gc", "sensors", "stop")   # robot/<team>/<n>/in/<kind>
 
 
 def team_send_policy(number: int, players: int, interval: float, budget: int | None,
@@ -131,7 +135,7 @@ def run(args: argparse.Namespace) -> int:
         clock = StageClock()
         clock.wrap_runtime(runtime)
     keys = Keys(args.match_id)
-    session = open_session(connect=[args.connect])
+    session = zenoh.open(session_config(connect=[args.connect]))
     prefix = keys.robot(args.team, args.number)
     block = zenoh.CongestionControl.BLOCK
     pubs = {kind: session.declare_publisher(keys.robot_out(args.team, args.number, kind),
@@ -139,11 +143,17 @@ def run(args: argparse.Namespace) -> int:
             for kind in ("team", "gc", "actuators", "hello")}
     debug = session.declare_publisher(f"{prefix}/debug", congestion_control=zenoh.CongestionControl.DROP)
     loop = RobotLoop(runtime, pubs, debug, args, f"{prefix}/in/")
+    # The input keys declared to the session: zenoh then keeps each one's route instead of
+    # matching every sample's key against the subscriptions again (measured: 16 000 of the
+    # 130 000 instructions a tick of a stand-only robot). Kept referenced until the end.
+    input_keys = [session.declare_keyexpr(f"{prefix}/in/{kind}") for kind in INPUT_KINDS]
     # The robot's tick runs in the subscriber's callback, in arrival order (one subscriber:
-    # zenoh keeps the order). No hand-over to another thread: every wake-up of a process
-    # costs the CPU caches more than the hand-over itself (docs/performance.md).
-    sub = session.declare_subscriber(f"{prefix}/in/**",
-                                     lambda s: loop.handle(str(s.key_expr), s.payload.to_bytes()))
+    # zenoh keeps the order). No hand-over to a thread of ours: every wake-up of a process
+    # costs the CPU caches more than the hand-over itself (docs/performance.md). zenoh-python
+    # calls it on its own callback thread; calling it on zenoh's receive thread instead
+    # (Callback(indirect=False)) was measured: no less CPU, the receive work then spreads
+    # over more tokio threads.
+    sub = session.declare_subscriber(f"{prefix}/in/**", loop.on_sample)
     hello = encode_message(RobotHello(team=args.team, number=args.number, pid=os.getpid()))
     _wait_for_subscriber(pubs["hello"], 30.0)
     pubs["hello"].put(hello)
@@ -159,6 +169,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     finally:
         sub.undeclare()
+        del input_keys
         session.close()
         _summary(args, runtime.counters.ticks, loop.step_cpu, clock)
 
@@ -177,44 +188,55 @@ class RobotLoop:
         self.last_input = time.monotonic()
         self.done = threading.Event()
         self.error: BaseException | None = None
+        # per tick: one dict look-up names the input, bound methods send (no string slicing,
+        # no attribute chains); an Encoder of our own, reused for every actuator frame
+        self._kinds = {in_prefix + kind: kind for kind in INPUT_KINDS}
+        self._put_team, self._put_gc = pubs["team"].put, pubs["gc"].put
+        self._put_actuators = pubs["actuators"].put
+        self._encode = msgspec.msgpack.Encoder().encode
+
+    def on_sample(self, sample) -> None:
+        """The subscriber's callback (zenoh's thread, in arrival order)."""
+        self.handle(str(sample.key_expr), sample.payload.to_bytes())
 
     def handle(self, key: str, payload: bytes) -> None:
         if self.done.is_set():
             return
         try:
-            self._handle(key, payload)
+            self.last_input = time.monotonic()
+            kind = self._kinds.get(key)
+            if kind == "sensors":
+                self._tick(payload)
+            elif kind == "team":
+                self.team_in.append(payload)
+            elif kind == "gc":
+                self.gc_packet = payload
+            elif kind == "stop":
+                self.done.set()
         except BaseException as exc:   # a crash of the robot software: the process ends with it
             self.error = exc
             self.done.set()
 
-    def _handle(self, key: str, payload: bytes) -> None:
-        self.last_input = time.monotonic()
-        kind = key[len(self.in_prefix):] if key.startswith(self.in_prefix) else ""
-        if kind == "team":
-            self.team_in.append(payload)
-        elif kind == "gc":
-            self.gc_packet = payload
-        elif kind == "stop":
-            self.done.set()
-        elif kind == "sensors":
-            args = self.args
-            try:
-                sensor = decode_sensor_frame(payload)
-            except FrameError as exc:
-                print(f"robot {args.team}/{args.number}: {exc}", file=sys.stderr)
-                return
-            self.started = True
-            c0 = time.thread_time()
-            frame, team_out, gc_return = self.runtime.step(sensor, self.team_in, self.gc_packet)
-            self.step_cpu += time.thread_time() - c0
-            self.team_in, self.gc_packet = [], None
-            for data in team_out:
-                self.pubs["team"].put(data)
-            if gc_return is not None:
-                self.pubs["gc"].put(gc_return)
-            self.pubs["actuators"].put(encode(frame))
-            if sensor.tick % DEBUG_EVERY_TICKS == 0:
-                self.debug.put(debug_message(self.runtime, args.team, sensor.sim_time))
+    def _tick(self, payload: bytes) -> None:
+        try:
+            sensor = decode_sensor_frame(payload)
+        except FrameError as exc:
+            print(f"robot {self.args.team}/{self.args.number}: {exc}", file=sys.stderr)
+            return
+        self.started = True
+        c0 = time.thread_time()
+        frame, team_out, gc_return = self.runtime.step(sensor, self.team_in, self.gc_packet)
+        self.step_cpu += time.thread_time() - c0
+        if self.team_in:
+            self.team_in = []
+        self.gc_packet = None
+        for data in team_out:
+            self._put_team(data)
+        if gc_return is not None:
+            self._put_gc(gc_return)
+        self._put_actuators(self._encode(frame))
+        if sensor.tick % DEBUG_EVERY_TICKS == 0:
+            self.debug.put(debug_message(self.runtime, self.args.team, sensor.sim_time))
 
 
 def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) -> None:
@@ -232,8 +254,6 @@ def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) 
 
 def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:
     """What the robot believes, in the world frame, for the spectator and the recorder."""
-    from field import frames
-    from match.recording.schemas import RobotDebug, encode_msgpack
     board, est = runtime.board, runtime.board.estimate
     attacks_plus_x = frames.attacks_positive_x(team, board.game.first_half)
 

@@ -30,6 +30,11 @@ def check_endpoint(endpoint: str, flag: str = "endpoint") -> str:
 
 
 CONNECT_TIMEOUT_MS = 30000  # a client waits this long for the world to answer
+# zenoh's receive task keeps rx buffer_size / batch_size (default 65535 / 65535: one) batch
+# buffers and allocates a fresh zeroed 64 KiB one whenever that one is still held; measured
+# in a robot process that happened for 60 % of the inputs and the zeroing was 15 % of all
+# its instructions (and 64 KiB of cache traffic a tick). With four, one is always free.
+RX_BUFFER_BYTES = 4 * 65535
 
 
 def config(listen: list[str] = (), connect: list[str] = ()) -> zenoh.Config:
@@ -40,7 +45,8 @@ def config(listen: list[str] = (), connect: list[str] = ()) -> zenoh.Config:
         "connect": {"endpoints": [check_endpoint(e, "connect") for e in connect],
                     "timeout_ms": {"router": -1, "peer": -1, "client": CONNECT_TIMEOUT_MS}},
         "scouting": {"multicast": {"enabled": False}, "gossip": {"enabled": False}},
-        "transport": {"unicast": {"lowlatency": True, "qos": {"enabled": False}}},
+        "transport": {"unicast": {"lowlatency": True, "qos": {"enabled": False}},
+                      "link": {"rx": {"buffer_size": RX_BUFFER_BYTES}}},
     }
     return zenoh.Config.from_json5(json.dumps(conf))
 

@@ -20,6 +20,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+import msgspec
+
 from gamecontroller import wire
 from robots.action_command import ActionCommand
 from robots.comm import team_message
@@ -34,9 +36,10 @@ _HEAD_YAW = JOINT_INDEX["HeadYaw"]
 _HEAD_PITCH = JOINT_INDEX["HeadPitch"]
 
 
-@dataclass(frozen=True)
-class Estimate:
-    """What sensing knows this tick. Team frame: own goal at negative x."""
+class Estimate(msgspec.Struct, frozen=True):
+    """What sensing knows this tick. Team frame: own goal at negative x. A frozen Struct,
+    not a frozen dataclass: made every tick, and built 20 times faster (no object.__setattr__
+    per field)."""
     body: Any = None                                   # robots.sensing.body_state.BodyState
     fallen: bool = False
     pose_team: tuple[float, float, float] | None = None
@@ -49,8 +52,7 @@ class Estimate:
     balls_visible_to_team: int = 0                     # robots (self included) seeing it now
 
 
-@dataclass(frozen=True)
-class MotionOutput:
+class MotionOutput(msgspec.Struct, frozen=True):   # every tick: a Struct, as Estimate
     joint_target: list[float]
     joint_stiffness: list[float]
     odometry_delta: tuple[float, float, float] = (0.0, 0.0, 0.0)  # robot frame since last step
@@ -133,33 +135,41 @@ class RobotRuntime:
         self._odometry = (0.0, 0.0, 0.0)
         self._seq = 0
         self.camera_phase = camera_phase
+        # a motion stage whose `fresh_lists` is true hands over new lists every step, which
+        # nobody else holds: the actuator frame takes them without a copy
+        self._fresh_motion_lists = bool(getattr(motion, "fresh_lists", False))
 
     def step(self, sensor: SensorFrame, team_in: list[bytes], gc_packet: bytes | None
              ) -> tuple[ActuatorFrame, list[bytes], bytes | None]:
-        board = self.board
-        board.tick, board.sim_time, board.sensor = sensor.tick, sensor.sim_time, sensor
+        board, counters = self.board, self.counters
+        tick = sensor.tick
+        board.tick, board.sim_time, board.sensor = tick, sensor.sim_time, sensor
         if gc_packet is not None:
             self._read_gc(gc_packet)
         for data in team_in:
-            self._read_team(data, sensor.tick)
-        board.estimate = self.sensing.step(sensor, self._odometry, CONTROL_DT)
-        if sensor.tick % CAMERA_EVERY_TICKS == self.camera_phase or self.counters.ticks == 0:
+            self._read_team(data, tick)
+        board.estimate = estimate = self.sensing.step(sensor, self._odometry, CONTROL_DT)
+        if tick % CAMERA_EVERY_TICKS == self.camera_phase or counters.ticks == 0:
             self.action = self.behaviour(board)
+        action = self.action
         team_out = []
-        if self.send_policy.due(sensor.tick, board.game):
+        if self.send_policy.due(tick, board.game):
             team_out.append(self._team_message(sensor))
-        out = self.motion.step(self.action.motion, sensor, board.estimate.body, CONTROL_DT)
+        out = self.motion.step(action.motion, sensor, estimate.body, CONTROL_DT)
         self._odometry = out.odometry_delta
         board.active_motion = out.active_motion
-        targets = list(out.joint_target)
-        if self.action.head is not None:
-            targets[_HEAD_YAW], targets[_HEAD_PITCH] = self.action.head
-        frame = ActuatorFrame(tick=sensor.tick, joint_target=targets,
-                              joint_stiffness=list(out.joint_stiffness))
+        if self._fresh_motion_lists:   # the motion's own new lists: changed and sent as they are
+            targets, stiffness = out.joint_target, out.joint_stiffness
+        else:
+            targets, stiffness = list(out.joint_target), list(out.joint_stiffness)
+        head = action.head
+        if head is not None:
+            targets[_HEAD_YAW], targets[_HEAD_PITCH] = head
+        frame = ActuatorFrame(tick=tick, joint_target=targets, joint_stiffness=stiffness)
         gc_return = None
-        if sensor.tick % GC_RETURN_EVERY_TICKS == board.player_number % GC_RETURN_EVERY_TICKS:
+        if tick % GC_RETURN_EVERY_TICKS == board.player_number % GC_RETURN_EVERY_TICKS:
             gc_return = self._gc_return()
-        self.counters.ticks += 1
+        counters.ticks += 1
         return frame, team_out, gc_return
 
     def _read_gc(self, data: bytes) -> None:

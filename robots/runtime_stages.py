@@ -55,6 +55,8 @@ class StandParams:
 
 
 class StandMotion:
+    fresh_lists = True   # every step's lists are new (RobotRuntime: no copy)
+
     def __init__(self, params: StandParams = StandParams(), pose: tuple[float, ...] = STAND):
         self.params = params
         self.pose = list(pose)
@@ -76,6 +78,8 @@ class EngineMotion:
     """A MotionEngine (CONTRACTS.md: step(request, sensor, body, dt) -> targets, stiffnesses;
     odometry_delta and active_motion as attributes) as a MotionStage."""
 
+    fresh_lists = True   # every step's target and stiffness lists are new (RobotRuntime: no copy)
+
     def __init__(self, engine: Any):
         from robots.motion.engine import MotionOutput as EngineOutput
         self.engine = engine
@@ -86,7 +90,8 @@ class EngineMotion:
     def step(self, request: MotionRequest, sensor: SensorFrame, body: Any, dt: float) -> MotionOutput:
         out = self.engine.step(request, sensor, body, dt)
         if type(out) is self._engine_output:
-            return MotionOutput(out.joint_target, out.joint_stiffness, out.odometry_delta, out.active_motion)
+            # the same four fields (and `support`): passed on as it is, not copied into a new one
+            return out
         if isinstance(out, tuple):
             targets, stiffness = out[0], out[1]
         else:

@@ -11,8 +11,8 @@ until the walk has stopped stepping; dives start at once.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
+import msgspec
 import numpy as np
 
 from robots.interface import ActuatorFrame, SensorFrame
@@ -55,8 +55,7 @@ class BodyLike:
     pitch: float
 
 
-@dataclass(frozen=True)
-class MotionOutput:
+class MotionOutput(msgspec.Struct, frozen=True):   # every tick: a Struct builds far faster than a frozen dataclass
     joint_target: list[float]
     joint_stiffness: list[float]
     odometry_delta: tuple[float, float, float]   # (dx, dy, dtheta) robot frame, this tick

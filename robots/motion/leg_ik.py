@@ -68,6 +68,16 @@ def _rx(a: float) -> tuple:
 _SIDE_ROT = {"left": _rx(-math.pi / 4), "right": _rx(math.pi / 4)}
 
 
+def _u_last_row(side_rot) -> tuple[float, float, float]:
+    """The last row of Rz(-yaw) times the side rotation (Rz's is (0, 0, 1)): the same for any
+    yaw, written as _leg_ik writes the other rows."""
+    (s00, s01, s02), (s10, s11, s12), (s20, s21, s22) = side_rot
+    return (0.0 * s00 + 0.0 * s10 + 1.0 * s20, 0.0 * s01 + 0.0 * s11 + 1.0 * s21, 0.0 * s02 + 0.0 * s12 + 1.0 * s22)
+
+
+_U_LAST_ROW = {side: _u_last_row(rot) for side, rot in _SIDE_ROT.items()}
+
+
 # The knee's constants, once (the same expressions as the law of cosines below would compute).
 _L1, _L2 = THIGH_LENGTH, TIBIA_LENGTH
 _MIN_REACH = abs(_L1 - _L2) + 1e-9
@@ -78,7 +88,7 @@ _QUARTER_PI = math.pi / 4
 
 
 def _knee(dist: float) -> float:
-    # min/max written out as the builtins decide (same result, no call): runs 4 times a tick
+    # min/max written out as the builtins decide (same result, no call): runs twice a tick
     dist = _MIN_REACH if _MIN_REACH > dist else dist
     dist = _MAX_REACH if _MAX_REACH < dist else dist
     c = (_L1L1_L2L2 - dist * dist) / _TWO_L1L2
@@ -92,35 +102,33 @@ def _knee(dist: float) -> float:
 # constant 0s and 1s of the elementary rotations included, so that they give the same floats
 # (signed zeros included) as the textbook composition in tests/robots/motion/test_leg_ik.py;
 # only the matrix entries that are read are computed. Twice as fast as composing tuples.
-def _rotate_pose(q, ankle_in_hip, foot_rot) -> tuple:
-    """(q ankle_in_hip, q foot_rot) for a row-tuple rotation q, written out."""
-    (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = q
-    a0, a1, a2 = _vec(ankle_in_hip)
-    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = _mat(foot_rot)
-    return ((q00 * a0 + q01 * a1 + q02 * a2, q10 * a0 + q11 * a1 + q12 * a2, q20 * a0 + q21 * a1 + q22 * a2),
-            ((q00 * f00 + q01 * f10 + q02 * f20, q00 * f01 + q01 * f11 + q02 * f21, q00 * f02 + q01 * f12 + q02 * f22),
-             (q10 * f00 + q11 * f10 + q12 * f20, q10 * f01 + q11 * f11 + q12 * f21, q10 * f02 + q11 * f12 + q12 * f22),
-             (q20 * f00 + q21 * f10 + q22 * f20, q20 * f01 + q21 * f11 + q22 * f21, q20 * f02 + q21 * f12 + q22 * f22)))
-
-
 def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
     """The HipYawPitch angle that reaches this foot pose exactly with this leg."""
-    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22)) = _rotate_pose(
-        _SIDE_ROT[side], ankle_in_hip, foot_rot)
-    # hip seen from the ankle, in foot axes: v = -(r^T p)
-    v0 = -(r00 * p0 + r10 * p1 + r20 * p2)
+    return _hip_yaw_pitch(side, _vec(ankle_in_hip), _mat(foot_rot))
+
+
+def _hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
+    """required_hip_yaw_pitch for a pose converted by _vec and _mat."""
+    (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = _SIDE_ROT[side]
+    a0, a1, a2 = ankle_in_hip
+    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
+    # (p, r) = (q ankle_in_hip, q foot_rot), row by column; r[2][0] is not read
+    p0 = q00 * a0 + q01 * a1 + q02 * a2
+    p1 = q10 * a0 + q11 * a1 + q12 * a2
+    p2 = q20 * a0 + q21 * a1 + q22 * a2
+    r00, r01, r02 = q00 * f00 + q01 * f10 + q02 * f20, q00 * f01 + q01 * f11 + q02 * f21, q00 * f02 + q01 * f12 + q02 * f22
+    r10, r11, r12 = q10 * f00 + q11 * f10 + q12 * f20, q10 * f01 + q11 * f11 + q12 * f21, q10 * f02 + q11 * f12 + q12 * f22
+    r21, r22 = q20 * f01 + q21 * f11 + q22 * f21, q20 * f02 + q21 * f12 + q22 * f22
+    # hip seen from the ankle, in foot axes: v = -(r^T p); its x component (with the knee
+    # and the ankle pitch it would give) is not needed: see m below
     v1 = -(r01 * p0 + r11 * p1 + r21 * p2)
     v2 = -(r02 * p0 + r12 * p1 + r22 * p2)
     ankle_roll = math.atan2(v1, v2)
-    knee = _knee(math.sqrt(v0 * v0 + v1 * v1 + v2 * v2))
     c, s = math.cos(ankle_roll), math.sin(ankle_roll)
     ms = -s
-    # the hip in the ankle-pitch frame (x-z plane): Rx(ankle_roll) v
-    vr0 = 1.0 * v0 + 0.0 * v1 + 0.0 * v2
-    vr2 = 0.0 * v0 + s * v1 + c * v2
-    ankle_pitch = _ankle_pitch((vr0, 0.0, vr2), knee)
     # m = (r Rx^T) Ry(knee + ankle_pitch)^T = Rz(yaw) Rx(roll') Ry(pitch); only m[0][1] and
-    # m[1][1] are read, and Ry's middle column is (0, 1, 0)
+    # m[1][1] are read, and Ry's middle column is (0, 1, 0): the yaw does not depend on the
+    # knee or the ankle pitch, so neither is computed
     b00 = r00 * 1.0 + r01 * 0.0 + r02 * 0.0
     b01 = r00 * 0.0 + r01 * c + r02 * ms
     b02 = r00 * 0.0 + r01 * s + r02 * c
@@ -133,25 +141,16 @@ def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
     return -yaw if side == "left" else yaw
 
 
-def _ankle_pitch(v_in_ankle_pitch_frame, knee: float) -> float:
-    # Angle of the ankle->hip line from the foot z axis, less the tibia's angle from that line.
-    x, z = float(v_in_ankle_pitch_frame[0]), float(v_in_ankle_pitch_frame[2])
-    line = math.atan2(x, z)
-    # Thigh as seen from the ankle: the tibia turns by -alpha from the line.
-    alpha = math.atan2(_L1 * math.sin(knee), _L2 + _L1 * math.cos(knee))
-    return -(line + alpha)
-
-
 def leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> LegAngles:
     """Joint angles for one leg with the HipYawPitch fixed (shared with the other leg).
 
     The ankle position is reached exactly (within reach); the foot's roll and pitch exactly
     when the foot yaw agrees with the given HipYawPitch, else as close as the leg allows."""
-    return LegAngles(*_leg_ik(side, ankle_in_hip, foot_rot, hip_yaw_pitch))
+    return LegAngles(*_leg_ik(side, _vec(ankle_in_hip), _mat(foot_rot), hip_yaw_pitch))
 
 
 def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[float, ...]:
-    """leg_ik's angles as a tuple (LegAngles order)."""
+    """leg_ik's angles as a tuple (LegAngles order), for a pose converted by _vec and _mat."""
     yaw = -hip_yaw_pitch if side == "left" else hip_yaw_pitch
     (s00, s01, s02), (s10, s11, s12), (s20, s21, s22) = _SIDE_ROT[side]
     c, s = math.cos(-yaw), math.sin(-yaw)
@@ -162,11 +161,16 @@ def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[fl
     u10 = z10 * s00 + z11 * s10 + z12 * s20
     u11 = z10 * s01 + z11 * s11 + z12 * s21
     u12 = z10 * s02 + z11 * s12 + z12 * s22
-    u20 = 0.0 * s00 + 0.0 * s10 + 1.0 * s20
-    u21 = 0.0 * s01 + 0.0 * s11 + 1.0 * s21
-    u22 = 0.0 * s02 + 0.0 * s12 + 1.0 * s22
-    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22)) = _rotate_pose(
-        ((u00, u01, u02), (u10, u11, u12), (u20, u21, u22)), ankle_in_hip, foot_rot)
+    u20, u21, u22 = _U_LAST_ROW[side]                        # Rz's last row: the side's, once
+    a0, a1, a2 = ankle_in_hip
+    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
+    # (p, r) = (u ankle_in_hip, u foot_rot), row by column
+    p0 = u00 * a0 + u01 * a1 + u02 * a2
+    p1 = u10 * a0 + u11 * a1 + u12 * a2
+    p2 = u20 * a0 + u21 * a1 + u22 * a2
+    r00, r01, r02 = u00 * f00 + u01 * f10 + u02 * f20, u00 * f01 + u01 * f11 + u02 * f21, u00 * f02 + u01 * f12 + u02 * f22
+    r10, r11, r12 = u10 * f00 + u11 * f10 + u12 * f20, u10 * f01 + u11 * f11 + u12 * f21, u10 * f02 + u11 * f12 + u12 * f22
+    r20, r21, r22 = u20 * f00 + u21 * f10 + u22 * f20, u20 * f01 + u21 * f11 + u22 * f21, u20 * f02 + u21 * f12 + u22 * f22
     # Position: hip roll from the lateral direction, then the planar pitch chain.
     roll_q = math.atan2(p1, -p2)
     c3, s3 = math.cos(-roll_q), math.sin(-roll_q)
@@ -192,10 +196,10 @@ def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[fl
 def legs_ik_tuples(left_ankle_in_hip, left_foot_rot, right_ankle_in_hip, right_foot_rot
                    ) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """legs_ik's angles as two tuples (LegAngles order), for the walk's tick."""
-    hyp = 0.5 * (required_hip_yaw_pitch("left", left_ankle_in_hip, left_foot_rot)
-                 + required_hip_yaw_pitch("right", right_ankle_in_hip, right_foot_rot))
-    return (_leg_ik("left", left_ankle_in_hip, left_foot_rot, hyp),
-            _leg_ik("right", right_ankle_in_hip, right_foot_rot, hyp))
+    left_ankle, left_rot = _vec(left_ankle_in_hip), _mat(left_foot_rot)
+    right_ankle, right_rot = _vec(right_ankle_in_hip), _mat(right_foot_rot)
+    hyp = 0.5 * (_hip_yaw_pitch("left", left_ankle, left_rot) + _hip_yaw_pitch("right", right_ankle, right_rot))
+    return (_leg_ik("left", left_ankle, left_rot, hyp), _leg_ik("right", right_ankle, right_rot, hyp))
 
 
 def legs_ik(left_ankle_in_hip, left_foot_rot, right_ankle_in_hip, right_foot_rot) -> tuple[LegAngles, LegAngles]:

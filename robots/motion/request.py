@@ -1,7 +1,7 @@
 """What the behaviour asks the motion engine for, one value per tick (CONTRACTS.md, Motion API)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+import msgspec
 
 KINDS = ("stand", "walk", "kick", "dive_left", "dive_right", "dive_centre", "squat",
          "getup_front", "getup_back", "limp")
@@ -12,8 +12,9 @@ class MotionRequestError(ValueError):
     """A request that cannot be executed: names the field, the value and what is allowed."""
 
 
-@dataclass(frozen=True)
-class MotionRequest:
+class MotionRequest(msgspec.Struct, frozen=True):
+    """Checked when made (__post_init__); a frozen Struct, made on every camera frame, is
+    far cheaper than a frozen dataclass."""
     kind: str = "stand"
     walk: tuple[float, float, float] = (0.0, 0.0, 0.0)  # forward m/s, left m/s, turn rad/s (robot frame)
     speed: float = 1.0                                   # urgency 0..1, scales the walk limits

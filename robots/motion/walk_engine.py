@@ -19,6 +19,8 @@ import operator
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+import msgspec
+
 from robots.motion.leg_ik import legs_ik_tuples
 from robots.nao.joints import JOINT_INDEX, JOINTS, NUM_JOINTS
 from robots.nao.kinematics import THIGH_LENGTH, TIBIA_LENGTH
@@ -29,6 +31,7 @@ ROBOT_MASS = 5.3   # kg, nao.md (URDF V5 5.305 kg): the FSR health check's expec
 
 # joint limits as Python floats: the tick clips 25 scalars (numpy's per-call cost is larger)
 _LIMITS = tuple((float(j.lower), float(j.upper)) for j in JOINTS)
+_LOWER, _UPPER = tuple(lo for lo, _ in _LIMITS), tuple(hi for _, hi in _LIMITS)
 LEG_NAMES = ("LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
              "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll")
 ARM_NAMES = ("LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw",
@@ -117,9 +120,9 @@ def lift_fraction(x: float) -> float:
     return min(1.0, max(0.0, v))
 
 
-@dataclass(frozen=True)
-class WalkSensors:
-    """What the walk reads each tick."""
+class WalkSensors(msgspec.Struct, frozen=True):
+    """What the walk reads each tick (a frozen Struct: made every tick, it builds far faster
+    than a frozen dataclass)."""
     gyro: tuple[float, float, float]            # rad/s, torso frame
     accelerometer: tuple[float, float, float]   # m/s^2
     fsr_left: tuple[float, float, float, float]  # N
@@ -514,7 +517,7 @@ def _clipped(q: list[float]) -> list[float]:
     """q within the joint limits (lower < upper), element by element as numpy.clip with
     array bounds decides: the same floats, signed zeros included (a value equal to a bound
     gives the bound); NaN stays NaN."""
-    return [hi if v >= hi else (lo if v <= lo else v) for v, (lo, hi) in zip(q, _LIMITS)]
+    return [hi if v >= hi else (lo if v <= lo else v) for v, lo, hi in zip(q, _LOWER, _UPPER)]
 
 
 def _yaw_rotation(a: float) -> tuple:

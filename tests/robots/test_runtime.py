@@ -160,3 +160,30 @@ def test_engine_motion_passes_the_engines_output_as_python_floats():
     out = EngineMotion(TupleEngine()).step(walk, _sensor(0), None, 0.01)
     assert out.joint_target == [0.0, 1.0] and type(out.joint_target[0]) is float
     assert out.odometry_delta == (1.0, 0.0, 0.0) and out.active_motion == "custom"
+
+
+def test_head_targets_never_change_a_motion_stages_own_lists():
+    """A stage without `fresh_lists` may hand over the same lists every tick: the frame gets
+    copies with the behaviour's head angles; a stage with it hands over its new lists."""
+    from robots.action_command import ActionCommand
+    from robots.runtime import MotionOutput
+
+    class Keeping:          # answers its own lists every tick
+        def __init__(self):
+            self.targets, self.stiffness = [0.5] * 25, [1.0] * 25
+
+        def step(self, request, sensor, body, dt):
+            return MotionOutput(self.targets, self.stiffness)
+
+    def look_left(board):
+        return ActionCommand(head=(0.7, 0.1))
+    keeping = Keeping()
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=look_left, motion=keeping)
+    frame, _, _ = rt.step(_sensor(0), [], None)
+    assert frame.joint_target[0:2] == [0.7, 0.1] and keeping.targets == [0.5] * 25
+    assert frame.joint_target is not keeping.targets and frame.joint_stiffness is not keeping.stiffness
+    stand = StandMotion()
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=look_left, motion=stand)
+    frames = [rt.step(_sensor(k), [], None)[0] for k in range(3)]
+    assert all(f.joint_target[0:2] == [0.7, 0.1] for f in frames)
+    assert frames[1].joint_target is not frames[2].joint_target
