@@ -102,6 +102,17 @@ def _knee(dist: float) -> float:
 # constant 0s and 1s of the elementary rotations included, so that they give the same floats
 # (signed zeros included) as the textbook composition in tests/robots/motion/test_leg_ik.py;
 # only the matrix entries that are read are computed. Twice as fast as composing tuples.
+def _rotate_pose(q, ankle_in_hip, foot_rot) -> tuple:
+    """(q ankle_in_hip, q foot_rot) for row-tuple rotations and a converted pose, written out."""
+    (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = q
+    a0, a1, a2 = ankle_in_hip
+    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
+    return ((q00 * a0 + q01 * a1 + q02 * a2, q10 * a0 + q11 * a1 + q12 * a2, q20 * a0 + q21 * a1 + q22 * a2),
+            ((q00 * f00 + q01 * f10 + q02 * f20, q00 * f01 + q01 * f11 + q02 * f21, q00 * f02 + q01 * f12 + q02 * f22),
+             (q10 * f00 + q11 * f10 + q12 * f20, q10 * f01 + q11 * f11 + q12 * f21, q10 * f02 + q11 * f12 + q12 * f22),
+             (q20 * f00 + q21 * f10 + q22 * f20, q20 * f01 + q21 * f11 + q22 * f21, q20 * f02 + q21 * f12 + q22 * f22)))
+
+
 def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
     """The HipYawPitch angle that reaches this foot pose exactly with this leg."""
     return _hip_yaw_pitch(side, _vec(ankle_in_hip), _mat(foot_rot))
@@ -109,16 +120,8 @@ def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
 
 def _hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
     """required_hip_yaw_pitch for a pose converted by _vec and _mat."""
-    (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = _SIDE_ROT[side]
-    a0, a1, a2 = ankle_in_hip
-    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
-    # (p, r) = (q ankle_in_hip, q foot_rot), row by column; r[2][0] is not read
-    p0 = q00 * a0 + q01 * a1 + q02 * a2
-    p1 = q10 * a0 + q11 * a1 + q12 * a2
-    p2 = q20 * a0 + q21 * a1 + q22 * a2
-    r00, r01, r02 = q00 * f00 + q01 * f10 + q02 * f20, q00 * f01 + q01 * f11 + q02 * f21, q00 * f02 + q01 * f12 + q02 * f22
-    r10, r11, r12 = q10 * f00 + q11 * f10 + q12 * f20, q10 * f01 + q11 * f11 + q12 * f21, q10 * f02 + q11 * f12 + q12 * f22
-    r21, r22 = q20 * f01 + q21 * f11 + q22 * f21, q20 * f02 + q21 * f12 + q22 * f22
+    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (_, r21, r22)) = _rotate_pose(
+        _SIDE_ROT[side], ankle_in_hip, foot_rot)
     # hip seen from the ankle, in foot axes: v = -(r^T p); its x component (with the knee
     # and the ankle pitch it would give) is not needed: see m below
     v1 = -(r01 * p0 + r11 * p1 + r21 * p2)
@@ -162,15 +165,8 @@ def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[fl
     u11 = z10 * s01 + z11 * s11 + z12 * s21
     u12 = z10 * s02 + z11 * s12 + z12 * s22
     u20, u21, u22 = _U_LAST_ROW[side]                        # Rz's last row: the side's, once
-    a0, a1, a2 = ankle_in_hip
-    (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
-    # (p, r) = (u ankle_in_hip, u foot_rot), row by column
-    p0 = u00 * a0 + u01 * a1 + u02 * a2
-    p1 = u10 * a0 + u11 * a1 + u12 * a2
-    p2 = u20 * a0 + u21 * a1 + u22 * a2
-    r00, r01, r02 = u00 * f00 + u01 * f10 + u02 * f20, u00 * f01 + u01 * f11 + u02 * f21, u00 * f02 + u01 * f12 + u02 * f22
-    r10, r11, r12 = u10 * f00 + u11 * f10 + u12 * f20, u10 * f01 + u11 * f11 + u12 * f21, u10 * f02 + u11 * f12 + u12 * f22
-    r20, r21, r22 = u20 * f00 + u21 * f10 + u22 * f20, u20 * f01 + u21 * f11 + u22 * f21, u20 * f02 + u21 * f12 + u22 * f22
+    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22)) = _rotate_pose(
+        ((u00, u01, u02), (u10, u11, u12), (u20, u21, u22)), ankle_in_hip, foot_rot)
     # Position: hip roll from the lateral direction, then the planar pitch chain.
     roll_q = math.atan2(p1, -p2)
     c3, s3 = math.cos(-roll_q), math.sin(-roll_q)
