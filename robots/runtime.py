@@ -135,9 +135,6 @@ class RobotRuntime:
         self._odometry = (0.0, 0.0, 0.0)
         self._seq = 0
         self.camera_phase = camera_phase
-        # a motion stage whose `fresh_lists` is true hands over new lists every step, which
-        # nobody else holds: the actuator frame takes them without a copy
-        self._fresh_motion_lists = bool(getattr(motion, "fresh_lists", False))
 
     def step(self, sensor: SensorFrame, team_in: list[bytes], gc_packet: bytes | None
              ) -> tuple[ActuatorFrame, list[bytes], bytes | None]:
@@ -158,10 +155,8 @@ class RobotRuntime:
         out = self.motion.step(action.motion, sensor, estimate.body, CONTROL_DT)
         self._odometry = out.odometry_delta
         board.active_motion = out.active_motion
-        if self._fresh_motion_lists:   # the motion's own new lists: changed and sent as they are
-            targets, stiffness = out.joint_target, out.joint_stiffness
-        else:
-            targets, stiffness = list(out.joint_target), list(out.joint_stiffness)
+        # copies: the head angles go in, and a stage may hand over the same lists every tick
+        targets, stiffness = list(out.joint_target), list(out.joint_stiffness)
         head = action.head
         if head is not None:
             targets[_HEAD_YAW], targets[_HEAD_PITCH] = head

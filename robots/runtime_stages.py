@@ -55,8 +55,6 @@ class StandParams:
 
 
 class StandMotion:
-    fresh_lists = True   # every step's lists are new (RobotRuntime: no copy)
-
     def __init__(self, params: StandParams = StandParams(), pose: tuple[float, ...] = STAND):
         self.params = params
         self.pose = list(pose)
@@ -77,8 +75,6 @@ class StandMotion:
 class EngineMotion:
     """A MotionEngine (CONTRACTS.md: step(request, sensor, body, dt) -> targets, stiffnesses;
     odometry_delta and active_motion as attributes) as a MotionStage."""
-
-    fresh_lists = True   # every step's target and stiffness lists are new (RobotRuntime: no copy)
 
     def __init__(self, engine: Any):
         from robots.motion.engine import MotionOutput as EngineOutput

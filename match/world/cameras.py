@@ -208,7 +208,6 @@ class Cameras:
             self._second[row] = len(pts)
             q = pts[row] + ORIENTATION_ARM * np.array([direction[0], direction[1], 0.0])
             add(q, q, _SECOND, -1, "second", cfg.point, math.inf)
-        self._circle0 = len(pts)
         r = self.features.circle_radius
         for a in np.linspace(0, 2 * math.pi, cfg.circle_samples, endpoint=False):
             q = np.array([r * math.cos(a), r * math.sin(a), 0.0])

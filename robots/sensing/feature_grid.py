@@ -18,7 +18,7 @@ from functools import lru_cache
 import numpy as np
 
 from field.presets import FieldDims
-from robots.sensing.field_features import ANGLE_PERIOD, POINT_KINDS, field_features
+from robots.sensing.field_features import POINT_KINDS, field_features
 
 CELL = 0.05            # m
 MARGIN = 2.0           # m around the field lines: the carpet and beyond
@@ -35,27 +35,15 @@ class FeatureGrid:
     y0: float
     cell: float
     shape: tuple[int, int]        # (rows along y, columns along x)
-    kind_index: dict[str, int]    # kind -> first axis of `nearest_point`
-    nearest_point: np.ndarray     # (K, H, W) index into `points`
+    kind_index: dict[str, int]    # kind -> its table in `nearest_flat`
     points: np.ndarray            # (M, 2) every kind's landmarks, concatenated
     point_angle: np.ndarray       # (M,) direction (rad, team frame); NaN where none
-    point_period: np.ndarray      # (M,) period of that direction
-    nearest_line: np.ndarray      # (H, W) index into the lines
-    line_start: np.ndarray        # (S, 2)
-    line_vector: np.ndarray       # (S, 2) end - start
-    line_inv_len2: np.ndarray     # (S,)
     kind_rows: dict[str, slice]   # kind -> its rows of `points`
     points_complex: np.ndarray    # (M,) `points` as x + iy
-    line_start_complex: np.ndarray
-    line_vector_complex: np.ndarray
-    # `nearest_point` and `nearest_line` raveled (issue 5): one flat index (kind * H * W
-    # + row * W + column) costs less than indexing three axes, every camera frame
-    nearest_point_flat: np.ndarray    # (K * H * W,)
-    nearest_line_flat: np.ndarray     # (H * W,)
-    # one table for both (the lines after the K point kinds, at offset LINE_TABLE * H * W):
-    # one lookup per camera frame for the point features and the segments' midpoints
+    # the nearest point of each kind and the nearest line, raveled into one table (the
+    # lines after the K point kinds, at offset LINE_TABLE * H * W; issue 5): one flat index
+    # (table * H * W + row * W + column) per camera frame for points and segment midpoints
     nearest_flat: np.ndarray          # ((K + 1) * H * W,) as intp: its results index further
-    line_conj_over_len2: np.ndarray   # (S,) conj(line vector) / |line vector|^2: projection onto a line
     # per line: start, conj(vector) / |vector|^2 and vector (x + iy): one lookup of all three,
     # each contiguous (the lines along the last axis)
     line_table: np.ndarray            # (3, S) complex
@@ -63,24 +51,6 @@ class FeatureGrid:
     def landmarks(self, kind: str) -> np.ndarray:
         """(m, 2) the landmarks of one kind."""
         return self.points[self.kind_rows[kind]]
-
-    def cells(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(row, column) of team-frame points (any shape), clipped to the grid."""
-        h, w = self.shape
-        col = ((x - self.x0) * (1.0 / self.cell)).astype(np.intp)
-        row = ((y - self.y0) * (1.0 / self.cell)).astype(np.intp)
-        np.minimum(col, w - 1, out=col)     # ufuncs: np.clip's wrapper costs 5x as much
-        np.maximum(col, 0, out=col)
-        np.minimum(row, h - 1, out=row)
-        np.maximum(row, 0, out=row)
-        return row, col
-
-    def flat_cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """As `cells`, as the flat index row * W + column into the *_flat tables."""
-        row, col = self.cells(x, y)
-        row *= self.shape[1]
-        row += col
-        return row
 
 
 def _posts_by_side(posts: np.ndarray, left: bool) -> np.ndarray:
@@ -100,7 +70,7 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
     groups = {"post": f.posts, "post_left": _posts_by_side(f.posts, True),
               "post_right": _posts_by_side(f.posts, False)}
     groups.update({k: f.points[k] for k in POINT_KINDS})
-    points, angles, periods, nearest, rows = [], [], [], [], {}
+    points, angles, nearest, rows = [], [], [], {}
     offset = 0
     for kind in KINDS:
         pts = np.asarray(groups[kind], dtype=float).reshape(-1, 2)
@@ -108,7 +78,6 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
         nearest.append(offset + np.argmin(d2, axis=2))
         points.append(pts)
         angles.append(f.point_angles.get(kind, np.full(len(pts), np.nan)))
-        periods.append(np.full(len(pts), ANGLE_PERIOD.get(kind, 2 * math.pi)))
         rows[kind] = slice(offset, offset + len(pts))
         offset += len(pts)
     a, b = f.segments[:, 0], f.segments[:, 1]
@@ -118,15 +87,11 @@ def feature_grid(dims: FieldDims) -> FeatureGrid:
     t = np.clip((px * ab[:, 0] + py * ab[:, 1]) * inv_len2, 0.0, 1.0)
     line_d2 = (px - t * ab[:, 0]) ** 2 + (py - t * ab[:, 1]) ** 2
     all_points = np.vstack(points)
-    nearest_point = np.stack(nearest).astype(np.int16)
-    nearest_line = np.argmin(line_d2, axis=2).astype(np.int16)
+    nearest_point = np.stack(nearest)                     # (K, H, W) index into all_points
+    nearest_line = np.argmin(line_d2, axis=2)             # (H, W) index into the lines
     return FeatureGrid(-hl, -hw, CELL, (h, w), {k: i for i, k in enumerate(KINDS)},
-                       nearest_point, all_points,
-                       np.concatenate(angles), np.concatenate(periods),
-                       nearest_line, a.copy(), ab, inv_len2, rows,
-                       all_points[:, 0] + 1j * all_points[:, 1], a[:, 0] + 1j * a[:, 1], ab[:, 0] + 1j * ab[:, 1],
-                       nearest_point.ravel().copy(), nearest_line.ravel().copy(),
+                       all_points, np.concatenate(angles), rows,
+                       all_points[:, 0] + 1j * all_points[:, 1],
                        np.concatenate([nearest_point.ravel(), nearest_line.ravel()]).astype(np.intp),
-                       (ab[:, 0] - 1j * ab[:, 1]) * inv_len2,
                        np.stack([a[:, 0] + 1j * a[:, 1], (ab[:, 0] - 1j * ab[:, 1]) * inv_len2,
                                  ab[:, 0] + 1j * ab[:, 1]]))

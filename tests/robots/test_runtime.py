@@ -163,8 +163,8 @@ def test_engine_motion_passes_the_engines_output_as_python_floats():
 
 
 def test_head_targets_never_change_a_motion_stages_own_lists():
-    """A stage without `fresh_lists` may hand over the same lists every tick: the frame gets
-    copies with the behaviour's head angles; a stage with it hands over its new lists."""
+    """A stage may hand over the same lists every tick: the frame gets copies with the
+    behaviour's head angles, and every tick's frame its own lists."""
     from robots.action_command import ActionCommand
     from robots.runtime import MotionOutput
 
