@@ -14,6 +14,7 @@ import importlib.util
 import json
 import os
 import queue
+import shlex
 import shutil
 import signal
 import subprocess
@@ -140,7 +141,20 @@ class Conductor:
                 "--players", str(c.players), "--preset", c.preset,
                 "--team-message-interval", str(c.team_message_interval),
                 "--budget", str(-1 if budget is None else budget), "--game-time", str(game_time),
-                "--stack", c.stack, *(["--stage-times"] if c.stage_times else [])]
+                "--stack", c.stack, *(["--stage-times"] if c.stage_times else []),
+                *self.behaviour_argv(team, number)]
+
+    def behaviour_argv(self, team: int, number: int) -> list[str]:
+        """The robot's behaviour: its team's, or its own (scenarios), and the parameters."""
+        c = self.conf
+        team_conf = c.team(team)
+        name, role, script = team_conf.behaviour, "", {}
+        for r in c.robot_behaviour:
+            if (r.team, r.number) == (team, number):
+                name, role, script = r.behaviour or name, r.role, r.script
+        return ["--behaviour", name, "--behaviour-params", json.dumps(team_conf.behaviour_params),
+                "--role", role, "--script", json.dumps(script),
+                "--teammate-timeout", str(c.teammate_timeout)]
 
     @staticmethod
     def _stop(child: Child, sig: int = signal.SIGTERM) -> None:
@@ -324,7 +338,7 @@ class Conductor:
         endpoint = self.conf.listen[0] if self.conf.listen else self.conf.connect_endpoint
         argv[argv.index("--connect") + 1] = endpoint
         self._say(f"robot-t{team}p{number}: remote; on its host run (0.0.0.0 replaced by this "
-                  f"host's address):\n  spl-match robot {' '.join(argv)}")
+                  f"host's address):\n  spl-match robot {shlex.join(argv)}")
 
     def _robot_died(self, dead: dict) -> None:
         name = f"robot-t{dead['team']}p{dead['number']}"

@@ -11,9 +11,12 @@ world and GameController processes as JSON.
     [wifi]    loss_model, packet_loss, burst, latency_ticks, jitter_ticks, budget
     [wifi.team.0] / [wifi.team.1]   the same keys but budget, for one team
     [[wifi.link]] team, sender, receiver and the same keys, for one directed link
-    [teams.home] / [teams.away]     team_number, color
-    [robots]  behaviour, team_message_interval, stack (full | stand: benchmarks),
-              stage_times (each robot prints its stages' CPU time at the end)
+    [teams.home] / [teams.away]     team_number, color, behaviour (overrides [robots])
+    [robots]  behaviour, team_message_interval, teammate_timeout, stack (full | stand:
+              benchmarks), stage_times (each robot prints its stages' CPU time at the end)
+    [behaviour.SECTION]             a behaviour's parameters (behaviours/registry.py lists
+                                    the sections; e.g. [behaviour.goalie] should_clear)
+    [teams.home.behaviour.SECTION]  the same for one team, over [behaviour.SECTION]
     [world]   senses (full: sensor noise and cameras | truth: benchmarks)
     [output]  record, view, event_log
 """
@@ -27,13 +30,14 @@ from typing import Any
 
 import msgspec
 
+from behaviours import registry as behaviour_registry
 from field.presets import PRESETS, preset as rule_preset
 from match.keys import check_match_id
 from match.wifi import LOSS_MODELS, LinkParams, WifiConfigError, WifiParams
 from match.zenoh_session import check_endpoint
 
 COLORS = ("blue", "red", "yellow", "black", "white", "green", "orange", "purple", "brown", "gray")
-BEHAVIOURS = ("simple",)
+DEFAULT_BEHAVIOUR = "simple"
 STACKS = ("full", "stand")    # robots: the whole pipeline, or stand only (benchmarks)
 SENSES = ("full", "truth")    # world: noise and cameras, or true readings only (benchmarks)
 PERCEPTION_LEVELS = ("simulated", "perfect")  # cameras: noisy percepts, or noise-free truth in view
@@ -59,6 +63,18 @@ class LinkConfig(msgspec.Struct, frozen=True):
 class TeamConfig(msgspec.Struct, frozen=True):
     team_number: int
     color: str
+    behaviour: str = DEFAULT_BEHAVIOUR
+    behaviour_params: dict[str, dict[str, Any]] = {}   # section -> key -> value, validated
+
+
+class RobotBehaviour(msgspec.Struct, frozen=True):
+    """One robot's behaviour instead of its team's (scenarios): a name, a fixed role,
+    a scripted behaviour's arguments."""
+    team: int
+    number: int
+    behaviour: str = ""               # "" the team's
+    role: str = ""                    # "" allocated by the team
+    script: dict[str, Any] = {}
 
 
 class MatchConfig(msgspec.Struct, frozen=True):
@@ -83,7 +99,9 @@ class MatchConfig(msgspec.Struct, frozen=True):
     budget: int = -1                    # messages per team per game; -1: the preset's
     home: TeamConfig = TeamConfig(team_number=1, color="blue")
     away: TeamConfig = TeamConfig(team_number=2, color="red")
-    behaviour: str = "simple"
+    behaviour: str = DEFAULT_BEHAVIOUR  # [robots] behaviour: both teams' unless a team sets its own
+    robot_behaviour: tuple[RobotBehaviour, ...] = ()
+    teammate_timeout: float = 5.0       # s without a message: the teammate counts as absent
     stack: str = "full"
     stage_times: bool = False           # robots measure each stage's CPU time (diagnostics)
     senses: str = "full"
@@ -178,11 +196,17 @@ _LINK_KEYS = {
     "jitter_ticks": _int(0, 1000),
 }
 _WIFI_KEYS = {**_LINK_KEYS, "budget": _int(0, 10**9)}
-_TEAM_KEYS = {"team_number": _int(0, 255), "color": _choice(COLORS)}
+def _behaviour_ok(v: Any) -> bool:
+    return isinstance(v, str) and v in behaviour_registry.names()
+
+
+_BEHAVIOUR = (_behaviour_ok, "a registered behaviour")
+_TEAM_KEYS = {"team_number": _int(0, 255), "color": _choice(COLORS), "behaviour": _BEHAVIOUR}
 _REMOTE = re.compile(r"^[01]/([1-9]|1[0-9]|20)$")
 _ROBOT_KEYS = {"remote": ((lambda v: isinstance(v, list) and all(isinstance(e, str) and _REMOTE.match(e) for e in v)),
                           'a list of "TEAM/NUMBER" (team 0 home or 1 away, number 1..20), e.g. ["1/2"]'),
-               "behaviour": _choice(BEHAVIOURS), "team_message_interval": _float(0.0, 3600.0),
+               "behaviour": _BEHAVIOUR, "team_message_interval": _float(0.0, 3600.0),
+               "teammate_timeout": _float(0.0, 3600.0, low_open=True),
                "stack": _choice(STACKS), "stage_times": _BOOL}
 _WORLD_KEYS = {"senses": _choice(SENSES), "perception": _choice(PERCEPTION_LEVELS)}
 _OUTPUT_KEYS = {"record": _STR, "view": _BOOL, "gc_udp": _BOOL, "event_log": _STR}
@@ -215,6 +239,8 @@ def _check_table(where: str, table: Any, schema: Mapping[str, tuple], nested: tu
                 f"{where}.{key}: unknown key (value {value!r}); allowed keys: "
                 f"{', '.join(sorted((*schema, *nested)))}")
         ok, allowed = schema[key]
+        if ok is _behaviour_ok:
+            allowed = ", ".join(behaviour_registry.names())
         if not ok(value):
             raise MatchConfigError(f"{where}.{key}: {value!r}; allowed: {allowed}")
     return table
@@ -256,7 +282,7 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
         if not isinstance(data[section], dict):
             raise MatchConfigError(f"{section}: {data[section]!r}; allowed: a table")
         data[section][key] = value
-    sections = {"match", "network", "wifi", "teams", "robots", "output", "world"}
+    sections = {"match", "network", "wifi", "teams", "robots", "output", "world", "behaviour"}
     for section in data:
         if section not in sections:
             raise MatchConfigError(f"{section}: unknown section; allowed: {', '.join(sorted(sections))}")
@@ -267,6 +293,7 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
     out = _check_table("output", data.get("output", {}), _OUTPUT_KEYS)
     world = _check_table("world", data.get("world", {}), _WORLD_KEYS)
     teams = _check_table("teams", data.get("teams", {}), {}, nested=("home", "away"))
+    base_params = _behaviour_params("behaviour", data.get("behaviour", {}))
 
     defaults = MatchConfig()
     preset_name = m.get("preset", defaults.preset)
@@ -306,9 +333,25 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
 
     team_confs = []
     for side, default in (("home", defaults.home), ("away", defaults.away)):
-        table = _check_table(f"teams.{side}", teams.get(side, {}), _TEAM_KEYS)
+        table = _check_table(f"teams.{side}", teams.get(side, {}), _TEAM_KEYS, nested=("behaviour",))
+        # `behaviour = "NAME"`, or a table: `[teams.home.behaviour] name = "NAME"` beside
+        # its parameter tables `[teams.home.behaviour.goalie]` (TOML allows not both)
+        name = robots.get("behaviour", defaults.behaviour)
+        team_behaviour = table.get("behaviour", {})
+        params = {k: dict(v) for k, v in base_params.items()}
+        if isinstance(team_behaviour, dict):
+            name = team_behaviour.get("name", name)
+            sections = {k: v for k, v in team_behaviour.items() if k != "name"}
+            for section, values in _behaviour_params(f"teams.{side}.behaviour", sections).items():
+                params.setdefault(section, {}).update(values)
+        else:
+            name = team_behaviour
+        if not _behaviour_ok(name):
+            raise MatchConfigError(f"teams.{side}.behaviour: {name!r}; allowed: "
+                                   f"{', '.join(behaviour_registry.names())}")
         team_confs.append(TeamConfig(team_number=table.get("team_number", default.team_number),
-                                     color=table.get("color", default.color)))
+                                     color=table.get("color", default.color),
+                                     behaviour=name, behaviour_params=params))
     if team_confs[0].team_number == team_confs[1].team_number:
         raise MatchConfigError(f"teams.away.team_number: {team_confs[1].team_number!r}; "
                                "allowed: different from teams.home.team_number")
@@ -341,6 +384,7 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
         budget=budget,
         home=team_confs[0], away=team_confs[1],
         behaviour=robots.get("behaviour", defaults.behaviour),
+        teammate_timeout=float(robots.get("teammate_timeout", defaults.teammate_timeout)),
         stack=robots.get("stack", defaults.stack), stage_times=robots.get("stage_times", defaults.stage_times),
         senses=world.get("senses", defaults.senses),
         perception=world.get("perception", defaults.perception),
@@ -349,6 +393,19 @@ def resolve(raw: Mapping[str, Any], overrides: Mapping[str, Any] | None = None) 
         record=out.get("record", ""), view=out.get("view", False), gc_udp=out.get("gc_udp", False),
         event_log=out.get("event_log", ""),
     )
+
+
+def _behaviour_params(where: str, table: Any) -> dict[str, dict[str, Any]]:
+    """`[behaviour.SECTION]` tables, each key checked against the section's parameters."""
+    if not isinstance(table, dict):
+        raise MatchConfigError(f"{where}: {table!r}; allowed: tables [{where}.SECTION]")
+    out = {}
+    for section, values in table.items():
+        try:
+            out[section] = behaviour_registry.check_params(f"{where}.{section}", section, values)
+        except behaviour_registry.BehaviourConfigError as exc:
+            raise MatchConfigError(str(exc)) from None
+    return out
 
 
 def load(path: str | None, overrides: Mapping[str, Any] | None = None) -> MatchConfig:

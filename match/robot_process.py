@@ -10,6 +10,7 @@ then the actuator frame), so one subscriber on the world's side sees them in ord
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import signal
 import sys
@@ -23,7 +24,7 @@ from field import frames
 from field.presets import preset as rule_preset
 from match.keys import Keys
 from match.messages import RobotHello, encode as encode_message
-from match.recording.schemas import RobotDebug, encode_msgpack
+from match.recording.schemas import BehaviourChange, RobotDebug, encode_msgpack
 from match.zenoh_session import config as session_config
 from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame
 from robots.runtime import RobotRuntime, TeamSendPolicy
@@ -47,17 +48,27 @@ def team_send_policy(number: int, players: int, interval: float, budget: int | N
     return TeamSendPolicy(interval_ticks=ticks, phase_ticks=((number - 1) * ticks) // max(1, players))
 
 
+def build_behaviour(args: argparse.Namespace):
+    """The behaviour named by `--behaviour`, with the team's parameters (`--behaviour-params`)."""
+    from behaviours import registry
+    context = registry.BehaviourContext(
+        player_number=args.number, team=args.team, team_number=args.team_number, players=args.players,
+        rules=rule_preset(args.preset), params=args.behaviour_params, role=args.role, script=args.script)
+    return registry.build(args.behaviour, context)
+
+
 def build_runtime(args: argparse.Namespace) -> RobotRuntime:
-    """The robot's stages: the sensing pipeline, the simple behaviour, the motion engine
+    """The robot's stages: the sensing pipeline, the behaviour, the motion engine
     (`--stack stand`: a fall flag and standing only, to measure the machinery)."""
-    from behaviours.simple import SimpleBehaviour, kickoff_position_team
+    policy = team_send_policy(args.number, args.players, args.team_message_interval,
+                              None if args.budget < 0 else args.budget, args.game_time)
+    behaviour = build_behaviour(args)
     if args.stack == "stand":
         from robots.runtime_stages import GravitySensing, StandMotion
         return RobotRuntime(player_number=args.number, team_number=args.team_number,
-                            sensing=GravitySensing(), behaviour=SimpleBehaviour(args.players),
-                            motion=StandMotion(), send_policy=team_send_policy(
-                                args.number, args.players, args.team_message_interval,
-                                None if args.budget < 0 else args.budget, args.game_time))
+                            sensing=GravitySensing(), behaviour=behaviour, motion=StandMotion(),
+                            send_policy=policy, teammate_timeout=args.teammate_timeout)
+    from field.formations import kickoff_position_team
     from robots.motion.engine import MotionEngine
     from robots.runtime_stages import EngineMotion
     from robots.sensing.pipeline import SensingPipeline
@@ -66,25 +77,10 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
     start = kickoff_position_team(args.number, args.players, our_kick_off=args.team == 0, rules=rules)
     sensing = SensingPipeline(rules.field, own_team=args.team, seed=robot_seed(args.seed, args.team, args.number),
                               initial_poses=[start])
-
-    def on_teammate(msg, sim_time: float) -> None:
-        report = sensing.ball_report_from_message(msg, sim_time)
-        if report is not None:
-            sensing.receive_teammates([report])
-
-    def on_game(old, new) -> None:
-        if old.penalized and not new.penalized:
-            sensing.penalty_return()
-        if old.first_half != new.first_half:
-            sensing.reset_own_half()
-
-    policy = team_send_policy(args.number, args.players, args.team_message_interval,
-                              None if args.budget < 0 else args.budget, args.game_time)
     return RobotRuntime(player_number=args.number, team_number=args.team_number, sensing=sensing,
-                        behaviour=SimpleBehaviour(args.players, rules=rules),
-                        motion=EngineMotion(MotionEngine()), send_policy=policy,
-                        on_teammate=on_teammate, on_game=on_game,
-                        camera_phase=camera_phase(args.team, args.number))
+                        behaviour=behaviour, motion=EngineMotion(MotionEngine()), send_policy=policy,
+                        camera_phase=camera_phase(args.team, args.number),
+                        teammate_timeout=args.teammate_timeout)
 
 
 def robot_seed(match_seed: int, team: int, number: int) -> int:
@@ -108,14 +104,39 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--game-time", type=float, default=1200.0, help="s of playing time the budget covers")
     p.add_argument("--stack", choices=("full", "stand"), default="full",
                    help="full pipeline, or a fall flag and standing only (benchmarks)")
+    p.add_argument("--behaviour", default="simple", help="a registered behaviour (behaviours/registry.py)")
+    p.add_argument("--behaviour-params", type=_json_table, default={},
+                   help='JSON: parameter sections, e.g. \'{"goalie": {"should_clear": false}}\'')
+    p.add_argument("--role", default="", help="a fixed role instead of the team's allocation")
+    p.add_argument("--script", type=_json_table, default={}, help="JSON: a scripted behaviour's arguments")
+    p.add_argument("--teammate-timeout", type=float, default=5.0,
+                   help="s without a message after which a teammate counts as absent")
     p.add_argument("--idle-timeout", type=float, default=DEFAULT_IDLE_TIMEOUT)
     p.add_argument("--stage-times", action="store_true",
                    help="measure each pipeline stage's CPU time; printed in the summary line at the end")
 
 
+def _json_table(text: str) -> dict:
+    try:
+        value = json.loads(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"{text!r}: not JSON ({exc})") from None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(f"{text!r}; allowed: a JSON object")
+    return value
+
+
 def check_args(p: argparse.ArgumentParser, args: argparse.Namespace) -> argparse.Namespace:
+    from behaviours import registry
     if not 1 <= args.number <= 20:
         p.error(f"--number: {args.number}; allowed: 1..20")
+    if args.behaviour not in registry.names():
+        p.error(f"--behaviour: {args.behaviour!r}; allowed: {', '.join(registry.names())}")
+    try:
+        args.behaviour_params = {section: registry.check_params(f"--behaviour-params.{section}", section, values)
+                                 for section, values in args.behaviour_params.items()}
+    except registry.BehaviourConfigError as exc:
+        p.error(str(exc))
     if args.team_number is None:
         args.team_number = args.team + 1
     return args
@@ -141,7 +162,7 @@ def run(args: argparse.Namespace) -> int:
     pubs = {kind: session.declare_publisher(keys.robot_out(args.team, args.number, kind),
                                             congestion_control=block, express=True)
             for kind in ("team", "gc", "actuators", "hello")}
-    debug = session.declare_publisher(f"{prefix}/debug", congestion_control=zenoh.CongestionControl.DROP)
+    debug = session.declare_publisher(f"{prefix}/debug", congestion_control=block)  # state changes are not to be lost
     loop = RobotLoop(runtime, pubs, debug, args, f"{prefix}/in/")
     # The input keys declared to the session: zenoh then keeps each one's route instead of
     # matching every sample's key against the subscriptions again (measured: 16 000 of the
@@ -253,21 +274,28 @@ def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) 
 
 
 def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:
-    """What the robot believes, in the world frame, for the spectator and the recorder."""
+    """What the robot believes, in the world frame, and what it decided (with every
+    behaviour change since the last message), for the spectator and the recorder."""
     board, est = runtime.board, runtime.board.estimate
     attacks_plus_x = frames.attacks_positive_x(team, board.game.first_half)
 
     def point(p_team):
         return frames.point_team_to_field(p_team, attacks_plus_x) if p_team is not None else None
 
-    pose = frames.pose_team_to_field(est.pose_team, attacks_plus_x) if est.pose_team is not None else None
-    ball, team_ball = point(est.ball_team), point(est.team_ball_team)
-    head = runtime.action.head
+    pose_team = est.pose.pose_team
+    pose = frames.pose_team_to_field(pose_team, attacks_plus_x) if pose_team is not None else None
+    ball, team_ball = point(est.ball.team), point(est.team_ball.team)
+    out = runtime.output
+    decision = out.decision
+    head = runtime.head.angles
+    changes = [BehaviourChange(c.tick, c.sim_time, c.what, c.old, c.new) for c in runtime.take_changes()]
     return encode_msgpack(RobotDebug(
-        sim_time=sim_time, team=team, number=board.player_number, role=runtime.action.role,
-        behaviour_state=runtime.action.intention, pose_field_belief=pose,
-        pose_uncertainty_m=max(est.pose_std[0], est.pose_std[1]) if pose is not None else None,
-        ball_field_belief=ball, ball_age_s=est.ball_age if ball is not None else None,
+        sim_time=sim_time, team=team, number=board.player_number, role=decision.role or out.intent.role,
+        behaviour_state=decision.state, sub_state=decision.sub_state, head_action=decision.head_action,
+        intention=out.intent.intention, decision=dict(decision.values), changes=changes,
+        pose_field_belief=pose,
+        pose_uncertainty_m=max(est.pose.std[0], est.pose.std[1]) if pose is not None else None,
+        ball_field_belief=ball, ball_age_s=est.ball.age if ball is not None else None,
         team_ball_field=team_ball,
         head_yaw=head[0] if head is not None else None, active_motion=board.active_motion))
 

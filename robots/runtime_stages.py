@@ -20,10 +20,22 @@ from robots.interface import SensorFrame
 from robots.motion.request import MotionRequest
 from robots.nao.joints import NUM_JOINTS
 from robots.nao.poses import STAND
-from robots.runtime import Estimate, MotionOutput
+from robots.representations import Estimate
+from robots.runtime import MotionOutput
 
 
-class BodySensing:
+class _NoSideInformation:
+    """Sensing stages that keep no team ball and no localisation ignore game events and
+    teammates' messages."""
+
+    def on_event(self, event) -> None:
+        pass
+
+    def on_teammate(self, message, sim_time: float) -> None:
+        pass
+
+
+class BodySensing(_NoSideInformation):
     def __init__(self) -> None:
         from robots.sensing.body_state import BodyStateEstimator  # pulls in the IMU filters
         self.body = BodyStateEstimator()
@@ -38,7 +50,7 @@ class GravityParams:
     fallen_tilt: float = 0.87   # rad (50 deg, as BodyStateParams.fallen_angle): gravity this far off the torso z axis
 
 
-class GravitySensing:
+class GravitySensing(_NoSideInformation):
     def __init__(self, params: GravityParams = GravityParams()) -> None:
         self.params = params
 

@@ -18,7 +18,7 @@ STAGES = (
     ("robot_filter", "sensing.robot_filter", "step"),
     ("team_ball", "sensing.team_ball_fusion", "step"),
     ("sensing_total", "sensing", "step"),
-    ("behaviour", None, "behaviour"),
+    ("behaviour", "behaviour", "decide"),
     ("motion", "motion", "step"),
 )
 

@@ -151,6 +151,7 @@ def ball_and_rolling(seed: int, placements: int, rolls: int) -> dict:
 
 def walk_localisation(seed: int, seconds: float) -> dict:
     from robots.motion.engine import MotionEngine
+    from robots.motion.head import HEAD_PITCH, HEAD_YAW
     from robots.motion.request import MotionRequest
     start = (-3.0, -2.0, 0.0)
     world = _world(seed, start, others=[(0.0, 0.5, math.pi), (2.5, -0.5, math.pi)])
@@ -173,16 +174,18 @@ def walk_localisation(seed: int, seconds: float) -> dict:
         head = (1.0 * math.sin(2 * math.pi * k / 300), 0.2)
         f = senses(ME)
         est = pipe.step(f, odo, 0.01)
-        out = engine.step(MotionRequest("walk", walk, head=head), f, pipe.body, 0.01)
+        out = engine.step(MotionRequest("walk", walk), f, pipe.body, 0.01)
         odo = out.odometry_delta
-        world.step({ME: out.actuator_frame(f.tick)})
+        frame = out.actuator_frame(f.tick)
+        frame.joint_target[HEAD_YAW], frame.joint_target[HEAD_PITCH] = head
+        world.step({ME: frame})
         falls += truth.fallen and not was_fallen
         was_fallen = truth.fallen
         if k % 3 == 0:
-            pos_err.append(math.dist(est.pose_team[:2], (x, y)))
-            head_err.append(abs(math.remainder(est.pose_team[2] - th, 2 * math.pi)))
+            pos_err.append(math.dist(est.pose.pose_team[:2], (x, y)))
+            head_err.append(abs(math.remainder(est.pose.pose_team[2] - th, 2 * math.pi)))
             lost += pipe.pose.is_lost
-            mirrored += math.dist(est.pose_team[:2], (-x, -y)) < 1.0 < math.dist(est.pose_team[:2], (x, y))
+            mirrored += math.dist(est.pose.pose_team[:2], (-x, -y)) < 1.0 < math.dist(est.pose.pose_team[:2], (x, y))
     return {"seconds": seconds, "falls": falls,
             "position_error_median": float(np.median(pos_err)),
             "position_error_p95": float(np.percentile(pos_err, 95)),

@@ -79,14 +79,31 @@ class GcPacketRecord(msgspec.Struct, frozen=True):
 # --------------------------------------------------------------------------- robot debug
 
 
+class BehaviourChange(msgspec.Struct, frozen=True):
+    """One change of a robot's role, behaviour state, sub-state or head action, at the tick
+    (robot control tick, 10 ms) it happened."""
+    tick: int
+    sim_time: float
+    what: str            # "role" | "state" | "sub_state" | "head_action"
+    old: str
+    new: str
+
+
 class RobotDebug(msgspec.Struct, frozen=True):
-    """What a robot believes, published by its process for the spectator and recorder.
-    Beliefs are in the world frame (the robot's team frame converted by the sender)."""
+    """What a robot believes and decided, published by its process for the spectator and
+    recorder (10 Hz). Beliefs are in the world frame (the robot's team frame converted by
+    the sender). `changes` holds every behaviour change since the previous message, so a
+    sequence of states is exact, not sampled."""
     sim_time: float
     team: int
     number: int
     role: str = ""
     behaviour_state: str = ""
+    sub_state: str = ""
+    head_action: str = ""
+    intention: str = ""
+    decision: dict[str, Any] = {}                 # the values that decided, e.g. shouldClear's step
+    changes: list[BehaviourChange] = []
     pose_field_belief: tuple[float, float, float] | None = None  # x, y, theta
     pose_uncertainty_m: float | None = None
     ball_field_belief: tuple[float, float] | None = None

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 import msgspec
 
+from match.recording.behaviour_figures import BehaviourTally, TeamBehaviourFigures
 from match.recording.event_view import view_event
 from match.recording.schemas import (
     Event,
@@ -27,9 +28,10 @@ MIN_STEP = 0.002      # m per world-state frame
 
 class GoalEntry(msgspec.Struct, frozen=True):
     sim_time: float
-    team: int
+    team: int                # the team credited with the goal
     scorer: int | None
     team_name: str = ""
+    own_goal: bool = False   # the other team put the ball into its own goal
 
 
 class PenaltyEntry(msgspec.Struct, frozen=True):
@@ -76,6 +78,7 @@ class MatchSummary(msgspec.Struct, frozen=True):
     gc_state: str | None
     message_counts: dict[str, int]   # per MCAP topic
     complete: bool                   # False: recomputed from a log that was cut off
+    behaviour: list[TeamBehaviourFigures] = []   # per team: goalie states, dives, saves, falls
 
 
 @dataclass
@@ -103,6 +106,7 @@ class SummaryBuilder:
     last_wifi: object | None = None     # match.wifi.WifiCounters of the last world state
     start_time: float | None = None
     end_time: float = 0.0
+    behaviour: BehaviourTally = field(default_factory=BehaviourTally)
 
     def _robot(self, team: int, number: int) -> _RobotTally:
         return self.robots.setdefault((team, number), _RobotTally())
@@ -118,11 +122,13 @@ class SummaryBuilder:
             self.info = message
             for r in message.robots:
                 self._robot(r.team, r.number)
+            self.behaviour.field_half_length = message.field_length_m / 2.0
         elif isinstance(message, WorldStateFrame):
             self._time(message.sim_time)
             self._world(message)
             if message.wifi is not None:
                 self.last_wifi = message.wifi
+            self.behaviour.ball(message.sim_time, message.ball_position, message.ball_velocity)
         elif isinstance(message, Event):
             self._time(message.sim_time)
             self._event(message)
@@ -133,8 +139,14 @@ class SummaryBuilder:
             self._time(message.sim_time)
             if message.decoded is not None:
                 self.last_gc = message
+                self.behaviour.gc_state(message.sim_time, message.decoded.get("state"),
+                                        message.decoded.get("first_half"))
         elif isinstance(message, RobotDebug):
             self._time(message.sim_time)
+            self.behaviour.debug(message.team, message.number, message.sim_time, message.role,
+                                 message.behaviour_state, message.changes)
+            tally = self._robot(message.team, message.number)
+            tally.role_changes += sum(1 for c in message.changes if c.what == "role" and c.old)
 
     def _world(self, frame: WorldStateFrame) -> None:
         for state in frame.robots:
@@ -152,7 +164,9 @@ class SummaryBuilder:
         robot = (self._robot(e.team, e.number)
                  if e.team is not None and e.number is not None else None)
         if e.kind == "goal" and e.team is not None:
-            self.goals.append(GoalEntry(e.sim_time, e.team, e.number, self._team_name(e.team)))
+            own_goal = "own goal" in e.reason
+            self.goals.append(GoalEntry(e.sim_time, e.team, e.number, self._team_name(e.team), own_goal))
+            self.behaviour.goal(e.sim_time, e.team, own_goal)
         elif e.kind == "penalty" and e.team is not None:
             self.penalties.append(PenaltyEntry(e.sim_time, e.team, e.number, e.penalty,
                                                e.seconds, e.reason))
@@ -166,6 +180,7 @@ class SummaryBuilder:
                 robot.penalized_since = None
         elif e.kind == "fall" and robot is not None:
             robot.falls += 1
+            self.behaviour.fall(e.sim_time, e.team)
         elif e.kind == "process_death" and robot is not None:
             robot.deaths += 1
         elif e.kind == "role_change" and robot is not None:
@@ -231,16 +246,19 @@ class SummaryBuilder:
         else:
             result = f"{names[0] if score[0] > score[1] else names[1]} win"
         robots = []
+        penalized_s = {}
         for (team, number), t in sorted(self.robots.items()):
             penalized = t.penalized_total
             if t.penalized_since is not None:  # still penalized when the log ends
                 penalized += self.end_time - t.penalized_since
+            penalized_s[(team, number)] = penalized
             robots.append(RobotFigures(team, number, t.falls, round(penalized, 3),
                                        round(t.distance, 3), t.penalties, t.deaths,
                                        t.role_changes))
         messages = self._message_counts()
         gc_score, gc_state = self._gc_score()
         start = self.start_time if self.start_time is not None else 0.0
+        behaviour = self.behaviour.figures(penalized_s, self.end_time - start)
         return MatchSummary(
             match_id=self.info.match_id if self.info else "",
             team_names=names, score=score, result=result,
@@ -248,7 +266,7 @@ class SummaryBuilder:
             goals=sorted(self.goals, key=lambda g: g.sim_time),
             penalties=sorted(self.penalties, key=lambda p: p.sim_time),
             robots=robots, team_messages=messages, gc_score=gc_score, gc_state=gc_state,
-            message_counts=dict(sorted(self.counts.items())), complete=complete)
+            message_counts=dict(sorted(self.counts.items())), complete=complete, behaviour=behaviour)
 
 
 def summary_json(summary: MatchSummary) -> bytes:

@@ -119,12 +119,13 @@ class Overlays:
             self._show_messages(snap, poses)
 
     def _show_role(self, key, nodes: _RobotNodes, debug, pose) -> None:
+        """The robot's role, behaviour state (sub-state) and head action above it."""
         on = self._wanted(key, "role") and debug is not None and pose is not None
         number_label = self.scene.robot_markers[key][1] if key in self.scene.robot_markers else None
         if number_label is not None and number_label.visible == on:
             number_label.visible = not on     # the role label carries the number
         if on:
-            text = f"{key[1]} {debug.role or '?'} · {debug.behaviour_state or '?'}"
+            text = role_label(key[1], debug)
             if text != nodes.role_text:
                 nodes.role.text = text
                 nodes.role_text = text
@@ -217,3 +218,12 @@ class Overlays:
             self._messages_node.remove()
         self._messages_node = self.server.scene.add_line_segments(
             "/overlays/messages", pts, cols, thickness=MESSAGE_THICKNESS)
+
+
+def role_label(number: int, debug) -> str:
+    """"3 goalie · Dive/DiveLeft · track_ball": jersey, role, state (sub-state), head action."""
+    state = debug.behaviour_state or "?"
+    if debug.sub_state:
+        state = f"{state}/{debug.sub_state}"
+    text = f"{number} {debug.role or '?'} · {state}"
+    return f"{text} · {debug.head_action}" if debug.head_action else text

@@ -175,7 +175,8 @@ class GcLink:
 
 def build_world(conf: MatchConfig):
     """The World of a match config: both teams at their kick-off positions."""
-    from behaviours.simple import kickoff_position_team, team_to_world
+    from field import frames
+    from field.formations import kickoff_position_team
     from field.presets import preset as rule_preset
     from match.world.config import PlayerSpec, TeamSpec, WorldConfig
     from match.world.world import World
@@ -183,8 +184,9 @@ def build_world(conf: MatchConfig):
     teams = []
     for index in (0, 1):
         tc = conf.team(index)
-        players = [PlayerSpec(number=n, start_pose_field=team_to_world(
-            kickoff_position_team(n, conf.players, our_kick_off=index == 0, rules=rules), index))
+        players = [PlayerSpec(number=n, start_pose_field=frames.pose_team_to_field(
+            kickoff_position_team(n, conf.players, our_kick_off=index == 0, rules=rules),
+            frames.attacks_positive_x(index, True)))
             for n in range(1, conf.players + 1)]
         teams.append(TeamSpec(team_number=tc.team_number, color=tc.color, players=players))
     return World(WorldConfig(preset=conf.preset, teams=tuple(teams), seed=conf.seed))

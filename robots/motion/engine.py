@@ -212,7 +212,7 @@ class MotionEngine:
         walk_cmd = request.walk if kind == "walk" else (0.0, 0.0, 0.0)
         ws = WalkSensors(sensor.gyro, sensor.accelerometer, _good(sensor.fsr_left, body, "L"),
                          _good(sensor.fsr_right, body, "R"), pitch, roll, sensor.joint_position)
-        out = self.walk.step(walk_cmd, request.speed, ws, dt, head=request.head)
+        out = self.walk.step(walk_cmd, request.speed, ws, dt)
         active = "walk" if out.standing is False else "stand"
         return self._out(out.targets, out.stiffness, out.odometry, active, out.support)
 

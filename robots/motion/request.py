@@ -1,4 +1,5 @@
-"""What the behaviour asks the motion engine for, one value per tick (CONTRACTS.md, Motion API)."""
+"""What the behaviour asks the motion engine for (the body; the head is a separate
+robots.representations.HeadRequest), one value per tick."""
 from __future__ import annotations
 
 import msgspec
@@ -19,7 +20,6 @@ class MotionRequest(msgspec.Struct, frozen=True):
     walk: tuple[float, float, float] = (0.0, 0.0, 0.0)  # forward m/s, left m/s, turn rad/s (robot frame)
     speed: float = 1.0                                   # urgency 0..1, scales the walk limits
     kick_foot: str = "left"
-    head: tuple[float, float] = (0.0, 0.0)               # HeadYaw, HeadPitch targets (rad), beyond the contract
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:

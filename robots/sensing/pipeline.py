@@ -1,12 +1,14 @@
-"""The robot's whole sensing stage (DESIGN.md pipeline steps 1-3), as the runtime's
-SensingStage (robots/runtime.py): every tick the body state and odometry; on camera
-frames percept projection (own kinematics, own torso tilt) -> ball filter ->
+"""The robot's whole sensing stage (docs/architecture.md, pipeline steps 1-3), as the
+runtime's SensingStage (robots/runtime.py): every tick the body state and odometry; on
+camera frames percept projection (own kinematics, own torso tilt) -> ball filter ->
 localisation (with the team ball against the field's symmetry) -> robot filter; the team
 ball from teammates' messages.
 
-The runtime calls `step(sensor, odometry_delta, dt)`; teammates' messages reach the team
-ball through `receive_teammates`, the GameController's side information through
-`reset_own_half` / `penalty_return`.
+The runtime calls `step(sensor, odometry_delta, dt)` every tick, `on_teammate` with every
+teammate's message (the team ball) and `on_event` with game events (a penalty return and
+a new half reset localisation's side belief). The Estimate it returns is
+robots.representations.Estimate; its pose, ball, robot and team-ball parts change only
+on camera frames and are built once a frame.
 """
 from __future__ import annotations
 
@@ -15,9 +17,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from field import frames
 from field.presets import FieldDims
 from robots.interface import SensorFrame
-from robots.runtime import Estimate
+from robots.comm.team_message import TeamMessage
+from robots.representations import (
+    BallModel,
+    Estimate,
+    GameEvent,
+    PoseModel,
+    RobotObstacle,
+    TeamBallModel,
+)
 from robots.sensing.ball_filter import BallEstimate, BallFilter, BallFilterParams
 from robots.sensing.body_state import BodyState, BodyStateEstimator, BodyStateParams
 from robots.sensing.localisation import Localisation, LocalisationEstimate, LocalisationParams
@@ -72,6 +83,17 @@ class SensingPipeline:
     def penalty_return(self) -> None:
         self.localisation.penalty_return()
 
+    def on_event(self, event: GameEvent) -> None:
+        if event.kind == "unpenalized":
+            self.penalty_return()
+        elif event.kind == "half":
+            self.reset_own_half()
+
+    def on_teammate(self, message: TeamMessage, sim_time: float) -> None:
+        report = self.ball_report_from_message(message, sim_time)
+        if report is not None:
+            self.team_ball_fusion.receive(report)
+
     def receive_teammates(self, reports: list[BallReport]) -> None:
         for r in reports:
             self.team_ball_fusion.receive(r)
@@ -90,9 +112,7 @@ class SensingPipeline:
         b, pose = self.ball, self.pose
         if not b.valid:
             return None
-        x, y, th = pose.pose_field
-        c, s = math.cos(th), math.sin(th)
-        bt = (x + c * b.ball_rel[0] - s * b.ball_rel[1], y + s * b.ball_rel[0] + c * b.ball_rel[1])
+        bt = frames.point_rel_to_field(b.ball_rel, pose.pose_field)   # team frame
         d = math.hypot(*b.ball_rel)
         std = math.hypot(b.uncertainty, pose.std_xy + d * pose.std_theta)
         return BallReport(0, bt, std, b.age, self._now)
@@ -150,23 +170,34 @@ class SensingPipeline:
         self._odometry = (0.0, 0.0, 0.0)
         self._camera_dt = 0.0
 
-    def _frame_fields(self) -> dict:
-        """The Estimate's fields that only a camera frame changes (pose, ball, team ball):
-        made once a frame, not every tick."""
-        x, y, th = self.pose.pose_field
+    def _frame_fields(self) -> tuple[PoseModel, BallModel, tuple[RobotObstacle, ...], TeamBallModel]:
+        """The Estimate's parts that only a camera frame changes: made once a frame, not
+        every tick."""
+        loc = self.pose
+        x, y, th = loc.pose_field
+        pose = PoseModel(pose_team=(x, y, th), std=(loc.std_xy, loc.std_xy, loc.std_theta),
+                         is_lost=loc.is_lost)
         b = self.ball
-        ball_team = None
-        vel_team = (0.0, 0.0)
         if b.valid:
-            c, s = math.cos(th), math.sin(th)
-            ball_team = (x + c * b.ball_rel[0] - s * b.ball_rel[1], y + s * b.ball_rel[0] + c * b.ball_rel[1])
-            vel_team = (c * b.velocity_rel[0] - s * b.velocity_rel[1], s * b.velocity_rel[0] + c * b.velocity_rel[1])
-        return dict(pose_team=(x, y, th),
-                    pose_std=(self.pose.std_xy, self.pose.std_xy, self.pose.std_theta),
-                    ball_team=ball_team, ball_rel=b.ball_rel if b.valid else None,
-                    ball_velocity_team=vel_team, ball_age=b.age if b.valid else 1.0e6,
-                    team_ball_team=self.team_ball.ball_team if self.team_ball.valid else None,
-                    balls_visible_to_team=self.team_ball.balls_visible_to_team)
+            ball = BallModel(valid=True, seen=b.age < 1e-9, rel=b.ball_rel,
+                             team=frames.point_rel_to_field(b.ball_rel, loc.pose_field),
+                             velocity_rel=b.velocity_rel,
+                             velocity_team=frames.vector_rel_to_field(b.velocity_rel, th),
+                             moving=b.ball_moving, age=b.age, uncertainty=b.uncertainty)
+        else:
+            ball = BallModel()
+        robots = tuple(RobotObstacle(rel=t.robot_rel, side=_SIDES[t.is_teammate], age=t.age,
+                                     uncertainty=t.uncertainty) for t in self.robots)
+        tb = self.team_ball
+        team_ball = TeamBallModel(team=tb.ball_team if tb.valid else None, std=tb.std,
+                                  balls_visible_to_team=tb.balls_visible_to_team,
+                                  contributors=tb.contributors)
+        return pose, ball, robots, team_ball
 
     def _estimate(self, body: BodyState) -> Estimate:
-        return Estimate(body=body, fallen=body.fallen, **self._fields)
+        pose, ball, robots, team_ball = self._fields
+        return Estimate(body=body, fallen=body.fallen, pose=pose, ball=ball, robots=robots,
+                        team_ball=team_ball)
+
+
+_SIDES = {True: "team", False: "opponent", None: "unknown"}

@@ -33,11 +33,34 @@ def test_defaults_and_overrides_resolve():
     ({"teams": {"away": {"team_number": 1}}}, "teams.away.team_number: 1; allowed: different from"),
     ({"video": {}}, "video: unknown section"),
     ({"robots": {"stage_times": "yes"}}, "robots.stage_times: 'yes'; allowed: true or false"),
+    ({"robots": {"behaviour": "dance"}}, "robots.behaviour: 'dance'; allowed: "),
+    ({"teams": {"home": {"behaviour": "dance"}}}, "teams.home.behaviour: 'dance'; allowed: "),
+    ({"behaviour": {"simple": {"walk_sped": 1.0}}}, "behaviour.simple.walk_sped: unknown key (value 1.0)"),
+    ({"behaviour": {"simple": {"walk_speed": True}}}, "behaviour.simple.walk_speed: True; allowed: a finite number"),
+    ({"behaviour": {"tactics": {}}}, "behaviour.tactics: unknown section; allowed: "),
+    ({"teams": {"away": {"behaviour": {"simple": {"max_turn": "fast"}}}}},
+     "teams.away.behaviour.simple.max_turn: 'fast'; allowed: a finite number"),
 ])
 def test_each_bad_key_gives_one_clear_error(raw, message):
     with pytest.raises(mc.MatchConfigError) as info:
         mc.resolve(raw)
     assert message in str(info.value)
+
+
+def test_behaviour_and_its_parameters_per_team_reach_the_robot_processes():
+    from match.conductor import Conductor
+    from match.robot_process import parse_args
+    conf = mc.resolve({"behaviour": {"simple": {"walk_speed": 0.15}},
+                       "teams": {"away": {"behaviour": {"name": "simple", "simple": {"max_turn": 0.5}}}}})
+    assert conf.home.behaviour_params == {"simple": {"walk_speed": 0.15}}
+    assert conf.away.behaviour_params == {"simple": {"walk_speed": 0.15, "max_turn": 0.5}}
+    conductor = Conductor.__new__(Conductor)
+    conductor.conf, conductor.python = conf, sys.executable
+    args = parse_args(conductor.robot_argv(1, 2)[3:])
+    assert args.behaviour == "simple" and args.behaviour_params == {"simple": {"walk_speed": 0.15, "max_turn": 0.5}}
+    from match.robot_process import build_behaviour
+    behaviour = build_behaviour(args)
+    assert behaviour.params.walk_speed == 0.15 and behaviour.params.max_turn == 0.5
 
 
 def test_malformed_toml_names_the_file(tmp_path):

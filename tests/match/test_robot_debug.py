@@ -9,17 +9,25 @@ import pytest
 
 from match.recording.schemas import RobotDebug
 from match.robot_process import debug_message
-from robots.action_command import ActionCommand
-from robots.game_info import GameInfo
-from robots.runtime import Blackboard, Estimate
+from robots.motion.head import HeadController
+from robots.representations import (BallModel, BehaviourOutput, Blackboard, Decision, Estimate, GameInfo,
+                                    PoseModel, StateChange, TeamBallModel, TeamIntent)
 
 
 def _runtime(first_half: bool):
-    est = Estimate(pose_team=(-2.0, 1.0, 0.0), pose_std=(0.1, 0.2, 0.05), ball_team=(1.0, -0.5),
-                   ball_age=0.1, team_ball_team=(1.5, 0.5), balls_visible_to_team=2)
-    board = Blackboard(player_number=3, team_number=2, estimate=est,
-                       game=GameInfo(first_half=first_half))
-    return SimpleNamespace(board=board, action=ActionCommand(role="striker", head=(0.3, 0.1)))
+    est = Estimate(pose=PoseModel((-2.0, 1.0, 0.0), (0.1, 0.2, 0.05), is_lost=False),
+                   ball=BallModel(valid=True, rel=(3.0, -1.5), team=(1.0, -0.5), age=0.1),
+                   team_ball=TeamBallModel(team=(1.5, 0.5), balls_visible_to_team=2))
+    board = Blackboard(player_number=3, team_number=2)
+    board.estimate, board.game = est, GameInfo(first_half=first_half)
+    head = HeadController()
+    head.angles = (0.3, 0.1)
+    changes = [StateChange(12, 0.12, "state", "CoverGoal", "Anticipate")]
+    out = BehaviourOutput(intent=TeamIntent(role="striker"),
+                          decision=Decision(role="striker", state="Approach", sub_state="align",
+                                            head_action="track_ball", values={"ttb": 1.5}))
+    return SimpleNamespace(board=board, output=out, head=head,
+                           take_changes=lambda: [changes.pop()] if changes else [])
 
 
 @pytest.mark.parametrize("team,first_half,sign", [(0, True, 1), (1, True, -1), (0, False, -1), (1, False, 1)])
@@ -30,3 +38,12 @@ def test_debug_beliefs_are_in_the_world_frame(team, first_half, sign):
     assert msg.ball_field_belief == pytest.approx((sign * 1.0, sign * -0.5))
     assert msg.team_ball_field == pytest.approx((sign * 1.5, sign * 0.5))
     assert msg.pose_uncertainty_m == pytest.approx(0.2) and msg.head_yaw == pytest.approx(0.3)
+
+
+def test_debug_carries_the_decision_path_and_every_change_once():
+    rt = _runtime(True)
+    first = msgspec.msgpack.decode(debug_message(rt, 0, 1.0), type=RobotDebug)
+    assert (first.behaviour_state, first.sub_state, first.head_action) == ("Approach", "align", "track_ball")
+    assert first.decision == {"ttb": 1.5}
+    assert [(c.tick, c.what, c.old, c.new) for c in first.changes] == [(12, "state", "CoverGoal", "Anticipate")]
+    assert msgspec.msgpack.decode(debug_message(rt, 0, 1.1), type=RobotDebug).changes == []

@@ -61,9 +61,9 @@ def test_gamecontroller_packets_and_team_messages_are_kept_for_the_next_frame():
     mate = team_message.encode(TeamMessage(player_number=3, team_number=1, role="goalie"))
     loop.handle(f"{PREFIX}/in/team", mate)
     assert loop.gc_packet is not None and loop.team_in == [mate]
-    assert loop.runtime.board.game.state == "PLAYING"   # nothing is read before the frame
+    assert loop.runtime.board.game.state == wire.GameState.PLAYING   # nothing is read before the frame
     loop.handle(f"{PREFIX}/in/sensors", _sensor(0))
-    assert loop.runtime.board.game.state == "READY"
+    assert loop.runtime.board.game.state == wire.GameState.READY
     assert set(loop.runtime.board.teammates) == {3}
     assert loop.gc_packet is None and loop.team_in == []
     loop.handle(f"{PREFIX}/in/sensors", _sensor(1))

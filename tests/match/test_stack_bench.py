@@ -3,6 +3,7 @@ and --cold evicts caches outside the timed stages."""
 import json
 
 from match.bench import stack
+from gamecontroller.wire import GameState
 from robots.runtime import RobotRuntime
 
 
@@ -18,7 +19,7 @@ def test_playing_robots_walk_and_cold_keeps_the_keys(capsys, monkeypatch):
     assert stack.main(["--json", "--sizes", "1", "--ticks", "120", "--state", "playing", "--cold"]) == 0
     (row,) = [json.loads(line) for line in capsys.readouterr().out.splitlines() if line.startswith("{")]
     assert row["state"] == "playing" and row["cold"] is True
-    assert ("PLAYING", "walk") in motions
+    assert (GameState.PLAYING, "walk") in motions
     assert row["robot_ms_per_tick"] > 0 and row["world_senses_ms_per_robot_tick"] > 0
     assert "motion" in row["stages"] and "localisation.update" in row["stages"]
 

@@ -40,9 +40,9 @@ def test_without_a_gamecontroller_the_robot_plays_and_searches_for_the_ball():
     frame, team_out, gc_return = rt.step(_sensor(0), [], None)
     assert isinstance(frame, ActuatorFrame) and frame.tick == 0
     assert len(frame.joint_target) == len(frame.joint_stiffness) == 25
-    assert rt.board.game.state == "PLAYING"
-    assert rt.action.motion.kind == "walk" and rt.action.motion.walk[2] > 0  # no ball: turn to look
-    assert rt.action.intention == "search"
+    assert rt.board.game.state == wire.GameState.PLAYING
+    assert rt.output.motion.kind == "walk" and rt.output.motion.walk[2] > 0  # no ball: turn to look
+    assert rt.output.intent.intention == "search"
 
 
 @pytest.mark.parametrize("state, penalty", [(wire.GameState.INITIAL, wire.Penalty.NONE),
@@ -52,8 +52,8 @@ def test_initial_set_and_penalized_robots_stand(state, penalty):
     rt = _runtime(motion=StandMotion())
     for tick in range(3):
         frame, _, _ = rt.step(_sensor(tick), [], _packet(state, penalty) if tick == 0 else None)
-    assert rt.board.game.state == state.name and rt.board.game.penalized == (penalty != wire.Penalty.NONE)
-    assert rt.action.motion.kind == "stand"
+    assert rt.board.game.state == state and rt.board.game.penalized == (penalty != wire.Penalty.NONE)
+    assert rt.output.motion.kind == "stand"
     assert all(s == 1.0 for s in frame.joint_stiffness)
 
 
@@ -91,7 +91,7 @@ def test_a_bad_gamecontroller_packet_keeps_the_last_state():
     rt = _runtime()
     rt.step(_sensor(0), [], _packet(wire.GameState.READY))
     rt.step(_sensor(1), [], b"RGme" + b"\x00" * 10)
-    assert rt.board.game.state == "READY" and rt.counters.gc_rejected == 1
+    assert rt.board.game.state == wire.GameState.READY and rt.counters.gc_rejected == 1
 
 
 def test_gravity_sensing_tells_standing_from_lying():
@@ -114,10 +114,11 @@ def test_camera_phases_spread_robots_and_the_behaviour_runs_on_its_own_camera_ti
         assert len(ticks) == 4 and all(b - a == CAMERA_EVERY_TICKS for a, b in zip(ticks, ticks[1:]))
     seen = []
 
-    def behaviour(board):
-        seen.append(board.tick)
-        return SimpleBehaviour(players=3)(board)
-    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=behaviour,
+    class Recording(SimpleBehaviour):
+        def decide(self, board):
+            seen.append(board.tick)
+            return super().decide(board)
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=Recording(players=3),
                       motion=StandMotion(), camera_phase=2)
     for k in range(10):
         rt.step(_sensor(k), [], None)
@@ -165,7 +166,7 @@ def test_engine_motion_passes_the_engines_output_as_python_floats():
 def test_head_targets_never_change_a_motion_stages_own_lists():
     """A stage may hand over the same lists every tick: the frame gets copies with the
     behaviour's head angles, and every tick's frame its own lists."""
-    from robots.action_command import ActionCommand
+    from robots.representations import BehaviourOutput, HeadRequest
     from robots.runtime import MotionOutput
 
     class Keeping:          # answers its own lists every tick
@@ -175,8 +176,10 @@ def test_head_targets_never_change_a_motion_stages_own_lists():
         def step(self, request, sensor, body, dt):
             return MotionOutput(self.targets, self.stiffness)
 
-    def look_left(board):
-        return ActionCommand(head=(0.7, 0.1))
+    class LookLeft(SimpleBehaviour):
+        def decide(self, board):
+            return BehaviourOutput(head=HeadRequest(0.7, 0.1, speed=1000.0))   # reached in a tick
+    look_left = LookLeft(players=3)
     keeping = Keeping()
     rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=look_left, motion=keeping)
     frame, _, _ = rt.step(_sensor(0), [], None)
@@ -187,3 +190,91 @@ def test_head_targets_never_change_a_motion_stages_own_lists():
     frames = [rt.step(_sensor(k), [], None)[0] for k in range(3)]
     assert all(f.joint_target[0:2] == [0.7, 0.1] for f in frames)
     assert frames[1].joint_target is not frames[2].joint_target
+
+
+class _Scripted:
+    """A behaviour answering a list of outputs in turn, recording the events it sees."""
+
+    def __init__(self, outputs):
+        self.outputs, self.events, self.calls = list(outputs), [], 0
+
+    def decide(self, board):
+        out = self.outputs[min(self.calls, len(self.outputs) - 1)]
+        self.calls += 1
+        return out
+
+    def on_event(self, event):
+        self.events.append(event)
+
+
+def test_game_events_reach_the_behaviour_once_each_with_their_tick():
+    from robots.representations import BehaviourOutput
+    b = _Scripted([BehaviourOutput()])
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=b, motion=StandMotion())
+    rt.step(_sensor(0), [], _packet(wire.GameState.READY))
+    rt.step(_sensor(1), [], _packet(wire.GameState.READY))               # no change: no event
+    rt.step(_sensor(2), [], _packet(wire.GameState.PLAYING, wire.Penalty.PLAYER_PUSHING))
+    rt.step(_sensor(3), [], _packet(wire.GameState.PLAYING))
+    assert [(e.kind, e.tick, e.old, e.new) for e in b.events] == [
+        ("state", 0, "PLAYING", "READY"), ("state", 2, "READY", "PLAYING"),
+        ("penalized", 2, "NONE", "PLAYER_PUSHING"), ("unpenalized", 3, "PLAYER_PUSHING", "NONE")]
+    lying = SensorFrame(**{**{f: getattr(_sensor(4), f) for f in _sensor(4).__struct_fields__},
+                           "accelerometer": (9.81, 0.0, 0.3)})
+    from robots.runtime_stages import GravitySensing
+    b2 = _Scripted([BehaviourOutput()])
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=GravitySensing(), behaviour=b2, motion=StandMotion())
+    rt.step(_sensor(0), [], None)
+    rt.step(lying, [], None)
+    rt.step(_sensor(5), [], None)
+    assert [(e.kind, e.tick) for e in b2.events] == [("fallen", 4), ("got_up", 5)]
+
+
+def test_every_change_of_role_state_sub_state_and_head_action_is_kept_with_its_tick():
+    from robots.representations import BehaviourOutput, Decision
+    outs = [BehaviourOutput(decision=Decision(role="goalie", state="ReturnOrigin", head_action="track_ball")),
+            BehaviourOutput(decision=Decision(role="goalie", state="ReturnOrigin", head_action="track_ball")),
+            BehaviourOutput(decision=Decision(role="goalie", state="Dive", sub_state="DiveLeft",
+                                              head_action="track_ball"))]
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=_Scripted(outs),
+                      motion=StandMotion(), camera_phase=0)
+    for k in range(7):                         # decisions at ticks 0, 3, 6
+        rt.step(_sensor(k), [], None)
+    changes = [(c.tick, c.what, c.old, c.new) for c in rt.take_changes()]
+    assert changes == [(0, "role", "", "goalie"), (0, "state", "", "ReturnOrigin"),
+                       (0, "head_action", "", "track_ball"),
+                       (6, "state", "ReturnOrigin", "Dive"), (6, "sub_state", "", "DiveLeft")]
+    assert rt.take_changes() == []
+
+
+def test_the_head_turns_toward_its_request_at_most_at_the_requested_speed_within_the_limits():
+    from robots.nao.joints import JOINTS
+    from robots.representations import BehaviourOutput, HeadRequest
+    b = _Scripted([BehaviourOutput(head=HeadRequest(yaw=3.0, pitch=0.0, speed=1.0))])
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=b, motion=StandMotion())
+    yaws = [rt.step(_sensor(k), [], None)[0].joint_target[0] for k in range(400)]
+    steps = [b - a for a, b in zip(yaws, yaws[1:])]
+    assert max(steps) <= 1.0 * 0.01 + 1e-12                   # 1 rad/s at 10 ms ticks
+    assert yaws[-1] == pytest.approx(JOINTS[0].upper)          # HeadYaw's limit, not 3 rad
+
+
+def test_teammates_not_heard_from_within_the_timeout_count_as_absent():
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=SimpleBehaviour(3),
+                      motion=StandMotion(), teammate_timeout=0.5)
+    mate = team_message.encode(TeamMessage(player_number=3, team_number=TEAM))
+    rt.step(_sensor(0), [mate], None)
+    assert [t.message.player_number for t in rt.board.present_teammates()] == [3]
+    for k in range(1, 60):
+        rt.step(_sensor(k), [], None)
+    assert rt.board.present_teammates() == [] and 3 in rt.board.teammates
+
+
+def test_the_behaviours_intent_and_extra_bytes_go_into_the_team_message():
+    from robots.representations import BehaviourOutput, TeamIntent
+    b = _Scripted([BehaviourOutput(intent=TeamIntent(role="striker", intention="kick", time_to_ball=2.5,
+                                                     extra=b"\x01claim"))])
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=b, motion=StandMotion(),
+                      send_policy=TeamSendPolicy(interval_ticks=1))
+    _, out, _ = rt.step(_sensor(0), [], None)
+    msg = team_message.decode(out[0])
+    assert (msg.role, msg.intention, msg.extra) == ("striker", "kick", b"\x01claim")
+    assert msg.time_to_ball == pytest.approx(2.5)

@@ -31,9 +31,9 @@ def test_standing_robot_looking_around_localises_and_finds_the_ball():
         target[JOINT_INDEX["HeadPitch"]] = 0.15
         world.step({A: ActuatorFrame(tick=world.tick, joint_target=target, joint_stiffness=[1.0] * 25)})
     truth = world.robot_truth(A)
-    assert math.dist(est.pose_team[:2], truth.pose_field[:2]) < 0.2
-    assert abs(math.remainder(est.pose_team[2] - truth.pose_field[2], 2 * math.pi)) < math.radians(10)
+    assert math.dist(est.pose.pose_team[:2], truth.pose_field[:2]) < 0.2
+    assert abs(math.remainder(est.pose.pose_team[2] - truth.pose_field[2], 2 * math.pi)) < math.radians(10)
     assert not sensing.pose.is_lost
     ball = world.ball_truth().position
-    assert est.ball_team is not None and math.dist(est.ball_team, ball[:2]) < 0.25
+    assert est.ball.team is not None and math.dist(est.ball.team, ball[:2]) < 0.25
     assert abs(est.body.pitch - truth.torso_rpy[1]) < 0.03 and not est.fallen
