@@ -149,7 +149,8 @@ EVENT_KINDS: tuple[str, ...] = (
     "fall", "getup",    # team, number
     "process_death",    # team, number
     "process_restart",
-    "role_change",      # team, number; data {role_from, role_to}
+    "role_change",      # team, number; data {role_from, role_to}; tick: the robot's
+    "behaviour_change",  # team, number; data {what: state|sub_state|head_action, from, to}
 )
 EVENT_SYNONYMS = {"unpenalize": "unpenalized", "robot_dead": "process_death",
                   "robot_revived": "process_restart"}

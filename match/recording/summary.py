@@ -145,8 +145,6 @@ class SummaryBuilder:
             self._time(message.sim_time)
             self.behaviour.debug(message.team, message.number, message.sim_time, message.role,
                                  message.behaviour_state, message.changes)
-            tally = self._robot(message.team, message.number)
-            tally.role_changes += sum(1 for c in message.changes if c.what == "role" and c.old)
 
     def _world(self, frame: WorldStateFrame) -> None:
         for state in frame.robots:

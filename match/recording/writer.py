@@ -151,13 +151,23 @@ class MatchLogWriter:
         self._write(TOPIC_GC, record, record.sim_time)
 
     def robot_debug(self, debug: RobotDebug) -> None:
-        """Also logs a role_change event when the robot's role differs from its last one
-        (robots report their role; the event makes handoffs findable in the log)."""
+        """Also logs an event for each behaviour change the message carries (role_change,
+        behaviour_change, with the robot's tick), so handoffs and state sequences are
+        findable in the log; a robot that reports no changes gets a role_change event
+        when its role differs from its last one."""
         self._write(debug_topic(debug.team, debug.number), debug, debug.sim_time)
         key = (debug.team, debug.number)
         previous = self._roles.get(key)
         self._roles[key] = debug.role
-        if previous is not None and debug.role != previous:
+        for c in debug.changes:
+            if c.what == "role" and not c.old:
+                continue                  # the first role a robot reports is no change
+            kind = "role_change" if c.what == "role" else "behaviour_change"
+            data = ({"role_from": c.old, "role_to": c.new} if c.what == "role"
+                    else {"what": c.what, "from": c.old, "to": c.new})
+            self.event(Event(tick=c.tick, sim_time=c.sim_time, kind=kind, team=debug.team,
+                             number=debug.number, data={**data, "reason": "robot decision"}))
+        if not debug.changes and previous is not None and debug.role != previous:
             self.event(Event(tick=-1, sim_time=debug.sim_time, kind="role_change", team=debug.team,
                              number=debug.number,
                              data={"role_from": previous, "role_to": debug.role,

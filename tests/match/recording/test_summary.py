@@ -133,3 +133,33 @@ def test_role_changes_in_the_debug_stream_become_events(tmp_path):
         (0.2, "supporter", "striker"), (0.4, "striker", "supporter")]
     robot = next(r for r in log.summary().robots if (r.team, r.number) == (0, 1))
     assert robot.role_changes == 2
+
+
+def test_behaviour_changes_become_events_with_their_ticks_and_goalie_figures(tmp_path):
+    """The debug stream's changes are exact: events at the robot's tick, goalie state
+    shares over PLAYING time, a dive at a shot that no goal follows is a save."""
+    from match.recording.schemas import BehaviourChange, RobotDebug
+    from match.recording.writer import MatchLogWriter as Writer
+    path = tmp_path / "goalie.mcap"
+    playing = {"state": "PLAYING", "first_half": True, "teams": []}
+    with Writer(path, _info()) as w:
+        w.gc_packet(0.0, b"", decoded=playing)
+        w.robot_debug(RobotDebug(sim_time=0.0, team=0, number=1, role="goalie", behaviour_state="CoverGoal",
+                                 changes=[BehaviourChange(0, 0.0, "role", "", "goalie"),
+                                          BehaviourChange(0, 0.0, "state", "", "CoverGoal")]))
+        # the ball rolls at the home goal (own goal at -x in the first half) at 1.5 m/s
+        w.world_state(WorldState(tick=390, sim_time=3.9, qpos=[], ball_position=(-3.0, 0.1, 0.05),
+                                 ball_velocity=(-1.5, 0.0, 0.0), robots=[]))
+        w.robot_debug(RobotDebug(sim_time=4.0, team=0, number=1, role="goalie", behaviour_state="Dive",
+                                 sub_state="DiveLeft",
+                                 changes=[BehaviourChange(397, 3.97, "state", "CoverGoal", "Dive"),
+                                          BehaviourChange(397, 3.97, "sub_state", "", "DiveLeft")]))
+        w.robot_debug(RobotDebug(sim_time=10.0, team=0, number=1, role="goalie", behaviour_state="Dive"))
+        w.gc_packet(10.0, b"", decoded={**playing, "state": "FINISHED"})
+    log = read_log(path)
+    events = [m.message for m in log.topic(TOPIC_EVENTS) if m.message.kind == "behaviour_change"]
+    assert [(e.tick, e.data["what"], e.data["to"]) for e in events] == [
+        (0, "state", "CoverGoal"), (397, "state", "Dive"), (397, "sub_state", "DiveLeft")]
+    home = log.summary().behaviour[0]
+    assert home.goalie_state_share == {"CoverGoal": pytest.approx(0.397), "Dive": pytest.approx(0.603)}
+    assert (home.dives, home.saves, home.false_dives) == (1, 1, 0)
