@@ -25,7 +25,6 @@ import math
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-import msgspec
 
 from gamecontroller import wire
 from robots.comm import team_message
@@ -33,6 +32,7 @@ from robots.comm.team_message import TeamMessage, TeamMessageError
 from robots.game_info import game_info_from_packet
 from robots.interface import CAMERA_EVERY_TICKS, CONTROL_DT, ActuatorFrame, SensorFrame
 from robots.motion.head import HEAD_PITCH, HEAD_YAW, HeadController
+from robots.motion.output import MotionOutput
 from robots.motion.request import MotionRequest
 from robots.representations import (
     BehaviourOutput,
@@ -47,13 +47,6 @@ from robots.representations import (
 
 GC_RETURN_EVERY_TICKS = 50      # 2 Hz (SPL: robots answer the GameController at 2 Hz)
 MAX_PENDING_CHANGES = 1000      # state changes kept until the debug stream takes them
-
-
-class MotionOutput(msgspec.Struct, frozen=True):   # every tick: a Struct, as Estimate
-    joint_target: list[float]
-    joint_stiffness: list[float]
-    odometry_delta: tuple[float, float, float] = (0.0, 0.0, 0.0)  # robot frame since last step
-    active_motion: str = "stand"
 
 
 class SensingStage(Protocol):

@@ -21,7 +21,7 @@ from robots.motion.request import MotionRequest
 from robots.nao.joints import NUM_JOINTS
 from robots.nao.poses import STAND
 from robots.representations import Estimate
-from robots.runtime import MotionOutput
+from robots.motion.output import MotionOutput
 
 
 class _NoSideInformation:
@@ -85,20 +85,16 @@ class StandMotion:
 
 
 class EngineMotion:
-    """A MotionEngine (CONTRACTS.md: step(request, sensor, body, dt) -> targets, stiffnesses;
-    odometry_delta and active_motion as attributes) as a MotionStage."""
+    """A motion engine as a MotionStage: robots/motion/engine.py's MotionEngine answers a
+    MotionOutput, passed on as it is; any other engine's (targets, stiffnesses) or
+    frame-like answer, with odometry_delta and active_motion as attributes, is converted."""
 
     def __init__(self, engine: Any):
-        from robots.motion.engine import MotionOutput as EngineOutput
         self.engine = engine
-        # robots/motion/engine.py's output already holds fresh lists of Python floats, a
-        # tuple of floats and a str: taken over as they are (no conversion per tick)
-        self._engine_output = EngineOutput
 
     def step(self, request: MotionRequest, sensor: SensorFrame, body: Any, dt: float) -> MotionOutput:
         out = self.engine.step(request, sensor, body, dt)
-        if type(out) is self._engine_output:
-            # the same four fields (and `support`): passed on as it is, not copied into a new one
+        if type(out) is MotionOutput:
             return out
         if isinstance(out, tuple):
             targets, stiffness = out[0], out[1]

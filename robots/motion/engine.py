@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import math
 
-import msgspec
 import numpy as np
 
-from robots.interface import ActuatorFrame, SensorFrame
+from robots.interface import SensorFrame
+from robots.motion.output import MotionOutput
 from robots.motion.keyframes import Frame, KeyframeMotion, KeyframePlayer, load_motion
 from robots.motion.request import MotionRequest
 from robots.motion.safety import SafetyParameters, SafetySkill
@@ -53,17 +53,6 @@ class BodyLike:
     """What the engine reads of robots.sensing.body_state.BodyState."""
     roll: float
     pitch: float
-
-
-class MotionOutput(msgspec.Struct, frozen=True):   # every tick: a Struct builds far faster than a frozen dataclass
-    joint_target: list[float]
-    joint_stiffness: list[float]
-    odometry_delta: tuple[float, float, float]   # (dx, dy, dtheta) robot frame, this tick
-    active_motion: str                           # "walk", "stand", motion file stem, "limp", "falling", "fallen"
-    support: str = "double"
-
-    def actuator_frame(self, tick: int) -> ActuatorFrame:
-        return ActuatorFrame(tick=tick, joint_target=self.joint_target, joint_stiffness=self.joint_stiffness)
 
 
 class MotionEngine:

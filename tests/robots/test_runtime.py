@@ -167,7 +167,7 @@ def test_head_targets_never_change_a_motion_stages_own_lists():
     """A stage may hand over the same lists every tick: the frame gets copies with the
     behaviour's head angles, and every tick's frame its own lists."""
     from robots.representations import BehaviourOutput, HeadRequest
-    from robots.runtime import MotionOutput
+    from robots.motion.output import MotionOutput
 
     class Keeping:          # answers its own lists every tick
         def __init__(self):
