@@ -1,0 +1,123 @@
+"""walkToPoint (seed 5.3, footnote 1: "an external function that handles all walking tasks
+and how you want to walk, such as whether you should face the ball or use avoidance for
+obstacles").
+
+`walk_to_point(board, target_team, urgency, keep_facing, use_avoidance)` returns the
+MotionRequest that walks the robot to the team-frame pose `target_team` (x, y, heading):
+- far from the target (beyond `far_distance`) and not keep_facing: face the target and
+  walk forwards (turning on the spot first when it lies well to the side);
+- near it, or with keep_facing: walk omnidirectionally, facing the ball (keep_facing,
+  when a ball is known) or the target's heading;
+- obstacle avoidance (use_avoidance): every robot-filter track (board.estimate.robots)
+  within `avoid_radius` ahead pushes the walk sideways, away from it, the harder the
+  closer it is;
+- at the target (within `arrived_distance` and `arrived_heading`): stand.
+
+The walk is asked for in m/s and rad/s (MotionRequest.walk = forward, left, turn; robot
+frame); `speed` is the urgency 0..1 that scales the walk engine's limits
+(robots/motion/walk_engine.py: 0.35 m/s, 0.15 m/s, 100 deg/s commanded).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from behaviours.skills.geometry import Pose, clamp, team_to_rel, wrap_angle
+from robots.motion.request import MotionRequest
+from robots.motion.walk_engine import WalkParameters
+from robots.representations import Blackboard
+
+_WALK = WalkParameters()
+STAND = MotionRequest(kind="stand")
+
+
+@dataclass(frozen=True)
+class WalkToPointParams:
+    max_forward: float = _WALK.max_forward    # m/s, the walk engine's command limits
+    max_left: float = _WALK.max_left          # m/s
+    max_turn: float = _WALK.max_turn          # rad/s
+    position_gain: float = 1.5                # (m/s) per m of distance: full speed beyond ~0.25 m
+    turn_gain: float = 1.5                    # (rad/s) per rad of heading error
+    far_distance: float = 0.5                 # m: beyond, face the target and walk forwards
+    turn_first_angle: float = 0.8             # rad: a target further to the side: turn on the spot first
+    arrived_distance: float = 0.05            # m
+    arrived_heading: float = 0.1              # rad
+    avoid_radius: float = 0.6                 # m: tracks this close ahead push the walk sideways
+    avoid_gain: float = 0.3                   # m/s of sideways push at contact
+    avoid_max_age: float = 1.0                # s: older tracks are ignored
+
+
+WALK_TO_POINT = WalkToPointParams()
+
+
+def known_ball_team(board: Blackboard) -> tuple[float, float] | None:
+    """The own ball in the team frame if the filter has one, else the team ball."""
+    ball = board.estimate.ball
+    if ball.valid and ball.team is not None:
+        return ball.team
+    return board.estimate.team_ball.team
+
+
+def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, keep_facing: bool = False,
+                  use_avoidance: bool = True, face_team: tuple[float, float] | None = None,
+                  params: WalkToPointParams = WALK_TO_POINT) -> MotionRequest:
+    """The walk to `target_team` (x, y, heading; team frame). keep_facing: face
+    `face_team` (default: the known ball) while walking; urgency 0..1 scales the speed."""
+    pose = board.estimate.pose.pose_team
+    if pose is None:
+        return STAND
+    p = params
+    fx, fy = team_to_rel((target_team[0], target_team[1]), pose)
+    distance = math.hypot(fx, fy)
+    bearing = math.atan2(fy, fx)
+    face = None
+    if keep_facing:
+        face = face_team if face_team is not None else known_ball_team(board)
+    if face is not None:
+        heading_error = wrap_angle(math.atan2(face[1] - pose[1], face[0] - pose[0]) - pose[2])
+    elif distance > p.far_distance:
+        heading_error = bearing
+    else:
+        heading_error = wrap_angle(target_team[2] - pose[2])
+    if distance < p.arrived_distance and abs(heading_error) < p.arrived_heading:
+        return STAND
+    speed = min(distance * p.position_gain, p.max_forward)
+    if face is None and distance > p.far_distance:
+        forward = speed * max(0.0, math.cos(bearing)) if abs(bearing) < p.turn_first_angle else 0.0
+        left = 0.0
+    else:
+        scale = speed / distance if distance > 1e-9 else 0.0
+        forward, left = fx * scale, fy * scale
+    if use_avoidance:
+        push = _avoidance(board, fx, fy, distance, p)
+        if push:
+            forward -= push * fy / distance   # along the path's left normal (-uy, ux)
+            left += push * fx / distance
+    turn = clamp(heading_error * p.turn_gain, p.max_turn)
+    forward = clamp(forward, p.max_forward)
+    left = clamp(left, p.max_left)
+    return MotionRequest(kind="walk", walk=(forward, left, turn), speed=max(0.0, min(1.0, urgency)))
+
+
+def _avoidance(board: Blackboard, fx: float, fy: float, distance: float, p: WalkToPointParams) -> float:
+    """Push (m/s) along the path's left normal, away from tracks ahead on the way to the
+    target (negative: to the right)."""
+    if distance < 1e-9:
+        return 0.0
+    ux, uy = fx / distance, fy / distance
+    push = 0.0
+    for track in board.estimate.robots:
+        if track.age > p.avoid_max_age:
+            continue
+        ox, oy = track.rel
+        along = ox * ux + oy * uy
+        if along <= 0.0 or along > distance + p.avoid_radius:
+            continue
+        across = -ox * uy + oy * ux        # + : the track is left of the path
+        d = math.hypot(ox, oy)
+        if d >= p.avoid_radius or abs(across) >= p.avoid_radius:
+            continue
+        strength = p.avoid_gain * (1.0 - d / p.avoid_radius)
+        side = -1.0 if across >= 0.0 else 1.0
+        push += side * strength
+    return push
