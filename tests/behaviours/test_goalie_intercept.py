@@ -1,0 +1,182 @@
+"""Seed 5.4.1 shouldClear and 5.4.2 shouldBeAggressive, every numbered step on hand-built
+blackboards; each test sits on both sides of its step's constant, so it fails if the
+step is removed or its number changed."""
+import dataclasses
+
+import pytest
+
+from behaviours.goalie import GoalieParams
+from behaviours.goalie.intercept import clear_target, intercept, should_be_aggressive, should_clear
+from behaviours.goalie.situation import situation
+from boards import DIMS, GOAL_X, board, teammate
+
+P = GoalieParams()
+ORIGIN = (GOAL_X + 0.25, 0.0, 0.0)
+IN_BOX = (GOAL_X + 0.5, 0.5)            # in the goal area
+NEAR = (GOAL_X + 0.8, 0.0)              # near the goal box, outside it
+
+
+def clear(params=P, transition_out=False, **kw):
+    return should_clear(situation(board(**kw), params, DIMS), params, DIMS, transition_out)
+
+
+def aggressive(params=P, transition_out=False, **kw):
+    return should_be_aggressive(situation(board(**kw), params, DIMS), params, DIMS, transition_out)
+
+
+def test_switch_turns_should_clear_off():
+    assert clear(ball=IN_BOX) == (True, "5.4.1.3:True")
+    assert clear(params=dataclasses.replace(P, should_clear=False), ball=IN_BOX) == (False, "5.4.1:off")
+
+
+def test_step1_no_ball_for_the_team():
+    assert clear(ball=IN_BOX, visible=0) == (False, "5.4.1.1:False")
+    assert clear(ball=IN_BOX, visible=1)[0] is True
+
+
+def test_step2_unseen_ball_needs_the_goalie_close_to_its_goal():
+    # close to goal = in the goal area grown by 0.3 m; the ball only from the team
+    inside = (GOAL_X + 0.6 + 0.25, 0.0, 0.0)
+    outside = (GOAL_X + 0.6 + 0.35, 0.0, 0.0)
+    assert clear(pose=outside, ball=IN_BOX, ball_seen=False, visible=2) == (False, "5.4.1.2:False")
+    assert clear(pose=inside, ball=IN_BOX, ball_seen=False, visible=2) == (True, "5.4.1.3:True")
+    # seeing the ball, the goalie's place does not matter
+    assert clear(pose=outside, ball=IN_BOX, visible=1) == (True, "5.4.1.3:True")
+
+
+def test_step3_ball_in_the_goal_box_is_cleared_before_any_back_off():
+    ball = (GOAL_X + 0.62, 1.0)            # inside the goal area (its line included)
+    enemy = [((ball[0] + 0.2, ball[1]), "opponent")]
+    assert clear(ball=ball, robots=enemy) == (True, "5.4.1.3:True")
+    outside = (GOAL_X + 0.64, 1.0)         # beyond the goal area line: step 5 backs off
+    assert clear(ball=outside, robots=[((outside[0] + 0.2, 1.0), "opponent")]) == (False, "5.4.1.5:False")
+
+
+def test_step4_ball_must_be_near_the_goal_box():
+    assert clear(ball=(GOAL_X + 1.05, 0.0)) == (False, "5.4.1.4:False")
+    assert clear(ball=(GOAL_X + 0.95, 0.0)) == (True, "5.4.1.6:True")
+    assert clear(ball=(GOAL_X + 0.8, 1.45)) == (False, "5.4.1.4:False")
+    assert clear(ball=(GOAL_X + 0.8, 1.35)) == (True, "5.4.1.6:True")
+
+
+def test_step5_far_goalie_backs_off_from_an_enemy_at_the_ball():
+    ball = (GOAL_X + 0.9, 0.0)
+    far = (ball[0] - 0.75, 0.0, 0.0)       # 750 mm from the ball
+    near = (ball[0] - 0.65, 0.0, 0.0)      # 650 mm
+    enemy_at = [((ball[0] + 0.25, 0.0), "opponent")]
+    enemy_off = [((ball[0] + 0.35, 0.0), "opponent")]
+    assert clear(pose=far, ball=ball, robots=enemy_at) == (False, "5.4.1.5:False")
+    assert clear(pose=far, ball=ball, robots=enemy_off) == (True, "5.4.1.6:True")
+    assert clear(pose=near, ball=ball, robots=enemy_at) == (True, "5.4.1.6:True")
+    assert clear(pose=far, ball=ball, robots=[((ball[0] + 0.25, 0.0), "team")]) == (True, "5.4.1.6:True")
+
+
+def test_step6_no_valid_striker_means_clear():
+    down = teammate(2, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=NEAR, fallen=True)
+    blind = teammate(3, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=None)
+    stale = teammate(4, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=NEAR, ball_age=1.5)
+    assert clear(ball=NEAR, teammates=[down, blind, stale]) == (True, "5.4.1.6:True")
+    up = teammate(5, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=NEAR)
+    assert clear(ball=NEAR, teammates=[up])[1].startswith("5.4.1.8")
+
+
+def test_step7_goalie_clears_only_when_500_mm_nearer_than_the_striker():
+    my = 0.55                              # goalie at the origin, ball 0.55 m ahead
+    ball = (ORIGIN[0] + my, 0.0)
+    s_far = teammate(2, pose=(ball[0] + my + 0.55, 0.0, 0.0), ball=ball)
+    s_close = teammate(2, pose=(ball[0] + my + 0.45, 0.0, 0.0), ball=ball)
+    assert clear(ball=ball, teammates=[s_far]) == (True, "5.4.1.7:True")
+    assert clear(ball=ball, teammates=[s_close]) == (False, "5.4.1.8:False")
+    # within 300 mm of the ball the comparison is skipped
+    touching = (ball[0] - 0.25, 0.0, 0.0)
+    s_distant = teammate(2, pose=(ball[0] + 3.0, 0.0, 0.0), ball=ball)
+    assert clear(pose=touching, ball=ball, teammates=[s_distant]) == (False, "5.4.1.8:False")
+    at_35 = (ball[0] - 0.35, 0.0, 0.0)
+    assert clear(pose=at_35, ball=ball, teammates=[s_distant]) == (True, "5.4.1.7:True")
+
+
+def test_step8_striker_thinking_the_ball_is_in_the_goal_box_makes_the_goalie_clear():
+    striker_close = teammate(2, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=IN_BOX)   # its ball: in the box
+    assert clear(ball=NEAR, teammates=[striker_close]) == (True, "5.4.1.8:True")
+    striker_out = teammate(2, pose=(NEAR[0] + 0.3, 0.0, 0.0), ball=NEAR)
+    assert clear(ball=NEAR, teammates=[striker_out]) == (False, "5.4.1.8:False")
+
+
+def test_transition_out_widens_the_zone_and_loosens_the_distances():
+    ball = (GOAL_X + 1.15, 0.0)
+    assert clear(ball=ball) == (False, "5.4.1.4:False")
+    assert clear(ball=ball, transition_out=True) == (True, "5.4.1.6:True")
+    assert clear(ball=(GOAL_X + 1.35, 0.0), transition_out=True) == (False, "5.4.1.4:False")
+    b = (GOAL_X + 0.9, 0.0)
+    pose = (b[0] - 0.8, 0.0, 0.0)
+    enemy = [((b[0] + 0.25, 0.0), "opponent")]
+    assert clear(pose=pose, ball=b, robots=enemy) == (False, "5.4.1.5:False")
+    assert clear(pose=pose, ball=b, robots=enemy, transition_out=True) == (True, "5.4.1.6:True")
+    # step 7's margin 500 -> 300 mm
+    my = 0.55
+    ball7 = (ORIGIN[0] + my, 0.0)
+    s = teammate(2, pose=(ball7[0] + my + 0.4, 0.0, 0.0), ball=ball7)
+    assert clear(ball=ball7, teammates=[s]) == (False, "5.4.1.8:False")
+    assert clear(ball=ball7, teammates=[s], transition_out=True) == (True, "5.4.1.7:True")
+
+
+# ---- 5.4.2 ------------------------------------------------------------------------------
+
+AGGRO = (GOAL_X + 1.9, 0.5)
+
+
+def test_aggressive_switch():
+    assert aggressive(ball=AGGRO)[0] is True
+    assert aggressive(params=dataclasses.replace(P, should_be_aggressive=False), ball=AGGRO) == (False, "5.4.2:off")
+
+
+def test_aggressive_step1_seen_and_in_the_aggro_zone():
+    assert aggressive(ball=AGGRO) == (True, "5.4.2.2:True")
+    assert aggressive(ball=AGGRO, ball_seen=False, visible=3) == (False, "5.4.2.1:False")
+    assert aggressive(ball=(GOAL_X + 2.05, 0.5)) == (False, "5.4.2.1:False")
+    assert aggressive(ball=(GOAL_X + 1.95, 0.5)) == (True, "5.4.2.2:True")
+    assert aggressive(ball=(GOAL_X + 1.5, 1.55)) == (False, "5.4.2.1:False")
+    assert aggressive(ball=(GOAL_X + 1.5, 1.45)) == (True, "5.4.2.2:True")
+
+
+def test_aggressive_step2_only_with_nobody_within_500_mm_and_nobody_nearer():
+    pose = (AGGRO[0] - 0.45, AGGRO[1], 0.0)            # goalie 0.45 m from the ball
+    at_45 = [((AGGRO[0] + 0.45, AGGRO[1]), "opponent")]
+    at_55 = [((AGGRO[0] + 0.55, AGGRO[1]), "unknown")]
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_45) == (False, "5.4.2.2:False")
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_55) == (True, "5.4.2.2:True")
+    far_pose = (AGGRO[0] - 0.6, AGGRO[1], 0.0)         # the other robot is nearer than the goalie
+    assert aggressive(pose=far_pose, ball=AGGRO, robots=at_55) == (False, "5.4.2.2:False")
+    # a teammate's broadcast position counts too
+    mate = teammate(2, pose=(AGGRO[0] + 0.4, AGGRO[1], 0.0), ball=None)
+    assert aggressive(pose=pose, ball=AGGRO, teammates=[mate]) == (False, "5.4.2.2:False")
+
+
+def test_aggressive_transition_out():
+    pose = (AGGRO[0] - 0.45, AGGRO[1], 0.0)
+    at_45 = [((AGGRO[0] + 0.45, AGGRO[1]), "opponent")]
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_45, transition_out=True) == (True, "5.4.2.2:True")
+    assert aggressive(ball=(GOAL_X + 2.2, 0.5), transition_out=True)[0] is True
+
+
+# ---- the Striker skill with the goalie's exceptions -----------------------------------
+
+@pytest.mark.parametrize("ball", [(GOAL_X + 0.3, 0.6), (GOAL_X + 0.2, -1.0), (GOAL_X + 0.5, 0.0)])
+def test_clearance_aims_away_from_the_own_goal(ball):
+    tx, ty = clear_target(ball, DIMS, P)
+    assert tx > ball[0] and abs(ty) > abs(ball[1]) - 1e-9
+
+
+def test_intercept_searches_without_its_own_sight_of_the_ball():
+    b = board(ball=IN_BOX, ball_seen=False, visible=2)
+    action = intercept(b, situation(b, P, DIMS), P, DIMS)
+    assert action.sub_state == "search" and action.motion.kind == "walk"
+
+
+def test_intercept_never_kicks_facing_its_own_goal():
+    # the ball right in front of the feet, but the goalie faces its own goal
+    ball = (GOAL_X + 0.5, 0.05)
+    facing_goal = (ball[0] + 0.16, ball[1] + 0.05, 3.14159)
+    b = board(pose=facing_goal, ball=ball)
+    action = intercept(b, situation(b, P, DIMS), P, DIMS)
+    assert action.motion.kind != "kick"
