@@ -24,6 +24,7 @@ from behaviours.skills.geometry import wrap_angle
 from behaviours.skills.lost_scan import lost_scan_skill
 from behaviours.skills.walk import walk_to_point
 from behaviours.zones import is_ball_on_our_side
+from field.markings import goal_posts
 from field.presets import FieldDims
 from gamecontroller.wire import GameState
 from robots.motion.request import MotionRequest
@@ -64,6 +65,8 @@ class Goalie:
         self._state_since = 0.0
         self._localise_since: float | None = None
         self._reset = True
+        # the own goal's posts, obstacles for walkToPoint's avoidance
+        self._own_posts = tuple(post.centre for post in goal_posts(dims) if post.centre[0] < 0.0)
 
     # ---- lifecycle --------------------------------------------------------------------
     def on_event(self, event: GameEvent) -> None:
@@ -249,7 +252,8 @@ class Goalie:
         return STAND, head, "stand"
 
     def _walk(self, board: Blackboard, plan: WalkPlan) -> MotionRequest:
-        return walk_to_point(board, plan.target, plan.urgency, plan.keep_facing, plan.use_avoidance)
+        return walk_to_point(board, plan.target, plan.urgency, plan.keep_facing, plan.use_avoidance,
+                             fixed_obstacles_team=self._own_posts)
 
     def _head(self, board: Blackboard, head_action: str, now: float) -> HeadRequest:
         if head_action == LOCALISE:

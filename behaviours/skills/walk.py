@@ -9,8 +9,8 @@ MotionRequest that walks the robot to the team-frame pose `target_team` (x, y, h
 - near it, or with keep_facing: walk omnidirectionally, facing the ball (keep_facing,
   when a ball is known) or the target's heading;
 - obstacle avoidance (use_avoidance): every robot-filter track (board.estimate.robots)
-  within `avoid_radius` ahead pushes the walk sideways, away from it, the harder the
-  closer it is;
+  and every fixed obstacle the caller names (goal posts) within `avoid_radius` ahead
+  pushes the walk sideways, away from it, the harder the closer it is;
 - at the target (within `arrived_distance` and `arrived_heading`): stand.
 
 The walk is asked for in m/s and rad/s (MotionRequest.walk = forward, left, turn; robot
@@ -60,9 +60,12 @@ def known_ball_team(board: Blackboard) -> tuple[float, float] | None:
 
 def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, keep_facing: bool = False,
                   use_avoidance: bool = True, face_team: tuple[float, float] | None = None,
+                  fixed_obstacles_team: tuple[tuple[float, float], ...] = (),
                   params: WalkToPointParams = WALK_TO_POINT) -> MotionRequest:
     """The walk to `target_team` (x, y, heading; team frame). keep_facing: face
-    `face_team` (default: the known ball) while walking; urgency 0..1 scales the speed."""
+    `face_team` (default: the known ball) while walking; urgency 0..1 scales the speed.
+    use_avoidance: the robot filter's tracks and `fixed_obstacles_team` (team-frame
+    points such as goal posts) push the walk aside."""
     pose = board.estimate.pose.pose_team
     if pose is None:
         return STAND
@@ -89,7 +92,9 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
         scale = speed / distance if distance > 1e-9 else 0.0
         forward, left = fx * scale, fy * scale
     if use_avoidance:
-        push = _avoidance(board, fx, fy, distance, p)
+        points = [t.rel for t in board.estimate.robots if t.age <= p.avoid_max_age]
+        points.extend(team_to_rel(o, pose) for o in fixed_obstacles_team)
+        push = _avoidance(points, fx, fy, distance, p)
         if push:
             forward -= push * fy / distance   # along the path's left normal (-uy, ux)
             left += push * fx / distance
@@ -99,17 +104,15 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
     return MotionRequest(kind="walk", walk=(forward, left, turn), speed=max(0.0, min(1.0, urgency)))
 
 
-def _avoidance(board: Blackboard, fx: float, fy: float, distance: float, p: WalkToPointParams) -> float:
+def _avoidance(points: list[tuple[float, float]], fx: float, fy: float, distance: float,
+               p: WalkToPointParams) -> float:
     """Push (m/s) along the path's left normal, away from tracks ahead on the way to the
     target (negative: to the right)."""
     if distance < 1e-9:
         return 0.0
     ux, uy = fx / distance, fy / distance
     push = 0.0
-    for track in board.estimate.robots:
-        if track.age > p.avoid_max_age:
-            continue
-        ox, oy = track.rel
+    for ox, oy in points:
         along = ox * ux + oy * uy
         if along <= 0.0 or along > distance + p.avoid_radius:
             continue
