@@ -19,7 +19,7 @@ from typing import Any
 from field.presets import RulePreset, preset as rule_preset
 
 # modules whose import registers behaviours and parameter sections
-BEHAVIOUR_MODULES = ("behaviours.simple",)
+BEHAVIOUR_MODULES = ("behaviours.simple", "behaviours.runswift2012")
 
 
 class BehaviourConfigError(ValueError):

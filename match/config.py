@@ -37,7 +37,7 @@ from match.wifi import LOSS_MODELS, LinkParams, WifiConfigError, WifiParams
 from match.zenoh_session import check_endpoint
 
 COLORS = ("blue", "red", "yellow", "black", "white", "green", "orange", "purple", "brown", "gray")
-DEFAULT_BEHAVIOUR = "simple"
+DEFAULT_BEHAVIOUR = "runswift2012"
 STACKS = ("full", "stand")    # robots: the whole pipeline, or stand only (benchmarks)
 SENSES = ("full", "truth")    # world: noise and cameras, or true readings only (benchmarks)
 PERCEPTION_LEVELS = ("simulated", "perfect")  # cameras: noisy percepts, or noise-free truth in view

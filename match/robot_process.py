@@ -104,7 +104,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--game-time", type=float, default=1200.0, help="s of playing time the budget covers")
     p.add_argument("--stack", choices=("full", "stand"), default="full",
                    help="full pipeline, or a fall flag and standing only (benchmarks)")
-    p.add_argument("--behaviour", default="simple", help="a registered behaviour (behaviours/registry.py)")
+    p.add_argument("--behaviour", default="runswift2012", help="a registered behaviour (behaviours/registry.py)")
     p.add_argument("--behaviour-params", type=_json_table, default={},
                    help='JSON: parameter sections, e.g. \'{"goalie": {"should_clear": false}}\'')
     p.add_argument("--role", default="", help="a fixed role instead of the team's allocation")
