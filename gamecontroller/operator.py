@@ -15,7 +15,7 @@ from gamecontroller.referee_view import robot_key
 from gamecontroller.wire import Penalty
 
 COMMANDS = ("pause", "resume", "state", "penalize", "unpenalize", "goal", "timeout",
-            "set_play", "game_stuck", "status")
+            "set_play", "finish_set_play", "game_stuck", "status")
 STATES = tuple(s.name.lower() for s in State if s != State.TIMEOUT)
 PENALTIES = tuple(p.name.lower() for p in Penalty if p not in (Penalty.NONE, Penalty.SUBSTITUTE))
 SET_PLAYS = tuple(k.value for k in SetPlayKind if k not in (SetPlayKind.NONE,
@@ -94,6 +94,8 @@ def build_action(referee: Referee, command: OperatorCommand):
             raise OperatorError(f"operator set_play: set_play={c.set_play!r}; allowed: "
                                 f"{', '.join(SET_PLAYS)}")
         return a.StartSetPlay(SetPlayKind(c.set_play), _need_team(c)), None
+    if c.action == "finish_set_play":   # ball free now (a kick-off's or a free kick's)
+        return a.FinishSetPlay(), None
     if c.action == "game_stuck":
         return a.GlobalGameStuck(), None
     raise OperatorError(f"operator action={c.action!r}: unknown; allowed: {', '.join(COMMANDS)}")

@@ -90,8 +90,12 @@ def choose_port(conf: MatchConfig) -> MatchConfig:
 
 class Conductor:
     def __init__(self, conf: MatchConfig, out: IO[str] = sys.stdout, gc: bool | None = None,
-                 workdir: str | None = None, python: str = sys.executable):
+                 workdir: str | None = None, python: str = sys.executable,
+                 world_args: tuple[str, ...] = ()):
+        """`world_args`: extra arguments of the world process (a scenario's
+        `--scenario PLAN.json`, match/scenario/)."""
         self.conf = choose_port(conf)
+        self.world_args = tuple(world_args)
         self.out = out
         self.gc = module_exists("gamecontroller.process") if gc is None else gc
         self.python = python
@@ -140,7 +144,28 @@ class Conductor:
                 "--players", str(c.players), "--preset", c.preset,
                 "--team-message-interval", str(c.team_message_interval),
                 "--budget", str(-1 if budget is None else budget), "--game-time", str(game_time),
-                "--stack", c.stack, *(["--stage-times"] if c.stage_times else [])]
+                "--stack", c.stack, *(["--stage-times"] if c.stage_times else []),
+                *self._lineup_args(team, number)]
+
+    def _lineup_args(self, team: int, number: int) -> list[str]:
+        """A fixed line-up's (a scenario's) per-robot choices: behaviour, role, script
+        arguments (JSON) and the pose it believes it starts at (team frame)."""
+        spot = next((s for s in self.conf.lineup if (s.team, s.number) == (team, number)), None)
+        if spot is None:
+            return []
+        args = [*(["--behaviour", spot.behaviour] if spot.behaviour else []),
+                *(["--role", spot.role] if spot.role else []),
+                *(["--script", spot.script] if spot.script else [])]
+        if spot.belief_team is not None:
+            # one token: a leading minus must not read as an option
+            args.append("--start-pose=" + ",".join(repr(float(v)) for v in spot.belief_team))
+        return args
+
+    def robots(self) -> list[tuple[int, int]]:
+        """(team, number) of every robot of the match: the line-up's, or 1..players a team."""
+        if self.conf.lineup:
+            return sorted((s.team, s.number) for s in self.conf.lineup)
+        return [(team, n) for team in (0, 1) for n in range(1, self.conf.players + 1)]
 
     @staticmethod
     def _stop(child: Child, sig: int = signal.SIGTERM) -> None:
@@ -185,7 +210,8 @@ class Conductor:
             f.write(to_json(c))
         try:
             world = self._add("world", [self.python, "-m", "match.world.server", "--config", config_path,
-                                        "--event-log", self.event_log, *(["--gc"] if self.gc else [])],
+                                        "--event-log", self.event_log, *(["--gc"] if self.gc else []),
+                                        *self.world_args],
                               stdout=True)
             self._await_ready(world)
             if self.gc:
@@ -193,13 +219,12 @@ class Conductor:
                                  "--connect", c.connect_endpoint, "--config", config_path,
                                  *(["--udp"] if c.gc_udp else [])],
                           batch=True)   # it answers within the tick; no need to preempt a robot
-            for team in (0, 1):
-                for number in range(1, c.players + 1):
-                    if (team, number) in c.remote:
-                        self._say_remote(team, number)
-                    else:
-                        self._add(f"robot-t{team}p{number}", self.robot_argv(team, number),
-                                  nice=ROBOT_NICE, batch=True)
+            for team, number in self.robots():
+                if (team, number) in c.remote:
+                    self._say_remote(team, number)
+                else:
+                    self._add(f"robot-t{team}p{number}", self.robot_argv(team, number),
+                              nice=ROBOT_NICE, batch=True)
             self._start_optional(config_path)
             res.result = self._watch(world, res)
         except KeyboardInterrupt:

@@ -61,6 +61,17 @@ class TeamConfig(msgspec.Struct, frozen=True):
     color: str
 
 
+class StartSpot(msgspec.Struct, frozen=True):
+    """One robot of a fixed line-up (a scenario's robots): where it stands and what it runs."""
+    team: int                                       # 0 home, 1 away
+    number: int                                     # jersey
+    pose_field: tuple[float, float, float]          # x m, y m, theta rad, world frame
+    behaviour: str = ""                             # "": the match's behaviour
+    role: str = ""                                  # a fixed role; "": allocated by the team
+    script: str = ""                                # JSON object: a scripted behaviour's arguments
+    belief_team: tuple[float, float, float] | None = None  # where it believes it starts (team frame)
+
+
 class MatchConfig(msgspec.Struct, frozen=True):
     match_id: str = "match"
     seed: int = 1
@@ -94,6 +105,8 @@ class MatchConfig(msgspec.Struct, frozen=True):
     view: bool = False
     gc_udp: bool = False                # bridge GameController packets to UDP 3838/3939 on loopback
     event_log: str = ""
+    lineup: tuple[StartSpot, ...] = ()  # (): players 1..players a team at kick-off spots
+    ball_start: tuple[float, float] = (0.0, 0.0)   # m, world frame
 
     @property
     def loopback_endpoint(self) -> str:

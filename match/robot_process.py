@@ -64,6 +64,8 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
     rules = rule_preset(args.preset)
     # the team knows where it put its robots: the kick-off formation (team frame)
     start = kickoff_position_team(args.number, args.players, our_kick_off=args.team == 0, rules=rules)
+    if args.start_pose:
+        start = tuple(float(v) for v in args.start_pose.split(","))
     sensing = SensingPipeline(rules.field, own_team=args.team, seed=robot_seed(args.seed, args.team, args.number),
                               initial_poses=[start])
 
@@ -80,8 +82,13 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
 
     policy = team_send_policy(args.number, args.players, args.team_message_interval,
                               None if args.budget < 0 else args.budget, args.game_time)
+    behaviour = SimpleBehaviour(args.players, rules=rules)
+    if args.behaviour != "simple":   # a scenario's scripted robot (registry behaviours)
+        from match.scenario.behaviour_bridge import bridged
+        behaviour = bridged(args.behaviour, args.number, args.team, args.team_number, args.players, rules,
+                            args.role, args.script)
     return RobotRuntime(player_number=args.number, team_number=args.team_number, sensing=sensing,
-                        behaviour=SimpleBehaviour(args.players, rules=rules),
+                        behaviour=behaviour,
                         motion=EngineMotion(MotionEngine()), send_policy=policy,
                         on_teammate=on_teammate, on_game=on_game,
                         camera_phase=camera_phase(args.team, args.number))
@@ -111,6 +118,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--idle-timeout", type=float, default=DEFAULT_IDLE_TIMEOUT)
     p.add_argument("--stage-times", action="store_true",
                    help="measure each pipeline stage's CPU time; printed in the summary line at the end")
+    # a fixed line-up's (a scenario's) per-robot choices (match/conductor.py, _lineup_args)
+    p.add_argument("--behaviour", default="simple", help="registered behaviour name (behaviours/registry.py)")
+    p.add_argument("--role", default="", help="a fixed role; empty: the team allocates it")
+    p.add_argument("--script", default="", help="JSON object: a scripted behaviour's arguments")
+    p.add_argument("--start-pose", default="", metavar="X,Y,THETA",
+                   help="where the robot believes it starts (team frame); default its kick-off spot")
 
 
 def check_args(p: argparse.ArgumentParser, args: argparse.Namespace) -> argparse.Namespace:

@@ -90,7 +90,9 @@ def info_from_config(conf) -> MatchInfo:
     teams = [TeamEntry(index=i, team_number=t.team_number,
                        name=f"{t.color.capitalize()} (team {t.team_number})", color=t.color)
              for i, t in enumerate((conf.home, conf.away))]
-    robots = [RobotEntry(team, n) for team in (0, 1) for n in range(1, conf.players + 1)]
+    robots = ([RobotEntry(s.team, s.number) for s in sorted(conf.lineup, key=lambda s: (s.team, s.number))]
+              if getattr(conf, "lineup", ()) else
+              [RobotEntry(team, n) for team in (0, 1) for n in range(1, conf.players + 1)])
     return MatchInfo(match_id=conf.match_id, teams=teams, robots=robots, preset=conf.preset,
                      seed=conf.seed, half_duration_s=conf.half_length,
                      message_budget=conf.team_budget(), field_length_m=dims.length,

@@ -94,6 +94,11 @@ class RobotDebug(msgspec.Struct, frozen=True):
     team_ball_field: tuple[float, float] | None = None
     head_yaw: float | None = None     # rad, commanded, for the field-of-view overlay
     active_motion: str = ""
+    state: str = ""                   # the behaviour's state (robots.representations.Decision)
+    sub_state: str = ""
+    head_action: str = ""
+    decision: dict[str, Any] = {}     # the values that decided
+    changes: list[dict[str, Any]] = []  # {tick, sim_time, what, old, new} since the last message
 
 
 # --------------------------------------------------------------------------- team messages

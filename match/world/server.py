@@ -183,18 +183,25 @@ def build_world(conf: MatchConfig):
     teams = []
     for index in (0, 1):
         tc = conf.team(index)
-        players = [PlayerSpec(number=n, start_pose_field=team_to_world(
-            kickoff_position_team(n, conf.players, our_kick_off=index == 0, rules=rules), index))
-            for n in range(1, conf.players + 1)]
+        if conf.lineup:   # a scenario: exactly these robots at these poses
+            players = [PlayerSpec(number=s.number, start_pose_field=tuple(s.pose_field))
+                       for s in conf.lineup if s.team == index]
+        else:
+            players = [PlayerSpec(number=n, start_pose_field=team_to_world(
+                kickoff_position_team(n, conf.players, our_kick_off=index == 0, rules=rules), index))
+                for n in range(1, conf.players + 1)]
         teams.append(TeamSpec(team_number=tc.team_number, color=tc.color, players=players))
-    return World(WorldConfig(preset=conf.preset, teams=tuple(teams), seed=conf.seed))
+    return World(WorldConfig(preset=conf.preset, teams=tuple(teams), seed=conf.seed,
+                             ball_start=tuple(conf.ball_start)))
 
 
 class WorldServer:
     def __init__(self, conf: MatchConfig, world: Any, session: zenoh.Session, gc: bool = False,
                  event_log: TextIO | None = None, progress: TextIO | None = None,
-                 sensor_source: Any = None):
+                 sensor_source: Any = None, director: Any = None):
+        """`director`: a scenario's test director (match/scenario/director.py), or None."""
         self.conf = conf
+        self.director = director
         self.world = world
         self.session = session
         self.keys = Keys(conf.match_id)
@@ -277,6 +284,8 @@ class WorldServer:
             return {"error": "startup"}
         self._emit(Event(tick=self.world.tick, sim_time=self.world.sim_time, kind="match_start",
                          data={"seed": self.conf.seed, "robots": [r.key for r in sorted(self.slots)]}))
+        if self.director is not None:   # the scenario's start state, before the first tick
+            self.director.start()
         self._line({"started": {"tick": self.world.tick}})
         for interest in self._interest.values():
             interest.refresh()   # a recorder waited for above sees the first tick
@@ -292,6 +301,8 @@ class WorldServer:
             k = self.world.tick
             t0 = time.perf_counter()
             self._admit()
+            if self.director is not None:
+                self.director.before_tick(k)
             truths = self.world.robot_truths()
             self._fall_events(truths)
             refereed = self.gc.enabled and self.gc.alive
@@ -591,6 +602,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--config", required=True, help="resolved MatchConfig as JSON")
     p.add_argument("--gc", action="store_true", help="a GameController process takes part")
     p.add_argument("--event-log", default="", help="JSON lines file of every event")
+    p.add_argument("--scenario", default="", help="a scenario's director plan as JSON (match/scenario/plan.py)")
     args = p.parse_args(argv)
     with open(args.config, "rb") as f:
         conf = from_json(f.read())
@@ -605,6 +617,8 @@ def main(argv: list[str] | None = None) -> int:
     log = open(args.event_log, "w") if args.event_log else None
     server = WorldServer(conf, world, session, gc=args.gc, event_log=log, progress=out,
                          sensor_source=_sensor_source(world, conf))
+    if args.scenario:
+        server.director = _director(args.scenario, server, session)
     queryables = _spectator_queryables(session, conf, world)  # kept alive while the match runs
     # zenoh's threads (one wake-up per arriving message) must not preempt a robot in the
     # middle of its tick; the main thread, the lockstep's critical path, still does
@@ -636,6 +650,31 @@ def _sensor_source(world: Any, conf: MatchConfig):
     from match.world.cameras import PerceptionConfig
     from match.world.robot_senses import RobotSenses
     return RobotSenses(world, conf.seed, PerceptionConfig(level=conf.perception))
+
+
+def _director(plan_path: str, server: WorldServer, session: zenoh.Session):
+    """The test director of a scenario: the world's hands, the WiFi emulator, and the
+    GameController's operator interface on this session."""
+    from gamecontroller.operator import OperatorCommand
+    from gamecontroller.operator_client import NoAnswer, OperatorClient
+    from match.scenario.director import Director
+    from match.scenario.plan import plan_from_json
+    with open(plan_path, "rb") as f:
+        plan = plan_from_json(f.read())
+    client = OperatorClient(session, server.conf.match_id, timeout=2.0) if server.gc.enabled else None
+
+    def operator(fields: dict) -> tuple[bool, str]:
+        try:
+            result = client.send(OperatorCommand(**fields))
+        except NoAnswer as exc:
+            raise LookupError(str(exc)) from None
+        return result.ok, result.message
+
+    def emit(kind: str, rid, data: dict) -> None:
+        server._emit(server._event(kind, rid, data))
+
+    return Director(plan, server.world, server.wifi, operator if client is not None else None, emit,
+                    server._declare_dead)
 
 
 def _spectator_queryables(session: zenoh.Session, conf: MatchConfig, world: Any) -> list:

@@ -426,6 +426,23 @@ class World:
                 return placed
         raise WorldError(f"place_robot pose_field: {pose!r}; no free spot found near it")
 
+    # ---- the test director's hands (scenarios, match/scenario/director.py) -------------
+
+    def kick_ball(self, velocity_xy: tuple[float, float]) -> None:
+        """The ball rolling at `velocity_xy` (m/s, world frame) from where it is now."""
+        velocity_xy = _finite_pair("kick_ball velocity_xy", velocity_xy)
+        q = self._ball_q
+        self._set_ball((float(self.data.qpos[q]), float(self.data.qpos[q + 1])), velocity_xy)
+        mujoco.mj_forward(self.model, self.data)
+
+    def push_robot(self, rid: RobotId, velocity_xy: tuple[float, float]) -> None:
+        """A shove: `velocity_xy` (m/s, world frame) added to the robot's torso velocity."""
+        velocity_xy = _finite_pair("push_robot velocity_xy", velocity_xy)
+        v = int(self._root_d[self._robot(rid)])
+        self._version += 1
+        self.data.qvel[v] += velocity_xy[0]
+        self.data.qvel[v + 1] += velocity_xy[1]
+
     # ---- internals ------------------------------------------------------------------
 
     def _robot(self, rid: RobotId) -> int:

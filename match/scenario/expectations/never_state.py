@@ -1,0 +1,30 @@
+"""The robot never holds a state matching `state` (a regex, matched whole).
+
+    kind = "never_state"; robot = "home/1"; state = "Dive"; what, from, until"""
+from __future__ import annotations
+
+import re
+
+from match.scenario.checks import ROBOT, STRING, ScenarioError
+from match.scenario.expectations.base import WHAT, WINDOW, Expectation, Verdict
+from match.scenario.timeline import Timeline
+
+
+class NeverState(Expectation):
+    kind = "never_state"
+    keys = {"robot": ROBOT, "state": STRING, **WHAT, **WINDOW}
+    required = ("robot", "state")
+
+    def setup(self) -> None:
+        try:
+            self.regex = re.compile(self.table["state"])
+        except re.error as exc:
+            raise ScenarioError(f"{self.ctx.file}: {self.ctx.where}.state: {self.table['state']!r}; "
+                                f"allowed: a regular expression ({exc})") from None
+
+    def judge(self, tl: Timeline) -> Verdict:
+        start, stop = self.window()
+        for t, name in tl.sequence(self.table["robot"], self.get("what", "state"), start, stop):
+            if self.regex.fullmatch(name):
+                return Verdict(False, t, name)
+        return Verdict(True, None, "never")
