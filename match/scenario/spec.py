@@ -164,6 +164,11 @@ def load(path: str | Path, behaviours: frozenset[str] | None = None) -> Scenario
             raise ScenarioError(f"{file}: robot: {count} robots of {'home' if team == 0 else 'away'}; "
                                 f"allowed: at most {rules.game.players_per_team} (preset {preset_name!r})")
     _check_start(file, robots, ball_world, rules)
+    try:   # the [wifi] keys as a match config checks them
+        match_config.resolve({"wifi": data.get("wifi", {})},
+                             {"match.preset": preset_name, "match.players": max(r.number for r in robots)})
+    except match_config.MatchConfigError as exc:
+        raise ScenarioError(f"{file}: {exc}") from None
     robot_set = frozenset(names)
 
     action_tables = data.get("action", [])
