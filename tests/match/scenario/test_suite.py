@@ -24,10 +24,15 @@ def _id(path: Path) -> str:
     return str(path.relative_to(SUITE).with_suffix(""))
 
 
+def _fast(path: Path) -> bool:
+    try:
+        return spec.load(path, BEHAVIOURS).fast
+    except spec.ScenarioError:
+        return True   # a broken file runs by default too: its test shows the error
+
+
 def _selected() -> list[Path]:
-    if LONG:
-        return FILES
-    return [p for p in FILES if spec.load(p, BEHAVIOURS).fast]
+    return FILES if LONG else [p for p in FILES if _fast(p)]
 
 
 def test_the_suite_has_at_least_forty_scenarios_each_citing_its_source():
