@@ -67,14 +67,15 @@ class TeamConfig(msgspec.Struct, frozen=True):
     behaviour_params: dict[str, dict[str, Any]] = {}   # section -> key -> value, validated
 
 
-class RobotBehaviour(msgspec.Struct, frozen=True):
-    """One robot's behaviour instead of its team's (scenarios): a name, a fixed role,
-    a scripted behaviour's arguments."""
-    team: int
-    number: int
-    behaviour: str = ""               # "" the team's
-    role: str = ""                    # "" allocated by the team
-    script: dict[str, Any] = {}
+class StartSpot(msgspec.Struct, frozen=True):
+    """One robot of a fixed line-up (a scenario's robots): where it stands and what it runs."""
+    team: int                                       # 0 home, 1 away
+    number: int                                     # jersey
+    pose_field: tuple[float, float, float]          # x m, y m, theta rad, world frame
+    behaviour: str = ""                             # "": the match's behaviour
+    role: str = ""                                  # a fixed role; "": allocated by the team
+    script: str = ""                                # JSON object: a scripted behaviour's arguments
+    belief_team: tuple[float, float, float] | None = None  # where it believes it starts (team frame)
 
 
 class MatchConfig(msgspec.Struct, frozen=True):
@@ -100,7 +101,6 @@ class MatchConfig(msgspec.Struct, frozen=True):
     home: TeamConfig = TeamConfig(team_number=1, color="blue")
     away: TeamConfig = TeamConfig(team_number=2, color="red")
     behaviour: str = DEFAULT_BEHAVIOUR  # [robots] behaviour: both teams' unless a team sets its own
-    robot_behaviour: tuple[RobotBehaviour, ...] = ()
     teammate_timeout: float = 5.0       # s without a message: the teammate counts as absent
     stack: str = "full"
     stage_times: bool = False           # robots measure each stage's CPU time (diagnostics)
@@ -112,6 +112,8 @@ class MatchConfig(msgspec.Struct, frozen=True):
     view: bool = False
     gc_udp: bool = False                # bridge GameController packets to UDP 3838/3939 on loopback
     event_log: str = ""
+    lineup: tuple[StartSpot, ...] = ()  # (): players 1..players a team at kick-off spots
+    ball_start: tuple[float, float] = (0.0, 0.0)   # m, world frame
 
     @property
     def loopback_endpoint(self) -> str:

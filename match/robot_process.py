@@ -75,6 +75,8 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
     rules = rule_preset(args.preset)
     # the team knows where it put its robots: the kick-off formation (team frame)
     start = kickoff_position_team(args.number, args.players, our_kick_off=args.team == 0, rules=rules)
+    if args.start_pose:
+        start = tuple(float(v) for v in args.start_pose.split(","))
     sensing = SensingPipeline(rules.field, own_team=args.team, seed=robot_seed(args.seed, args.team, args.number),
                               initial_poses=[start])
     return RobotRuntime(player_number=args.number, team_number=args.team_number, sensing=sensing,
@@ -114,6 +116,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--idle-timeout", type=float, default=DEFAULT_IDLE_TIMEOUT)
     p.add_argument("--stage-times", action="store_true",
                    help="measure each pipeline stage's CPU time; printed in the summary line at the end")
+    p.add_argument("--start-pose", default="", metavar="X,Y,THETA",
+                   help="where the robot believes it starts (team frame); default its kick-off spot")
 
 
 def _json_table(text: str) -> dict:
