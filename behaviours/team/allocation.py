@@ -1,0 +1,212 @@
+"""Role allocation and the striker handoff, run in every field player from its own time to
+ball and its teammates' latest messages. Same information gives the same answer in every
+robot: every comparison is a total order that ends in the jersey number.
+
+The striker handoff (a robot claims the striker role in its message, behaviours/team/
+claim_codec.py; the others yield when they hear a better claim):
+
+- A claim is valid while its message is younger than `claim_timeout` and its sender is
+  neither fallen nor penalized; a claim not refreshed lapses, so a lost message or a dead,
+  fallen or penalized striker hands the ball on.
+- Between two claims the winner (`claim_winner`) is the one faster to the ball by more than
+  `handoff_margin` s; within the margin the one held longer (by more than `hold_tie` s);
+  then the lower jersey.
+- A claimant yields to a claim that wins against its own (two strikers who missed each
+  other's claims resolve as soon as one hears the other).
+- A robot without a claim challenges the winning claim only when it is faster by the margin
+  and that claim has been held `min_hold_time` s (hysteresis: a margin and a hold time).
+- Nobody claims: the best robot by (time to ball, jersey) claims; after `no_striker_grace`
+  s without any claim, any robot within the margin of the best claims too (the conflict
+  resolves by the rule above), so differing information cannot leave the ball alone.
+
+The other field players take the remaining roles of roles.field_roles(n): defenders are the
+ones furthest back (team-frame x), a robot announcing `defender` counted `role_x_margin`
+further back so two robots at nearly the same x do not swap every frame.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+import msgspec
+
+from behaviours.team import roles as R
+from behaviours.team.claim_codec import read_claim
+from behaviours.team.params import TeamParams
+from robots.representations import Teammate
+
+
+class MateView(msgspec.Struct, frozen=True):
+    """One teammate as the allocator sees it now."""
+    number: int
+    time_to_ball: float          # s, its claim strength, or its message's time to ball
+    x: float                     # m, team frame
+    role: str = R.NONE           # its announced role
+    claims: bool = False         # a valid claim (fresh, not fallen, not penalized)
+    held: float = 0.0            # s it has held its claim, as of now
+    fallen: bool = False
+    penalized: bool = False
+    age: float = 0.0             # s since its message arrived
+    kick_target_team: tuple[float, float] | None = None
+
+
+class SelfView(msgspec.Struct, frozen=True):
+    number: int
+    time_to_ball: float
+    x: float = 0.0
+    role: str = R.NONE           # the role this robot holds now
+    fallen: bool = False
+    penalized: bool = False
+
+
+class Allocation(msgspec.Struct, frozen=True):
+    role: str
+    claims_striker: bool
+    claim_held: float = 0.0              # s
+    striker: int | None = None           # who this robot believes strikes (itself if claiming)
+    yielded_to: int | None = None        # the claim this robot gave way to this step
+    reason: str = ""
+    best: int | None = None              # the fastest eligible robot by (time to ball, jersey)
+    roles: dict[int, str] = {}           # every active field player's role as this robot sees it
+
+
+class _Claim(msgspec.Struct, frozen=True):
+    number: int
+    strength: float
+    held: float
+
+
+def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
+    """The claim that keeps the striker role of two (a total order, the same in every robot)."""
+    m = params.handoff_margin
+    if a.strength + m < b.strength:
+        return a
+    if b.strength + m < a.strength:
+        return b
+    if abs(a.held - b.held) > params.hold_tie:
+        return a if a.held > b.held else b
+    return a if a.number < b.number else b
+
+
+def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
+               params: TeamParams, errors: list[str] | None = None) -> list[MateView]:
+    """The field-player teammates heard from within `teammate_timeout`, their claims read
+    from `extra` (a malformed extra counts as no claim; its reason goes to `errors`)."""
+    out = []
+    for mate in teammates:
+        msg = mate.message
+        age = now - mate.received_time
+        if msg.player_number == own_number or msg.player_number == R.GOALIE_NUMBER \
+                or age > params.teammate_timeout:
+            continue
+        claim, why = read_claim(msg.extra)
+        if why and errors is not None and msg.extra:
+            errors.append(f"teammate {msg.player_number}: {why}")
+        ttb = msg.time_to_ball
+        claims, held, target = False, 0.0, None
+        if claim is not None:
+            if claim.strength != math.inf:
+                ttb = claim.strength
+            claims = (claim.claims_striker and age <= params.claim_timeout
+                      and not msg.fallen and not msg.penalized)
+            held = claim.held + age
+            target = claim.kick_target_team
+        if msg.fallen:
+            ttb = max(ttb, params.fallen_penalty)
+        out.append(MateView(number=msg.player_number, time_to_ball=ttb, x=msg.pose_team[0],
+                            role=msg.role, claims=claims, held=held, fallen=msg.fallen,
+                            penalized=msg.penalized, age=age, kick_target_team=target))
+    return out
+
+
+class RoleAllocator:
+    """One field player's allocation, stepped with explicit time."""
+
+    def __init__(self, number: int, params: TeamParams = TeamParams()) -> None:
+        if number == R.GOALIE_NUMBER:
+            raise ValueError(f"player_number: {number}; allowed: a field player (not {R.GOALIE_NUMBER}, the goalie)")
+        self.number = number
+        self.params = params
+        self.claiming = False
+        self.claim_since = 0.0
+        self.last_claim_seen = -math.inf    # s, when any valid claim (own or heard) last existed
+        self.role = R.NONE
+
+    def drop_claim(self) -> None:
+        self.claiming = False
+
+    def step(self, now: float, me: SelfView, mates: list[MateView]) -> Allocation:
+        p = self.params
+        eligible_self = not (me.penalized or me.fallen or me.time_to_ball == math.inf)
+        claims = [_Claim(m.number, m.time_to_ball, m.held) for m in mates if m.claims]
+        yielded_to, reason = None, ""
+        winner = None
+        for c in claims:
+            winner = c if winner is None else claim_winner(winner, c, p)
+        candidates = [(m.time_to_ball, m.number) for m in mates
+                      if not (m.fallen or m.penalized) and m.time_to_ball != math.inf]
+        if eligible_self:
+            candidates.append((me.time_to_ball, self.number))
+        best = min(candidates) if candidates else None
+
+        if not eligible_self:
+            if self.claiming:
+                reason = "dropped: fallen" if me.fallen else "dropped: penalized" if me.penalized else "dropped"
+            self.claiming = False
+        elif self.claiming:
+            mine = _Claim(self.number, me.time_to_ball, now - self.claim_since)
+            if winner is not None and claim_winner(mine, winner, p) is not mine:
+                self.claiming = False
+                yielded_to, reason = winner.number, "yielded to a better claim"
+            else:
+                reason = "holding"
+        elif winner is not None:
+            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
+                self._claim(now)
+                reason = f"challenged {winner.number}"
+            else:
+                reason = f"{winner.number} strikes"
+        else:
+            quiet = now - self.last_claim_seen
+            if best is not None and best[1] == self.number:
+                self._claim(now)
+                reason = "best, no claim heard"
+            elif best is not None and quiet >= p.no_striker_grace \
+                    and me.time_to_ball <= best[0] + p.handoff_margin:
+                self._claim(now)
+                reason = f"no claim for {quiet:.1f} s, near the best"
+            else:
+                reason = "waiting for the best to claim"
+        if self.claiming or winner is not None:
+            self.last_claim_seen = now
+        striker = self.number if self.claiming else (winner.number if winner is not None else
+                                                     (best[1] if best is not None else None))
+        roles = self._field_roles(me, mates, striker)
+        self.role = roles.get(self.number, R.NONE)
+        return Allocation(role=self.role, claims_striker=self.claiming,
+                          claim_held=(now - self.claim_since) if self.claiming else 0.0,
+                          striker=striker, yielded_to=yielded_to, reason=reason,
+                          best=best[1] if best is not None else None, roles=roles)
+
+    def _claim(self, now: float) -> None:
+        self.claiming = True
+        self.claim_since = now
+
+    def _field_roles(self, me: SelfView, mates: list[MateView], striker: int | None) -> dict[int, str]:
+        """Every active field player's role: the striker, then defenders furthest back."""
+        if me.penalized:
+            return {self.number: R.NONE}
+        active = [(m.number, m.x, m.role) for m in mates if not m.penalized]
+        active.append((self.number, me.x, self.role))
+        slots = list(R.field_roles(len(active)))
+        roles: dict[int, str] = {}
+        if striker is not None and any(n == striker for n, _, _ in active):
+            roles[striker] = R.STRIKER
+        slots.remove(R.STRIKER)
+        others = [a for a in active if a[0] not in roles]
+        n_def = slots.count(R.DEFENDER)
+        margin = self.params.role_x_margin
+        others.sort(key=lambda a: (a[1] - (margin if a[2] == R.DEFENDER else 0.0), a[0]))
+        for i, (number, _, _) in enumerate(others):
+            roles[number] = R.DEFENDER if i < n_def else R.SUPPORTER
+        return roles

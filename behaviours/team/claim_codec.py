@@ -1,0 +1,105 @@
+"""The team behaviour's own fields in a team message's `extra` bytes: the striker claim,
+its strength (the claimant's time to ball), how long it has held the claim, and the
+intended kick target. Little-endian, versioned, 11 bytes (the message leaves
+robots.comm.team_message.MAX_EXTRA_BYTES = 54):
+
+  tag      "T" (1)                 marks the team behaviour's extra
+  version  u8                      1
+  flags    u8                      bit 0 claims striker, bit 1 kick target valid
+  strength u16                     time to ball in 10 ms units; 65535: unknown
+  held     u16                     s the claim has been held, 10 ms units, saturating
+  target   i16, i16                kick target x, y in mm, team frame
+
+A receiver calls `read_claim`: empty or malformed bytes give None and the reason, never an
+exception, so a teammate running other code (or a corrupted extra) is ignored, not fatal.
+"""
+from __future__ import annotations
+
+import math
+import struct
+
+import msgspec
+
+from robots.comm.team_message import MAX_EXTRA_BYTES
+
+TAG = b"T"
+VERSION = 1
+_LAYOUT = struct.Struct("<1sBBHHhh")
+SIZE = _LAYOUT.size
+assert SIZE <= MAX_EXTRA_BYTES
+
+_FLAG_CLAIM = 0x01
+_FLAG_TARGET = 0x02
+_KNOWN_FLAGS = _FLAG_CLAIM | _FLAG_TARGET
+_TIME_UNIT = 0.01          # s per count
+_TIME_UNKNOWN = 0xFFFF
+_TIME_MAX = (_TIME_UNKNOWN - 1) * _TIME_UNIT   # 655.34 s
+_MM = 1000.0
+_TARGET_MAX = 32.767       # m, what an i16 in mm holds
+
+
+class ClaimCodecError(ValueError):
+    """Bytes that are not a team claim: names the field, the value and what is allowed."""
+
+
+class TeamClaim(msgspec.Struct, frozen=True):
+    claims_striker: bool = False
+    strength: float = math.inf              # s, the claimant's time to ball; inf: unknown
+    held: float = 0.0                        # s the claim has been held when sent
+    kick_target_team: tuple[float, float] | None = None  # m, team frame
+
+
+def encode_claim(claim: TeamClaim) -> bytes:
+    """The extra bytes of `claim`; ClaimCodecError for a value the layout cannot carry
+    (NaN, a target off any pitch). Strength and held saturate at 655.34 s."""
+    flags = _FLAG_CLAIM if claim.claims_striker else 0
+    tx = ty = 0
+    if claim.kick_target_team is not None:
+        x, y = claim.kick_target_team
+        for name, v in (("kick_target_team.x", x), ("kick_target_team.y", y)):
+            if not (-_TARGET_MAX <= v <= _TARGET_MAX):
+                raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
+        flags |= _FLAG_TARGET
+        tx, ty = round(x * _MM), round(y * _MM)
+    return _LAYOUT.pack(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
+                        _time_count("held", claim.held, False), tx, ty)
+
+
+def decode_claim(extra: bytes) -> TeamClaim:
+    """The claim in `extra`, or ClaimCodecError saying what is wrong with the bytes."""
+    extra = bytes(extra)
+    if len(extra) != SIZE:
+        raise ClaimCodecError(f"extra length: {len(extra)} bytes; allowed: {SIZE}")
+    tag, version, flags, strength, held, tx, ty = _LAYOUT.unpack(extra)
+    if tag != TAG:
+        raise ClaimCodecError(f"extra tag: {tag!r}; allowed: {TAG!r}")
+    if version != VERSION:
+        raise ClaimCodecError(f"extra version: {version}; allowed: {VERSION}")
+    if flags & ~_KNOWN_FLAGS:
+        raise ClaimCodecError(f"extra flags: {flags:#04x}; allowed: bits {_KNOWN_FLAGS:#04x}")
+    if held == _TIME_UNKNOWN:
+        raise ClaimCodecError(f"extra held: {held}; allowed: 0..{_TIME_UNKNOWN - 1}")
+    target = (tx / _MM, ty / _MM) if flags & _FLAG_TARGET else None
+    return TeamClaim(claims_striker=bool(flags & _FLAG_CLAIM),
+                     strength=math.inf if strength == _TIME_UNKNOWN else strength * _TIME_UNIT,
+                     held=held * _TIME_UNIT, kick_target_team=target)
+
+
+def read_claim(extra: bytes) -> tuple[TeamClaim | None, str]:
+    """A receiver's view: (claim, "") or (None, why). Empty extra: (None, "no extra")."""
+    if not extra:
+        return None, "no extra"
+    try:
+        return decode_claim(extra), ""
+    except ClaimCodecError as exc:
+        return None, str(exc)
+
+
+def _time_count(name: str, value: float, inf_ok: bool) -> int:
+    if value != value or value < 0.0:
+        raise ClaimCodecError(f"{name}: {value!r}; allowed: >= 0 s")
+    if value == math.inf:
+        if inf_ok:
+            return _TIME_UNKNOWN
+        raise ClaimCodecError(f"{name}: {value!r}; allowed: finite")
+    return min(_TIME_UNKNOWN - 1, round(value / _TIME_UNIT))

@@ -1,0 +1,57 @@
+"""TeamParams: every number of the team logic (roles, time to ball, striker handoff,
+positions, set plays), SI units, with its source. The integrator registers it as the
+config section `[behaviour.team]` (`register_params("team", TeamParams)`)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+DEG = math.pi / 180.0
+
+
+def _r(lo: float, hi: float) -> dict:
+    return {"range": (lo, hi)}
+
+
+@dataclass(frozen=True)
+class TeamParams:
+    # --- time to ball (behaviours/team/time_to_ball.py) ---------------------------------
+    # docs/motion.md, "Figures beside the seed": walked speeds at full command
+    walk_speed: float = field(default=0.27, metadata=_r(0.01, 2.0))        # m/s forward, measured 0.274
+    turn_speed: float = field(default=70.0 * DEG, metadata=_r(0.1, 10.0))  # rad/s, measured 70.4 deg/s
+    ramp_time: float = field(default=0.6, metadata=_r(0.0, 5.0))          # s lost starting from stand (1.33 s to full speed: about half of it lost)
+    kick_align_time: float = field(default=1.0, metadata=_r(0.0, 10.0))   # s to line up behind the ball
+    behind_ball_detour: float = field(default=0.5, metadata=_r(0.0, 3.0))  # m extra when the ball is between the robot and the target's far side
+    fallen_penalty: float = field(default=12.0, metadata=_r(0.0, 100.0))   # s: a get-up takes 10.5-11.8 s (docs/motion.md)
+    ball_unseen_penalty: float = field(default=3.0, metadata=_r(0.0, 100.0))  # s: the ball only from the team
+    ball_unknown_time: float = field(default=60.0, metadata=_r(1.0, 1000.0))  # s: no ball known at all
+    ball_age_limit: float = field(default=2.0, metadata=_r(0.1, 60.0))    # s: an older own ball is "not seen"
+    time_to_ball_cap: float = field(default=120.0, metadata=_r(1.0, 1000.0))  # s, what a message carries at most
+
+    # --- striker handoff (behaviours/team/allocation.py) --------------------------------
+    handoff_margin: float = field(default=1.5, metadata=_r(0.0, 30.0))    # s a challenger must be better by
+    min_hold_time: float = field(default=2.0, metadata=_r(0.0, 30.0))     # s a fresh claim is not challenged
+    claim_timeout: float = field(default=7.0, metadata=_r(0.5, 60.0))     # s: an unrefreshed claim lapses
+    hold_tie: float = field(default=1.0, metadata=_r(0.0, 10.0))          # s: claims this close in age are a tie (jersey decides)
+    teammate_timeout: float = field(default=20.0, metadata=_r(0.5, 120.0))  # s: a teammate not heard from is absent
+    no_striker_grace: float = field(default=1.5, metadata=_r(0.0, 30.0))  # s without any claim: the near-best claim too
+    role_x_margin: float = field(default=0.6, metadata=_r(0.0, 5.0))      # m: a defender stays defender unless this much further back
+
+    # --- positions (behaviours/team/positions.py) ----------------------------------------
+    pitch_margin: float = field(default=0.25, metadata=_r(0.0, 1.0))      # m inside the field lines
+    goal_area_margin: float = field(default=0.30, metadata=_r(0.0, 1.0))  # m outside the own goal area (the referee counts a foot 0.08 m out)
+    supporter_back: float = field(default=1.2, metadata=_r(0.0, 4.0))     # m behind the striker (toward the own goal)
+    supporter_side: float = field(default=1.0, metadata=_r(0.0, 4.0))     # m beside it
+    defender_fraction: float = field(default=0.45, metadata=_r(0.05, 0.95))  # of the goal-ball distance, from the goal
+    defender_min_distance: float = field(default=1.1, metadata=_r(0.3, 5.0))  # m from the own goal centre
+    defender_max_distance: float = field(default=3.0, metadata=_r(0.5, 9.0))  # m from the own goal centre
+    defender_spacing: float = field(default=0.7, metadata=_r(0.1, 3.0))   # m between two defenders
+    set_play_extra_distance: float = field(default=0.35, metadata=_r(0.0, 2.0))  # m beyond set_play_defender_distance
+    penalty_kick_clearance: float = field(default=1.0, metadata=_r(0.3, 4.0))  # m behind the mark for the others
+    obstacle_clearance: float = field(default=0.45, metadata=_r(0.1, 2.0))  # m between robot centres on a path
+    teammate_spacing: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m a position target keeps from teammates
+
+    # --- field-player decisions (behaviours/team/field_player.py) -------------------------
+    position_tolerance: float = field(default=0.15, metadata=_r(0.01, 1.0))  # m: arrived
+    wing_clear_pressure: float = field(default=0.9, metadata=_r(0.0, 5.0))   # m: opponent this near the ball in the own half: clear to a wing
+    striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

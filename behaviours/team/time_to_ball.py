@@ -1,0 +1,57 @@
+"""Time to ball: how long a robot needs to reach the ball and be lined up to kick it to the
+target, from its pose and the ball, with the walk's measured speeds (docs/motion.md:
+0.27 m/s forward, 70 deg/s turning) and penalties for what slows it or makes it unsure.
+
+    walking   distance to the ball / walk speed (+ the ramp from standing when far)
+    turning   |bearing of the ball| + half of the turn from the approach line onto the
+              line to the target (the omnidirectional walk turns while it walks), / turn speed
+    detour    a robot on the target's side of the ball must walk round it:
+              detour * (1 - cos(angle between approach and kick line)) / 2, / walk speed
+    penalties fallen (a get-up), ball only from the team (not seen itself), penalized (inf)
+
+One plain function of floats: called on every camera frame by every robot (no numpy).
+"""
+from __future__ import annotations
+
+import math
+
+from behaviours.team.params import TeamParams
+
+Point = tuple[float, float]
+Pose = tuple[float, float, float]
+
+
+def time_to_ball(pose_team: Pose | None, ball_team: Point | None, target_team: Point,
+                 params: TeamParams, *, fallen: bool = False, penalized: bool = False,
+                 ball_seen: bool = True) -> float:
+    """Seconds to reach the ball lined up to kick it towards `target_team`; inf for a
+    penalized robot, `ball_unknown_time` without a pose or a ball; at most `time_to_ball_cap`
+    (finite values only: the message field is finite)."""
+    if penalized:
+        return math.inf
+    p = params
+    if pose_team is None or ball_team is None:
+        return p.ball_unknown_time
+    x, y, theta = pose_team
+    bx, by = ball_team
+    dx, dy = bx - x, by - y
+    distance = math.hypot(dx, dy)
+    approach = math.atan2(dy, dx)
+    kick = math.atan2(target_team[1] - by, target_team[0] - bx)
+    bearing = abs(_wrap(approach - theta))
+    alpha = abs(_wrap(kick - approach))
+    t = distance / p.walk_speed
+    if distance > 0.3:
+        t += p.ramp_time
+    t += (bearing + 0.5 * alpha) / p.turn_speed
+    t += p.behind_ball_detour * (1.0 - math.cos(alpha)) * 0.5 / p.walk_speed
+    t += p.kick_align_time * (alpha / math.pi)
+    if fallen:
+        t += p.fallen_penalty
+    if not ball_seen:
+        t += p.ball_unseen_penalty
+    return min(t, p.time_to_ball_cap)
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
