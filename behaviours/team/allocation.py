@@ -13,9 +13,11 @@ claim_codec.py; the others yield when they hear a better claim):
   then the lower jersey.
 - A claimant yields to a claim that wins against its own (two strikers who missed each
   other's claims resolve as soon as one hears the other).
-- A robot without a claim challenges the winning claim only when it is faster by the margin
-  and that claim has been held `min_hold_time` s (hysteresis: a margin and a hold time).
-- Nobody claims: the best robot by (time to ball, jersey) claims; after `no_striker_grace`
+- A robot without a claim challenges the winning claim only when it has been faster by the
+  margin for `challenge_time` s and that claim has been held `min_hold_time` s (hysteresis:
+  a margin, a hold time, and a persistence that noisy times to ball do not pass).
+- Nobody claims: the best robot by (time to ball, jersey) claims (a teammate counts as a
+  candidate only while its message is younger than `claim_timeout`); after `no_striker_grace`
   s without any claim, any robot within the margin of the best claims too (the conflict
   resolves by the rule above), so differing information cannot leave the ball alone.
 
@@ -129,7 +131,8 @@ class RoleAllocator:
         self.params = params
         self.claiming = False
         self.claim_since = 0.0
-        self.last_claim_seen = -math.inf    # s, when any valid claim (own or heard) last existed
+        self.no_claim_since: float | None = None   # s: since when no valid claim (own or heard) exists
+        self.challenge_since: float | None = None  # s: since when this robot beats the winning claim
         self.role = R.NONE
 
     def drop_claim(self) -> None:
@@ -143,8 +146,11 @@ class RoleAllocator:
         winner = None
         for c in claims:
             winner = c if winner is None else claim_winner(winner, c, p)
+        # a teammate whose last message is older than a claim's lifetime does not count as a
+        # candidate either: it may have fallen, been penalized or died since
         candidates = [(m.time_to_ball, m.number) for m in mates
-                      if not (m.fallen or m.penalized) and m.time_to_ball != math.inf]
+                      if not (m.fallen or m.penalized) and m.time_to_ball != math.inf
+                      and m.age <= p.claim_timeout]
         if eligible_self:
             candidates.append((me.time_to_ball, self.number))
         best = min(candidates) if candidates else None
@@ -162,12 +168,20 @@ class RoleAllocator:
                 reason = "holding"
         elif winner is not None:
             if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
-                self._claim(now)
-                reason = f"challenged {winner.number}"
+                if self.challenge_since is None:
+                    self.challenge_since = now
+                if now - self.challenge_since >= p.challenge_time:
+                    self._claim(now)
+                    reason = f"challenged {winner.number}"
+                else:
+                    reason = f"{winner.number} strikes; faster for {now - self.challenge_since:.1f} s"
             else:
+                self.challenge_since = None
                 reason = f"{winner.number} strikes"
         else:
-            quiet = now - self.last_claim_seen
+            if self.no_claim_since is None:
+                self.no_claim_since = now
+            quiet = now - self.no_claim_since
             if best is not None and best[1] == self.number:
                 self._claim(now)
                 reason = "best, no claim heard"
@@ -178,7 +192,9 @@ class RoleAllocator:
             else:
                 reason = "waiting for the best to claim"
         if self.claiming or winner is not None:
-            self.last_claim_seen = now
+            self.no_claim_since = None
+        if self.claiming or winner is None:
+            self.challenge_since = None
         striker = self.number if self.claiming else (winner.number if winner is not None else
                                                      (best[1] if best is not None else None))
         roles = self._field_roles(me, mates, striker)

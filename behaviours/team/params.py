@@ -30,6 +30,7 @@ class TeamParams:
 
     # --- striker handoff (behaviours/team/allocation.py) --------------------------------
     handoff_margin: float = field(default=1.5, metadata=_r(0.0, 30.0))    # s a challenger must be better by
+    challenge_time: float = field(default=0.6, metadata=_r(0.0, 10.0))    # s a challenger must stay faster by the margin
     min_hold_time: float = field(default=2.0, metadata=_r(0.0, 30.0))     # s a fresh claim is not challenged
     claim_timeout: float = field(default=7.0, metadata=_r(0.5, 60.0))     # s: an unrefreshed claim lapses
     hold_tie: float = field(default=1.0, metadata=_r(0.0, 10.0))          # s: claims this close in age are a tie (jersey decides)

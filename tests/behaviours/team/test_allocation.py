@@ -1,0 +1,221 @@
+"""Role allocation and the striker handoff on hand-built teammate messages."""
+import math
+import random
+
+import pytest
+
+from behaviours.team import roles as R
+from behaviours.team.allocation import MateView, RoleAllocator, SelfView, mate_views
+from behaviours.team.claim_codec import TeamClaim, encode_claim
+from behaviours.team.params import TeamParams
+from robots.comm.team_message import TeamMessage
+from robots.representations import Teammate
+
+P = TeamParams()
+
+
+def message(number, ttb, claims=False, held=0.0, x=0.0, fallen=False, penalized=False, role="none",
+            extra=None):
+    if extra is None:
+        extra = encode_claim(TeamClaim(claims_striker=claims, strength=ttb, held=held))
+    return TeamMessage(player_number=number, team_number=7, pose_team=(x, 0.0, 0.0), fallen=fallen,
+                       penalized=penalized, role=role, time_to_ball=ttb, extra=extra)
+
+
+def mate(number, ttb, received, **kw):
+    return Teammate(message(number, ttb, **kw), received)
+
+
+def step(alloc, now, ttb, mates, **kw):
+    return alloc.step(now, SelfView(alloc.number, ttb, **kw), mate_views(mates, now, alloc.number, P))
+
+
+class Team:
+    """Field players that hear each other's messages (with an optional loss rule), each
+    sending every `period` s."""
+
+    def __init__(self, numbers, params=P, period=0.3):
+        self.alloc = {n: RoleAllocator(n, params) for n in numbers}
+        self.heard = {n: {} for n in numbers}
+        self.params, self.period = params, period
+        self.last = {}
+
+    def step(self, now, ttbs, lost=lambda sender, receiver, now: False, fallen=()):
+        out = {}
+        for n, a in self.alloc.items():
+            mates = mate_views(self.heard[n].values(), now, n, self.params)
+            out[n] = a.step(now, SelfView(n, ttbs[n], fallen=n in fallen), mates)
+        for n, al in out.items():
+            msg = message(n, ttbs[n], claims=al.claims_striker, held=al.claim_held, fallen=n in fallen,
+                          role=al.role)
+            for m in self.alloc:
+                if m != n and not lost(n, m, now):
+                    self.heard[m][n] = Teammate(msg, now)
+        self.last = out
+        return out
+
+    def strikers(self):
+        return sorted(n for n, a in self.last.items() if a.claims_striker)
+
+
+def test_two_robots_with_equal_information_decide_the_same():
+    a2, a3 = RoleAllocator(2), RoleAllocator(3)
+    r2 = step(a2, 10.0, 4.0, [mate(3, 4.0, 10.0)])
+    r3 = step(a3, 10.0, 4.0, [mate(2, 4.0, 10.0)])
+    assert (r2.claims_striker, r3.claims_striker) == (True, False)   # the lower jersey
+    assert r2.best == r3.best == 2 and r2.striker == r3.striker == 2
+
+
+def test_simultaneous_claims_resolve_to_one_by_jersey():
+    team = Team([2, 3, 4])
+    team.alloc[3].claiming = team.alloc[4].claiming = True          # each missed the other's claim
+    team.alloc[3].claim_since = team.alloc[4].claim_since = 0.0
+    for k in range(1, 5):
+        team.step(0.3 * k, {2: 6.0, 3: 3.0, 4: 3.2})
+    assert team.strikers() == [3]
+    assert team.last[4].yielded_to == 3 or team.last[4].reason.endswith("strikes")
+
+
+def test_a_clearly_faster_claim_wins_a_conflict_whatever_the_jersey():
+    a = RoleAllocator(2)
+    a.claiming, a.claim_since = True, 0.0
+    r = step(a, 5.0, 6.0, [mate(5, 2.0, 5.0, claims=True, held=5.0)])
+    assert not r.claims_striker and r.yielded_to == 5
+
+
+def test_ball_rolling_from_one_to_the_other_hands_over_exactly_once_despite_noise():
+    team, rng = Team([2, 3]), random.Random(4)
+    changes, holder = 0, None
+    for k in range(200):                  # 60 s, robot 2's time to ball rises, robot 3's falls
+        now = 0.3 * k
+        f = k / 199
+        ttbs = {2: 2.0 + 8.0 * f + rng.gauss(0, 0.5), 3: 10.0 - 8.0 * f + rng.gauss(0, 0.5)}
+        team.step(now, {n: max(0.0, t) for n, t in ttbs.items()})
+        s = team.strikers()
+        assert len(s) <= 2
+        if len(s) == 1 and s[0] != holder:
+            changes += holder is not None
+            holder = s[0]
+    assert holder == 3 and changes == 1
+
+
+def test_no_flapping_under_noisy_equal_times():
+    team, rng = Team([2, 3, 4]), random.Random(9)
+    history = []
+    for k in range(300):
+        team.step(0.3 * k, {n: 4.0 + rng.gauss(0, 0.6) for n in (2, 3, 4)})
+        history.append(tuple(team.strikers()))
+    assert history[5:] == [history[5]] * len(history[5:])
+    assert len(history[5]) == 1
+
+
+def test_hysteresis_margin_and_minimum_hold_time():
+    a = RoleAllocator(3)
+    m = P.handoff_margin
+    # better, but by less than the margin: no challenge
+    r = step(a, 10.0, 5.0 - 0.8 * m, [mate(2, 5.0, 10.0, claims=True, held=10.0)])
+    assert not r.claims_striker and r.striker == 2
+    # better by more than the margin, but the claim is fresh: no challenge yet
+    a = RoleAllocator(3)
+    r = step(a, 10.0, 5.0 - 1.5 * m, [mate(2, 5.0, 10.0, claims=True, held=0.5 * P.min_hold_time)])
+    assert not r.claims_striker
+    # held long enough: challenge once faster for the challenge time, and the incumbent
+    # yields when it hears it
+    held = 1.5 * P.min_hold_time
+    r = step(a, 10.0, 5.0 - 1.5 * m, [mate(2, 5.0, 10.0, claims=True, held=held)])
+    assert not r.claims_striker
+    t = 10.0 + P.challenge_time + 0.01
+    r = step(a, t, 5.0 - 1.5 * m, [mate(2, 5.0, t, claims=True, held=held + P.challenge_time)])
+    assert r.claims_striker and r.reason.startswith("challenged")
+    inc = RoleAllocator(2)
+    inc.claiming, inc.claim_since = True, 0.0
+    r2 = step(inc, 10.1, 5.0, [mate(3, 5.0 - 1.5 * m, 10.1, claims=True, held=0.1)])
+    assert not r2.claims_striker and r2.yielded_to == 3
+
+
+def test_a_claim_lapses_when_not_refreshed():
+    for age, valid in ((P.claim_timeout - 0.05, True), (P.claim_timeout + 0.05, False)):
+        a = RoleAllocator(3)
+        r = step(a, 100.0, 8.0, [mate(2, 2.0, 100.0 - age, claims=True, held=30.0)])
+        assert r.claims_striker is (not valid)
+        assert r.striker == (2 if valid else 3)
+
+
+def test_lost_messages_two_strikers_then_one_when_they_hear_each_other():
+    team = Team([2, 3])
+    for k in range(10):
+        team.step(0.3 * k, {2: 3.0, 3: 4.0})
+    assert team.strikers() == [2]
+    cut = lambda s, r, now: now < 15.0           # nothing gets through for a while
+    for k in range(10, 50):
+        team.step(0.3 * k, {2: 3.0, 3: 4.0}, lost=cut)
+        if 2.7 + P.claim_timeout + 0.4 < 0.3 * k < 15.0:
+            assert team.strikers() == [2, 3]      # 3 saw 2's claim lapse and claimed
+    for k in range(50, 60):
+        team.step(0.3 * k, {2: 3.0, 3: 4.0})
+    assert team.strikers() == [2]                 # within the margin: the older claim keeps
+
+
+def test_a_fallen_striker_hands_the_ball_on():
+    team = Team([2, 3, 4])
+    for k in range(10):
+        team.step(0.3 * k, {2: 2.0, 3: 4.0, 4: 6.0})
+    assert team.strikers() == [2]
+    team.step(3.0, {2: 2.0 + P.fallen_penalty, 3: 4.0, 4: 6.0}, fallen={2})
+    assert team.last[2].claims_striker is False and team.last[2].reason == "dropped: fallen"
+    team.step(3.3, {2: 2.0 + P.fallen_penalty, 3: 4.0, 4: 6.0}, fallen={2})
+    assert team.strikers() == [3]
+
+
+def test_a_fallen_or_penalized_claimant_is_not_a_claim():
+    for kw in ({"fallen": True}, {"penalized": True}):
+        a = RoleAllocator(3)
+        r = step(a, 10.0, 5.0, [mate(2, 1.0, 10.0, claims=True, held=20.0, **kw)])
+        assert r.claims_striker and r.striker == 3
+
+
+def test_stale_teammates_are_absent_and_the_roles_shrink():
+    a = RoleAllocator(2)
+    fresh = [mate(3, 9.0, 100.0, x=-3.0), mate(4, 9.0, 100.0, x=-1.0)]
+    stale = [mate(5, 9.0, 100.0 - P.teammate_timeout - 1.0, x=-3.5)]
+    r = step(a, 100.0, 1.0, fresh + stale)
+    assert r.roles == {2: R.STRIKER, 3: R.DEFENDER, 4: R.SUPPORTER}
+
+
+def test_a_malformed_extra_is_ignored_and_reported():
+    errors = []
+    views = mate_views([mate(3, 2.0, 10.0, extra=b"T\x09garbage!!")], 10.0, 2, P, errors)
+    assert len(views) == 1 and views[0].claims is False and views[0].time_to_ball == 2.0
+    assert errors and "version" in errors[0]
+
+
+def test_goalie_and_own_messages_are_not_field_players():
+    views = mate_views([mate(1, 0.5, 10.0), mate(2, 0.5, 10.0), mate(3, 1.0, 10.0)], 10.0, 2, P)
+    assert [v.number for v in views] == [3]
+    with pytest.raises(ValueError, match="goalie"):
+        RoleAllocator(1)
+
+
+@pytest.mark.parametrize("n, expected", [
+    (1, ["striker"]), (2, ["striker", "defender"]), (3, ["striker", "defender", "supporter"]),
+    (4, ["striker", "defender", "supporter", "defender"]),
+    (5, ["striker", "defender", "supporter", "defender", "supporter"])])
+def test_roles_drop_in_the_documented_order(n, expected):
+    assert list(R.field_roles(n)) == expected
+
+
+def test_defenders_are_the_furthest_back_with_a_margin_for_the_current_defender():
+    a = RoleAllocator(2)
+    mates = [mate(3, 9.0, 10.0, x=-2.0, role="supporter"), mate(4, 9.0, 10.0, x=-1.8, role="defender"),
+             mate(5, 9.0, 10.0, x=0.5), mate(6, 9.0, 10.0, x=-3.0)]
+    r = step(a, 10.0, 1.0, mates, x=1.0)
+    assert r.roles[2] == R.STRIKER
+    assert {n for n, role in r.roles.items() if role == R.DEFENDER} == {4, 6}   # 4 keeps its role
+    assert r.roles[3] == r.roles[5] == R.SUPPORTER
+
+
+def test_penalized_self_has_no_role_and_no_claim():
+    a = RoleAllocator(2)
+    a.claiming = True
+    r = step(a, 1.0, math.inf, [mate(3, 2.0, 1.0)], penalized=True)
+    assert r.role == R.NONE and not r.claims_striker and r.reason == "dropped: penalized"
