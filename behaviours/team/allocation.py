@@ -43,6 +43,7 @@ class MateView(msgspec.Struct, frozen=True):
     number: int
     time_to_ball: float          # s, its claim strength, or its message's time to ball
     x: float                     # m, team frame
+    y: float = 0.0               # m, team frame
     role: str = R.NONE           # its announced role
     claims: bool = False         # a valid claim (fresh, not fallen, not penalized)
     held: float = 0.0            # s it has held its claim, as of now
@@ -50,6 +51,10 @@ class MateView(msgspec.Struct, frozen=True):
     penalized: bool = False
     age: float = 0.0             # s since its message arrived
     kick_target_team: tuple[float, float] | None = None
+
+    @property
+    def pose_xy(self) -> tuple[float, float]:
+        return (self.x, self.y)
 
 
 class SelfView(msgspec.Struct, frozen=True):
@@ -116,7 +121,7 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         if msg.fallen:
             ttb = max(ttb, params.fallen_penalty)
         out.append(MateView(number=msg.player_number, time_to_ball=ttb, x=msg.pose_team[0],
-                            role=msg.role, claims=claims, held=held, fallen=msg.fallen,
+                            y=msg.pose_team[1], role=msg.role, claims=claims, held=held, fallen=msg.fallen,
                             penalized=msg.penalized, age=age, kick_target_team=target))
     return out
 

@@ -1,0 +1,221 @@
+"""FieldPlayer: the decision of one field player (not the goalie), each camera frame.
+
+    decide(board) -> BehaviourOutput      on_event(event) -> None
+
+Game states:
+- INITIAL, STANDBY, SET, FINISHED: stand; penalized: stand (no claim, no role).
+- READY: walk to the READY pose of its slot (positions.ready_slots: the active field
+  players in jersey order; the lowest kicks off); a penalty kick: positions.penalty_kick_pose.
+- PLAYING: the role from the allocation (behaviours/team/allocation.py; the striker claim
+  goes out in the message's extra, claim_codec.py):
+    striker    strikes the ball towards the kick target (the opponent goal's centre; a
+               wing when an opponent presses near the ball in the own half), searches
+               when no ball is known;
+    supporter  positions.supporter_position, away from teammates;
+    defender   positions.defender_position (side by side when there are two);
+  set plays (kick-in, goal kick, corner, pushing free kick): ours, the striker (the
+  fastest) takes it; theirs, the striker forms the wall (positions.set_play_wall_position)
+  and everyone keeps the rules' distance plus a margin; a penalty kick in PLAYING: the
+  kicker strikes, everyone else holds the penalty-kick positions; fallen: stand (the
+  motion's safety skill gets up).
+
+The skills and head angles come through behaviours/team/seam.py (Skills, HeadPolicy);
+without them the minimal local ones (local_skills.py) are used. Light: plain floats, one
+claim decoded per new teammate message, no numpy.
+"""
+from __future__ import annotations
+
+import math
+
+from behaviours.team import positions as pos
+from behaviours.team import roles as R
+from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
+from behaviours.team.claim_codec import TeamClaim, encode_claim
+from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
+from behaviours.team.local_skills import LocalHead, LocalSkills
+from behaviours.team.params import TeamParams
+from behaviours.team.seam import HeadPolicy, Skills
+from behaviours.team.time_to_ball import time_to_ball
+from field.presets import RulePreset, preset as rule_preset
+from gamecontroller.wire import GameState, SetPlay
+from robots.motion.request import MotionRequest
+from robots.representations import BehaviourOutput, Blackboard, Decision, GameEvent, TeamIntent
+
+STAND = MotionRequest(kind="stand")
+FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
+_STATE_NAMES = {s: s.name.lower() for s in GameState}
+
+
+class FieldPlayer:
+    def __init__(self, number: int, params: TeamParams = TeamParams(), rules: RulePreset | None = None,
+                 skills: Skills | None = None, head: HeadPolicy | None = None,
+                 head_params: FieldHeadParams = FieldHeadParams()) -> None:
+        self.number = number
+        self.params = params
+        self.rules = rules or rule_preset("current")
+        self.dims = self.rules.field
+        self.skills: Skills = skills if skills is not None else LocalSkills(self.dims, params)
+        self.head: HeadPolicy = head if head is not None else LocalHead()
+        self.head_action = FieldHeadAction(head_params)
+        self.allocator = RoleAllocator(number, params)
+        self._sent_claim = False
+        self._last_role = R.NONE
+        self.extra_errors: list[str] = []
+
+    # ------------------------------------------------------------------ events
+
+    def on_event(self, event: GameEvent) -> None:
+        if event.kind in ("penalized", "fallen"):
+            self.allocator.drop_claim()
+
+    # ------------------------------------------------------------------ decision
+
+    def decide(self, board: Blackboard) -> BehaviourOutput:
+        p, game, est, now = self.params, board.game, board.estimate, board.sim_time
+        pose = est.pose.pose_team
+        ball_seen = est.ball.valid and est.ball.team is not None and est.ball.age <= p.ball_age_limit
+        ball = est.ball.team if ball_seen else est.team_ball.team
+        opponents = self._opponents(pose, est.robots)
+        target = self._kick_target(ball, opponents)
+        penalized = game.penalized
+        ttb = time_to_ball(pose, ball, target, p, fallen=est.fallen, penalized=penalized, ball_seen=ball_seen)
+        errors: list[str] = []
+        mates = mate_views(board.teammates.values(), now, self.number, p, errors)
+        if errors:
+            self.extra_errors = errors[-4:]
+        state = game.state
+        playing = state == GameState.PLAYING
+        if playing:
+            alloc = self.allocator.step(now, SelfView(self.number, ttb, pose[0] if pose else 0.0,
+                                                      self.allocator.role, est.fallen, penalized), mates)
+            role = alloc.role
+        else:
+            self.allocator.drop_claim()
+            alloc = None
+            role = R.NONE if penalized else self._ready_role(mates)
+        sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
+        claims = alloc.claims_striker if alloc is not None else False
+        urgent = claims != self._sent_claim or role != self._last_role
+        self._sent_claim, self._last_role = claims, role
+        finite_ttb = min(ttb, p.time_to_ball_cap)
+        extra = encode_claim(TeamClaim(claims_striker=claims, strength=finite_ttb,
+                                       held=alloc.claim_held if alloc is not None else 0.0,
+                                       kick_target_team=target if role == R.STRIKER else None))
+        values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
+        if alloc is not None:
+            values.update(striker=alloc.striker if alloc.striker is not None else 0,
+                          best=alloc.best if alloc.best is not None else 0,
+                          yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
+                          reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
+                          claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
+        if self.extra_errors:
+            values["extra_error"] = self.extra_errors[-1]
+        return BehaviourOutput(
+            motion=motion, head=self.head.head(board, head_name),
+            intent=TeamIntent(role=role, intention=intention, time_to_ball=finite_ttb, extra=extra,
+                              urgent=urgent),
+            decision=Decision(role=role, state=_STATE_NAMES.get(state, str(state)), sub_state=sub,
+                              head_action=head_name, values=values))
+
+    # ------------------------------------------------------------------ acting
+
+    def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb):
+        game, p, dims = board.game, self.params, self.dims
+        if game.penalized:
+            return "penalized", STAND, "none"
+        if state == GameState.READY:
+            slot = self._ready_slot(mates)
+            if game.set_play == SetPlay.PENALTY_KICK:
+                goal = pos.penalty_kick_pose(slot, game.our_kick_off, dims, p)
+            else:
+                goal = pos.ready_pose(slot, game.our_kick_off, dims)
+            return "ready_position", self.skills.walk_to_point(board, goal, 1.0, True, True), "walk"
+        if state != GameState.PLAYING:
+            return "stand", STAND, "none"
+        if board.estimate.fallen:
+            return "fallen", STAND, "none"
+        set_play = game.set_play
+        theirs = set_play != SetPlay.NONE and not game.our_kick_off
+        if set_play == SetPlay.PENALTY_KICK and not (role == R.STRIKER and game.our_kick_off):
+            slot = self._ready_slot(mates)
+            if game.our_kick_off:
+                slot = max(1, slot)          # slot 0 is the kicker's
+            goal = pos.penalty_kick_pose(slot, game.our_kick_off, dims, p)
+            return "penalty_kick_hold", self.skills.walk_to_point(board, goal, 0.6, True, True), "walk"
+        if role == R.STRIKER:
+            if ball is None:
+                return "search", self.skills.search(board), "search"
+            if theirs and set_play in FREE_KICKS:
+                goal = pos.set_play_wall_position(ball, dims, p, self.rules.game.set_play_defender_distance)
+                return "set_play_wall", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
+            return "strike", self.skills.strike(board, target), "kick"
+        ball_or_centre = ball if ball is not None else (0.0, 0.0)
+        if role == R.DEFENDER:
+            defenders = sorted([m.number for m in mates if alloc is not None and alloc.roles.get(m.number) == R.DEFENDER]
+                               + [self.number])
+            goal = pos.defender_position(ball_or_centre, dims, p, defenders.index(self.number), len(defenders))
+            sub, intention = "defend", "defend"
+        else:
+            striker_xy = self._striker_xy(alloc, mates, pose)
+            goal = pos.supporter_position(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
+            sub, intention = "support", "walk"
+        others = [m.pose_xy for m in mates]
+        spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
+        goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
+        if theirs and set_play in FREE_KICKS and ball is not None:
+            kept = pos.keep_away_from_ball(goal[:2], ball, dims, p,
+                                           self.rules.game.set_play_defender_distance + p.set_play_extra_distance)
+            goal = (kept[0], kept[1], pos.facing(kept, ball))
+            sub = "set_play_keep_away"
+        return sub, self.skills.walk_to_point(board, goal, 0.8, True, True), intention
+
+    # ------------------------------------------------------------------ helpers
+
+    def _ready_slot(self, mates) -> int:
+        active = [m.number for m in mates if not m.penalized] + [self.number]
+        return pos.ready_slots(active)[self.number]
+
+    def _ready_role(self, mates) -> str:
+        active = [m.number for m in mates if not m.penalized] + [self.number]
+        roles = R.field_roles(len(active))
+        return roles[pos.ready_slots(active)[self.number]]
+
+    def _striker_xy(self, alloc, mates, pose):
+        if alloc is None or alloc.striker is None:
+            return None
+        if alloc.striker == self.number:
+            return pose[:2] if pose else None
+        for m in mates:
+            if m.number == alloc.striker:
+                return m.pose_xy
+        return None
+
+    def _opponents(self, pose, robots):
+        if pose is None:
+            return []
+        return pos.obstacles_team(pose, [r.rel for r in robots if r.side == "opponent"])
+
+    def _kick_target(self, ball, opponents) -> tuple[float, float]:
+        """The opponent goal's centre; from the own half with an opponent pressing near the
+        ball, the wing on the ball's side at the halfway line (clear it away from the goal)."""
+        dims, p = self.dims, self.params
+        if ball is not None and ball[0] < 0.0:
+            for ox, oy in opponents:
+                if math.hypot(ox - ball[0], oy - ball[1]) < p.wing_clear_pressure:
+                    return (0.0, math.copysign(dims.half_width - 0.5, ball[1] if ball[1] != 0.0 else 1.0))
+        return pos.opponent_goal(dims)
+
+    def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
+        est = board.estimate
+        enemy = math.inf
+        if ball is not None:
+            for ox, oy in opponents:
+                enemy = min(enemy, math.hypot(ox - ball[0], oy - ball[1]))
+        near = False
+        if role == R.STRIKER and est.ball.rel is not None:
+            near = math.hypot(*est.ball.rel) < self.params.striker_track_distance
+        return self.head_action.choose(
+            lost=est.pose.is_lost or pose is None, ball_seen=ball_seen,
+            balls_visible_to_team=est.team_ball.balls_visible_to_team, enemy_ball_distance=enemy,
+            striker_near_ball=near, ball_on_our_side=ball is not None and ball[0] < 0.0)

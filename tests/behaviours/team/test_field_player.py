@@ -1,0 +1,149 @@
+"""FieldPlayer on hand-built blackboards: roles, the claim in its message, set plays,
+penalized and READY, robots exchanging messages."""
+import math
+
+import msgspec
+import pytest
+
+from behaviours.team.claim_codec import decode_claim
+from behaviours.team.field_player import FieldPlayer
+from behaviours.team.params import TeamParams
+from behaviours.team import positions as pos
+from field.presets import preset
+from gamecontroller.wire import GameState, SetPlay
+from robots.comm.team_message import TeamMessage
+from robots.representations import (BallModel, Blackboard, Estimate, GameEvent, GameInfo, PoseModel,
+                                    RobotObstacle, TeamBallModel, Teammate)
+
+RULES = preset("current")
+
+
+def board(number, pose, ball_team=None, now=10.0, state=GameState.PLAYING, **game):
+    b = Blackboard(number, 7)
+    b.sim_time = now
+    ball = BallModel()
+    if ball_team is not None:
+        dx, dy = ball_team[0] - pose[0], ball_team[1] - pose[1]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        ball = BallModel(valid=True, seen=True, rel=(c * dx + s * dy, -s * dx + c * dy), team=ball_team, age=0.0)
+    b.estimate = Estimate(pose=PoseModel(pose_team=pose, std=(0.1, 0.1, 0.1), is_lost=False), ball=ball,
+                          team_ball=TeamBallModel(team=ball_team, balls_visible_to_team=1 if ball_team else 0))
+    b.game = GameInfo(state=state, **game)
+    return b
+
+
+def as_message(number, b, out):
+    est = b.estimate
+    return TeamMessage(player_number=number, team_number=7, pose_team=est.pose.pose_team,
+                       ball_team=est.ball.team or (0.0, 0.0), ball_valid=est.ball.valid, fallen=est.fallen,
+                       penalized=b.game.penalized, role=out.intent.role, time_to_ball=out.intent.time_to_ball,
+                       extra=out.intent.extra, sim_time=b.sim_time)
+
+
+def test_alone_it_strikes_and_claims_in_its_message():
+    fp = FieldPlayer(2, rules=RULES)
+    out = fp.decide(board(2, (-1.0, 0.0, 0.0), (0.0, 0.0)))
+    assert out.decision.role == "striker" and out.decision.sub_state == "strike"
+    assert out.intent.role == "striker" and out.intent.urgent
+    claim = decode_claim(out.intent.extra)
+    assert claim.claims_striker and claim.strength == pytest.approx(out.intent.time_to_ball, abs=0.01)
+    assert claim.kick_target_team == (RULES.field.half_length, 0.0)
+    assert out.motion.kind == "walk"
+    again = fp.decide(board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=10.03))
+    assert not again.intent.urgent                       # nothing changed for the team
+    msgspec.msgpack.encode(again)                        # the debug stream can carry it
+
+
+def test_kicks_when_the_ball_is_close_in_front():
+    out = FieldPlayer(2, rules=RULES).decide(board(2, (0.0, 0.0, 0.0), (0.15, 0.03)))
+    assert out.motion.kind == "kick" and out.motion.kick_foot == "left"
+
+
+def test_three_players_exchanging_messages_settle_on_one_striker_and_the_roles():
+    poses = {2: (-0.5, 0.2, 0.0), 3: (-2.5, 1.0, 0.0), 4: (-3.0, -1.0, 0.0)}
+    players = {n: FieldPlayer(n, rules=RULES) for n in poses}
+    heard = {n: {} for n in poses}
+    for k in range(20):
+        now = 10.0 + 0.03 * k
+        outs = {}
+        for n, fp in players.items():
+            b = board(n, poses[n], (0.5, 0.0), now=now)
+            b.teammates = dict(heard[n])
+            outs[n] = (b, fp.decide(b))
+        for n, (b, out) in outs.items():
+            for m in poses:
+                if m != n:
+                    heard[m][n] = Teammate(as_message(n, b, out), now)
+    roles = {n: out.decision.role for n, (_, out) in outs.items()}
+    assert roles == {2: "striker", 3: "supporter", 4: "defender"}
+    assert [n for n, (_, out) in outs.items() if decode_claim(out.intent.extra).claims_striker] == [2]
+    d = outs[4][1]
+    assert d.decision.sub_state == "defend" and d.decision.values["striker"] == 2
+
+
+def test_penalized_stands_without_role_or_claim():
+    fp = FieldPlayer(3, rules=RULES)
+    fp.decide(board(3, (-1.0, 0.0, 0.0), (0.0, 0.0)))
+    fp.on_event(GameEvent(kind="penalized", tick=1, sim_time=10.0))
+    out = fp.decide(board(3, (-1.0, 0.0, 0.0), (0.0, 0.0), penalized=True))
+    assert out.motion.kind == "stand" and out.intent.role == "none"
+    assert not decode_claim(out.intent.extra).claims_striker and out.intent.urgent
+
+
+def test_ready_walks_to_its_kick_off_slot():
+    fp = FieldPlayer(2, rules=RULES)
+    b = board(2, (-3.0, -2.0, 0.0), state=GameState.READY, our_kick_off=False)
+    out = fp.decide(b)
+    assert out.decision.sub_state == "ready_position" and out.motion.kind == "walk"
+    target = pos.ready_pose(0, False, RULES.field)
+    assert target[0] < -RULES.field.centre_circle_diameter / 2
+    assert not decode_claim(out.intent.extra).claims_striker
+
+
+@pytest.mark.parametrize("state", [GameState.INITIAL, GameState.SET, GameState.FINISHED, GameState.STANDBY])
+def test_stands_outside_ready_and_playing(state):
+    out = FieldPlayer(2, rules=RULES).decide(board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), state=state))
+    assert out.motion.kind == "stand" and out.decision.sub_state == "stand"
+
+
+def test_their_free_kick_the_striker_walls_at_the_rules_distance():
+    fp = FieldPlayer(2, rules=RULES)
+    b = board(2, (1.0, 2.0, 0.0), (1.5, 3.0), set_play=SetPlay.KICK_IN, our_kick_off=False)
+    out = fp.decide(b)
+    assert out.decision.sub_state == "set_play_wall" and out.intent.intention == "defend"
+
+
+def test_our_free_kick_the_striker_takes_it():
+    b = board(2, (1.0, 2.0, 0.0), (1.5, 3.0), set_play=SetPlay.KICK_IN, our_kick_off=True)
+    assert FieldPlayer(2, rules=RULES).decide(b).decision.sub_state == "strike"
+
+
+def test_clears_to_a_wing_under_pressure_in_the_own_half():
+    b = board(2, (-2.6, 0.5, 0.0), (-2.0, 0.5))
+    rel = (0.9, 0.0)   # an opponent 0.3 m beyond the ball
+    b.estimate = msgspec.structs.replace(b.estimate, robots=(RobotObstacle(rel=rel, side="opponent"),))
+    out = FieldPlayer(2, rules=RULES).decide(b)
+    target = decode_claim(out.intent.extra).kick_target_team
+    assert target[0] == pytest.approx(0.0) and target[1] > 2.0
+
+
+def test_no_ball_known_the_striker_searches_and_tracks():
+    out = FieldPlayer(2, rules=RULES).decide(board(2, (-1.0, 0.0, 0.0)))
+    assert out.decision.sub_state == "search" and out.decision.head_action == "track_ball"
+
+
+def test_a_teammates_malformed_extra_is_reported_not_fatal():
+    b = board(2, (-1.0, 0.0, 0.0), (0.0, 0.0))
+    b.teammates = {3: Teammate(TeamMessage(player_number=3, team_number=7, extra=b"T\x07bad bytes"), 9.9)}
+    out = FieldPlayer(2, rules=RULES).decide(b)
+    assert "version" in out.decision.values["extra_error"]
+
+
+def test_fallen_drops_the_claim_and_stands():
+    fp = FieldPlayer(2, rules=RULES)
+    fp.decide(board(2, (-1.0, 0.0, 0.0), (0.0, 0.0)))
+    b = board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=10.1)
+    b.estimate = msgspec.structs.replace(b.estimate, fallen=True)
+    out = fp.decide(b)
+    assert out.decision.sub_state == "fallen" and not decode_claim(out.intent.extra).claims_striker
+    assert out.intent.urgent
