@@ -5,7 +5,9 @@ robots.comm.team_message.MAX_EXTRA_BYTES = 54):
 
   tag      "T" (1)                 marks the team behaviour's extra
   version  u8                      1
-  flags    u8                      bit 0 claims striker, bit 1 kick target valid
+  flags    u8                      bit 0 claims striker, bit 1 kick target valid,
+                                   bit 2 the sender sees the ball in the own goal area (a
+                                   field player holds off: the goalie's to clear, seed 5.2)
   strength u16                     time to ball in 10 ms units; 65535: unknown
   held     u16                     s the claim has been held, 10 ms units, saturating
   target   i16, i16                kick target x, y in mm, team frame
@@ -30,7 +32,8 @@ assert SIZE <= MAX_EXTRA_BYTES
 
 _FLAG_CLAIM = 0x01
 _FLAG_TARGET = 0x02
-_KNOWN_FLAGS = _FLAG_CLAIM | _FLAG_TARGET
+_FLAG_BALL_IN_GOAL_AREA = 0x04
+_KNOWN_FLAGS = _FLAG_CLAIM | _FLAG_TARGET | _FLAG_BALL_IN_GOAL_AREA
 _TIME_UNIT = 0.01          # s per count
 _TIME_UNKNOWN = 0xFFFF
 _TIME_MAX = (_TIME_UNKNOWN - 1) * _TIME_UNIT   # 655.34 s
@@ -47,12 +50,14 @@ class TeamClaim(msgspec.Struct, frozen=True):
     strength: float = math.inf              # s, the claimant's time to ball; inf: unknown
     held: float = 0.0                        # s the claim has been held when sent
     kick_target_team: tuple[float, float] | None = None  # m, team frame
+    ball_in_own_goal_area: bool = False      # the sender holds off the ball: the goalie's
 
 
 def encode_claim(claim: TeamClaim) -> bytes:
     """The extra bytes of `claim`; ClaimCodecError for a value the layout cannot carry
     (NaN, a target off any pitch). Strength and held saturate at 655.34 s."""
-    flags = _FLAG_CLAIM if claim.claims_striker else 0
+    flags = (_FLAG_CLAIM if claim.claims_striker else 0) | \
+        (_FLAG_BALL_IN_GOAL_AREA if claim.ball_in_own_goal_area else 0)
     tx = ty = 0
     if claim.kick_target_team is not None:
         x, y = claim.kick_target_team
@@ -82,7 +87,8 @@ def decode_claim(extra: bytes) -> TeamClaim:
     target = (tx / _MM, ty / _MM) if flags & _FLAG_TARGET else None
     return TeamClaim(claims_striker=bool(flags & _FLAG_CLAIM),
                      strength=math.inf if strength == _TIME_UNKNOWN else strength * _TIME_UNIT,
-                     held=held * _TIME_UNIT, kick_target_team=target)
+                     held=held * _TIME_UNIT, kick_target_team=target,
+                     ball_in_own_goal_area=bool(flags & _FLAG_BALL_IN_GOAL_AREA))
 
 
 def read_claim(extra: bytes) -> tuple[TeamClaim | None, str]:

@@ -10,7 +10,8 @@ Game states:
   goes out in the message's extra, claim_codec.py):
     striker    strikes the ball towards the kick target (the opponent goal's centre; a
                wing when an opponent presses near the ball in the own half), searches
-               when no ball is known;
+               when no ball is known; a ball in (or at the edge of) the own goal area is
+               the goalie's: the striker holds at the area's edge and says so in its extra;
     supporter  positions.supporter_position, away from teammates;
     defender   positions.defender_position (side by side when there are two);
   set plays (kick-in, goal kick, corner, pushing free kick): ours, the striker (the
@@ -99,9 +100,11 @@ class FieldPlayer:
         urgent = claims != self._sent_claim or role != self._last_role
         self._sent_claim, self._last_role = claims, role
         finite_ttb = min(ttb, p.time_to_ball_cap)
+        in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
         extra = encode_claim(TeamClaim(claims_striker=claims, strength=finite_ttb,
                                        held=alloc.claim_held if alloc is not None else 0.0,
-                                       kick_target_team=target if role == R.STRIKER else None))
+                                       kick_target_team=target if role == R.STRIKER else None,
+                                       ball_in_own_goal_area=in_area))
         values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
         if alloc is not None:
             values.update(striker=alloc.striker if alloc.striker is not None else 0,
@@ -146,6 +149,10 @@ class FieldPlayer:
         if role == R.STRIKER:
             if ball is None:
                 return "search", self.skills.search(board), "search"
+            if pos.near_own_goal_area(ball, dims, p.goal_area_margin):
+                spot = pos.legal_target(ball, dims, p)
+                goal = (spot[0], spot[1], pos.facing(spot, ball))
+                return "hold_goal_area", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
             if theirs and set_play in FREE_KICKS:
                 goal = pos.set_play_wall_position(ball, dims, p, self.rules.game.set_play_defender_distance)
                 return "set_play_wall", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"

@@ -41,6 +41,13 @@ def out_of_own_goal_area(point: Point, dims: FieldDims, margin: float) -> Point:
     return (x, math.copysign(side, y if y != 0.0 else 1.0))
 
 
+def near_own_goal_area(point: Point, dims: FieldDims, margin: float) -> bool:
+    """Inside the own goal area grown by `margin`: a field player cannot reach a ball here
+    without entering the area (the goalie's, seed 5.2: the striker holds off)."""
+    return (point[0] < -dims.half_length + dims.goal_area_length + margin
+            and abs(point[1]) < dims.goal_area_width / 2.0 + margin)
+
+
 def legal_target(point: Point, dims: FieldDims, params: TeamParams) -> Point:
     """On the pitch (inside its lines by the margin) and outside the own goal area."""
     return out_of_own_goal_area(clip_to_pitch(point, dims, params.pitch_margin), dims,

@@ -99,6 +99,17 @@ class SendSnapshot(msgspec.Struct, frozen=True):
     penalized: bool = False
 
 
+def snapshot(intent, estimate, game) -> SendSnapshot:
+    """The snapshot of a robot's next message from its behaviour's TeamIntent, its Estimate
+    and its GameInfo (robots/representations.py): the runtime's one call before `step`.
+    The striker claim itself is in the behaviour's `extra`; the policy counts a robot whose
+    intent role is "striker" as the claimant (the behaviour flags a claim change urgent)."""
+    ball = estimate.ball
+    return SendSnapshot(role=intent.role, claims_striker=intent.role == "striker",
+                        ball_valid=ball.valid, ball_team=ball.team if ball.valid else None,
+                        fallen=estimate.fallen, penalized=game.penalized)
+
+
 class GameView(msgspec.Struct, frozen=True):
     """The GameInfo fields the policy reads (robots.representations.GameInfo has them)."""
     state: GameState = GameState.PLAYING

@@ -17,6 +17,11 @@ def test_round_trip_within_the_units():
     assert back.kick_target_team == pytest.approx((4.5, -0.42), abs=0.0005)
 
 
+def test_ball_in_goal_area_flag():
+    assert decode_claim(encode_claim(TeamClaim(ball_in_own_goal_area=True))).ball_in_own_goal_area
+    assert not decode_claim(encode_claim(TeamClaim())).ball_in_own_goal_area
+
+
 def test_unknown_strength_no_target_and_saturation():
     back = decode_claim(encode_claim(TeamClaim(strength=math.inf, held=1e5)))
     assert back.claims_striker is False and back.strength == math.inf

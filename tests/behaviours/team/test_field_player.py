@@ -147,3 +147,11 @@ def test_fallen_drops_the_claim_and_stands():
     out = fp.decide(b)
     assert out.decision.sub_state == "fallen" and not decode_claim(out.intent.extra).claims_striker
     assert out.intent.urgent
+
+
+def test_a_ball_in_the_own_goal_area_is_the_goalies():
+    dims = RULES.field
+    ball = (-dims.half_length + 0.3, 0.2)
+    out = FieldPlayer(2, rules=RULES).decide(board(2, (-3.0, 0.5, 3.0), ball))
+    assert out.decision.sub_state == "hold_goal_area"
+    assert decode_claim(out.intent.extra).ball_in_own_goal_area

@@ -6,7 +6,8 @@ from gamecontroller.wire import GameState
 from robots.comm.send_policy import (FixedIntervalPolicy, GameView, SendPolicyError, SendPolicyParams,
                                      SendSnapshot, TeamSendPolicy)
 from robots.comm.send_sim import SimConfig, simulate_team
-from robots.representations import GameInfo
+from robots.comm.send_policy import snapshot
+from robots.representations import BallModel, Estimate, GameInfo, TeamIntent
 
 
 def _playing(budget, secs=600, first_half=True):
@@ -122,3 +123,11 @@ def test_fixed_interval_policy_matches_todays_spacing():
     sends = [0.01 * k for k in range(1, 2001) if policy.step(0.01 * k, game)]
     assert sends[0] == pytest.approx(1.1, abs=0.011)
     assert [round(b - a, 2) for a, b in zip(sends, sends[1:])] == [5.5, 5.5, 5.5]
+
+
+def test_snapshot_from_the_behaviour_output_and_estimate():
+    est = Estimate(fallen=True, ball=BallModel(valid=True, team=(1.0, 2.0)))
+    snap = snapshot(TeamIntent(role="striker"), est, GameInfo(penalized=False))
+    assert snap == SendSnapshot(role="striker", claims_striker=True, ball_valid=True, ball_team=(1.0, 2.0),
+                                fallen=True, penalized=False)
+    assert snapshot(TeamIntent(role="defender"), Estimate(), GameInfo(penalized=True)).ball_team is None
