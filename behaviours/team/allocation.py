@@ -12,12 +12,15 @@ claim_codec.py; the others yield when they hear a better claim):
   `handoff_margin` s; within the margin the one held longer (by more than `hold_tie` s);
   then the lower jersey.
 - A claimant yields to a claim that wins against its own (two strikers who missed each
-  other's claims resolve as soon as one hears the other).
+  other's claims resolve as soon as one hears the other), and to a teammate that has been
+  faster by the margin for `anticipate_time` s (longer than a challenger waits): that one
+  is about to challenge, and under loss its claim may take seconds to arrive.
 - A robot without a claim challenges the winning claim only when it has been faster by the
   margin for `challenge_time` s and that claim has been held `min_hold_time` s (hysteresis:
   a margin, a hold time, and a persistence that noisy times to ball do not pass).
-- Nobody claims: the best robot by (time to ball, jersey) claims (a teammate counts as a
-  candidate only while its message is younger than `claim_timeout`); after `no_striker_grace`
+- Nobody claims: the best robot by (time to ball, jersey) claims (a teammate whose claim
+  lapsed is no candidate; one that did not claim counts while heard from within
+  `candidate_timeout`); after `no_striker_grace`
   s without any claim, any robot within the margin of the best claims too (the conflict
   resolves by the rule above), so differing information cannot leave the ball alone.
 
@@ -35,6 +38,7 @@ import msgspec
 from behaviours.team import roles as R
 from behaviours.team.claim_codec import read_claim
 from behaviours.team.params import TeamParams
+from behaviours.team.time_to_ball import time_to_ball
 from robots.representations import Teammate
 
 
@@ -46,6 +50,7 @@ class MateView(msgspec.Struct, frozen=True):
     y: float = 0.0               # m, team frame
     role: str = R.NONE           # its announced role
     claims: bool = False         # a valid claim (fresh, not fallen, not penalized)
+    claimed: bool = False        # its last message claimed (valid or lapsed)
     held: float = 0.0            # s it has held its claim, as of now
     fallen: bool = False
     penalized: bool = False
@@ -81,6 +86,7 @@ class _Claim(msgspec.Struct, frozen=True):
     number: int
     strength: float
     held: float
+    age: float = 0.0             # s since its message arrived
 
 
 def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
@@ -96,9 +102,17 @@ def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
 
 
 def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
-               params: TeamParams, errors: list[str] | None = None) -> list[MateView]:
+               params: TeamParams, errors: list[str] | None = None,
+               ball_team: tuple[float, float] | None = None,
+               target_team: tuple[float, float] | None = None) -> list[MateView]:
     """The field-player teammates heard from within `teammate_timeout`, their claims read
-    from `extra` (a malformed extra counts as no claim; its reason goes to `errors`)."""
+    from `extra` (a malformed extra counts as no claim; its reason goes to `errors`).
+
+    A teammate's time to ball is its claim's strength (or its message's time to ball); with
+    `ball_team` (this robot's own, freshly seen ball) and `target_team` it is instead
+    computed here from the teammate's reported pose and this ball: a rolling ball changes
+    who is nearest faster than messages arrive, and under loss a teammate's report can be
+    seconds old while its pose has moved little."""
     out = []
     for mate in teammates:
         msg = mate.message
@@ -118,10 +132,15 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
                       and not msg.fallen and not msg.penalized)
             held = claim.held + age
             target = claim.kick_target_team
+        if ball_team is not None and target_team is not None:
+            ttb = time_to_ball(msg.pose_team, ball_team, target_team, params, fallen=msg.fallen,
+                               penalized=msg.penalized,
+                               ball_seen=msg.ball_valid and msg.ball_age <= params.ball_age_limit)
         if msg.fallen:
             ttb = max(ttb, params.fallen_penalty)
         out.append(MateView(number=msg.player_number, time_to_ball=ttb, x=msg.pose_team[0],
-                            y=msg.pose_team[1], role=msg.role, claims=claims, held=held, fallen=msg.fallen,
+                            y=msg.pose_team[1], role=msg.role, claims=claims,
+                            claimed=claim is not None and claim.claims_striker, held=held, fallen=msg.fallen,
                             penalized=msg.penalized, age=age, kick_target_team=target))
     return out
 
@@ -138,6 +157,8 @@ class RoleAllocator:
         self.claim_since = 0.0
         self.no_claim_since: float | None = None   # s: since when no valid claim (own or heard) exists
         self.challenge_since: float | None = None  # s: since when this robot beats the winning claim
+        self.faster_since: float | None = None     # s: since when a teammate is clearly faster than this claimant
+        self.faster_number = 0
         self.role = R.NONE
 
     def drop_claim(self) -> None:
@@ -146,16 +167,17 @@ class RoleAllocator:
     def step(self, now: float, me: SelfView, mates: list[MateView]) -> Allocation:
         p = self.params
         eligible_self = not (me.penalized or me.fallen or me.time_to_ball == math.inf)
-        claims = [_Claim(m.number, m.time_to_ball, m.held) for m in mates if m.claims]
+        claims = [_Claim(m.number, m.time_to_ball, m.held, m.age) for m in mates if m.claims]
         yielded_to, reason = None, ""
         winner = None
         for c in claims:
             winner = c if winner is None else claim_winner(winner, c, p)
-        # a teammate whose last message is older than a claim's lifetime does not count as a
-        # candidate either: it may have fallen, been penalized or died since
+        # a teammate whose claim lapsed is no candidate either (it may have fallen, been
+        # penalized or died since); one that did not claim counts while heard from within
+        # `candidate_timeout` (a supporter sends rarely)
         candidates = [(m.time_to_ball, m.number) for m in mates
                       if not (m.fallen or m.penalized) and m.time_to_ball != math.inf
-                      and m.age <= p.claim_timeout]
+                      and (m.claims or (not m.claimed and m.age <= p.candidate_timeout))]
         if eligible_self:
             candidates.append((me.time_to_ball, self.number))
         best = min(candidates) if candidates else None
@@ -166,13 +188,20 @@ class RoleAllocator:
             self.claiming = False
         elif self.claiming:
             mine = _Claim(self.number, me.time_to_ball, now - self.claim_since)
+            faster = self._clearly_faster(now, me, mates)
             if winner is not None and claim_winner(mine, winner, p) is not mine:
                 self.claiming = False
                 yielded_to, reason = winner.number, "yielded to a better claim"
+            elif faster is not None:
+                self.claiming = False
+                yielded_to, reason = faster, "yielded: a teammate is clearly faster"
             else:
                 reason = "holding"
         elif winner is not None:
-            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
+            # the striker has walked towards the ball since its message: credit it with up to
+            # `claim_aging_cap` s of that, so a stale pose does not make it look slower
+            incumbent = max(0.0, winner.strength - min(winner.age, p.claim_aging_cap))
+            if me.time_to_ball + p.handoff_margin < incumbent and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:
@@ -205,9 +234,28 @@ class RoleAllocator:
         roles = self._field_roles(me, mates, striker)
         self.role = roles.get(self.number, R.NONE)
         return Allocation(role=self.role, claims_striker=self.claiming,
-                          claim_held=(now - self.claim_since) if self.claiming else 0.0,
+                          claim_held=max(0.0, now - self.claim_since) if self.claiming else 0.0,
                           striker=striker, yielded_to=yielded_to, reason=reason,
                           best=best[1] if best is not None else None, roles=roles)
+
+    def _clearly_faster(self, now: float, me: SelfView, mates: list[MateView]) -> int | None:
+        """The teammate (not claiming) that has been faster than this claimant by the margin
+        for `anticipate_time` s: it will challenge (its claim may be lost on the way), so the
+        claimant gives way without waiting to hear it."""
+        p = self.params
+        best = None
+        for m in mates:
+            if m.claims or m.fallen or m.penalized or m.claimed or m.age > p.candidate_timeout:
+                continue
+            if m.time_to_ball + p.handoff_margin < me.time_to_ball and \
+                    (best is None or (m.time_to_ball, m.number) < best):
+                best = (m.time_to_ball, m.number)
+        if best is None or now - self.claim_since < p.min_hold_time:
+            self.faster_since = None
+            return None
+        if self.faster_since is None or self.faster_number != best[1]:
+            self.faster_since, self.faster_number = now, best[1]
+        return best[1] if now - self.faster_since >= p.anticipate_time else None
 
     def _claim(self, now: float) -> None:
         self.claiming = True

@@ -46,6 +46,8 @@ def run(calls: int) -> dict:
     times = []
     for k in range(calls):
         b = boards[k % len(boards)]
+        b.sim_time = now = 10.0 + 0.03 * k   # time moves on; the messages stay recent
+        b.teammates = {n: Teammate(t.message, now - 0.5 * n) for n, t in b.teammates.items()}
         t0 = time.perf_counter_ns()
         fp.decide(b)
         times.append(time.perf_counter_ns() - t0)

@@ -60,7 +60,6 @@ class FieldPlayer:
         self.head_action = FieldHeadAction(head_params)
         self.allocator = RoleAllocator(number, params)
         self._sent_claim = False
-        self._last_role = R.NONE
         self.extra_errors: list[str] = []
 
     # ------------------------------------------------------------------ events
@@ -81,7 +80,8 @@ class FieldPlayer:
         penalized = game.penalized
         ttb = time_to_ball(pose, ball, target, p, fallen=est.fallen, penalized=penalized, ball_seen=ball_seen)
         errors: list[str] = []
-        mates = mate_views(board.teammates.values(), now, self.number, p, errors)
+        mates = mate_views(board.teammates.values(), now, self.number, p, errors,
+                           ball_team=ball if ball_seen else None, target_team=target)
         if errors:
             self.extra_errors = errors[-4:]
         state = game.state
@@ -97,8 +97,8 @@ class FieldPlayer:
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
-        urgent = claims != self._sent_claim or role != self._last_role
-        self._sent_claim, self._last_role = claims, role
+        urgent = claims != self._sent_claim          # a claim taken or given up: send soon
+        self._sent_claim = claims
         finite_ttb = min(ttb, p.time_to_ball_cap)
         in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
         extra = encode_claim(TeamClaim(claims_striker=claims, strength=finite_ttb,

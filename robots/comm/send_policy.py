@@ -19,15 +19,19 @@ step this robot's share of it is
 - weight: the robot claiming the striker role counts `striker_weight` times a field player
   (its claim must be refreshed before it lapses), a penalized robot `penalized_weight`.
 
-The rate fills a credit (at most `max_credit` messages). A change (role or striker claim,
-ball seen or lost, ball moved more than `ball_move_threshold`, fallen, penalized, or the
-behaviour's TeamIntent.urgent) is sent at once when a message's credit is there and
-`min_gap` has passed, leaving `urgent_credit` messages of credit; the urgent ones (claim, fallen, penalized, intent.urgent) may borrow
-one message ahead and are repeated `urgent_repeats` times, `urgent_repeat_after` s apart
-(under loss a single copy misses a teammate too often). Without a change the robot sends a heartbeat every `heartbeat_factor` /
-rate seconds. Outside the counted states (INITIAL, FINISHED) nothing is counted: a message
-every `uncounted_interval`. Without a budget (no GameController, a preset without one):
-changes at `min_gap`, heartbeats every `unbudgeted_interval`.
+The rate fills a credit (at most `max_credit` messages beyond `urgent_credit`). A change
+(role, striker claim, ball seen or lost, ball moved more than `ball_move_threshold`, fallen,
+penalized, or the behaviour's TeamIntent.urgent) is sent at once when `min_gap` has passed
+and a message's credit is there beyond `urgent_credit`. The urgent ones (striker claim,
+fallen, penalized, intent.urgent) may spend the kept credit and go `urgent_borrow` messages
+below zero, and are repeated `urgent_repeats` times, `urgent_repeat_after` s apart (under
+loss one copy misses a teammate too often); a fall or a penalty `fall_repeats` times,
+`fall_repeat_after` s apart, outside the credit (that robot is out of play and its claim
+must not linger; falls are rare, and the pace takes the copies out of the budget left).
+Without a change the robot sends a heartbeat every `heartbeat_factor` / rate seconds.
+Outside the counted states (INITIAL, FINISHED) nothing is counted: a message every
+`uncounted_interval`. Without a budget (no GameController, a preset without one): changes
+at `min_gap`, heartbeats every `unbudgeted_interval`.
 """
 from __future__ import annotations
 
@@ -57,12 +61,15 @@ class SendPolicyParams:
     min_gap: float = 0.4                # s between two messages of this robot
     max_credit: float = 3.0             # messages a robot may save up for a burst of changes
     urgent_credit: float = 1.0          # of it kept for urgent changes (others leave it)
+    urgent_borrow: float = 1.0          # messages an urgent change may go below zero credit
     striker_weight: float = 2.0         # the claiming striker's share against a field player's
     penalized_weight: float = 0.25
     heartbeat_factor: float = 1.2       # heartbeat interval in units of 1 / rate
     ball_move_threshold: float = 0.5    # m since the last message
     urgent_repeats: int = 1             # an urgent change is sent again this many times (loss)
     urgent_repeat_after: float = 1.0    # s after the previous copy
+    fall_repeats: int = 2               # a fall or a penalty is repeated more, whatever the credit
+    fall_repeat_after: float = 0.6      # s
     uncounted_interval: float = 2.0     # s, INITIAL and FINISHED
     unbudgeted_interval: float = 1.0    # s, no budget known
 
@@ -73,12 +80,15 @@ class SendPolicyParams:
                   ("lag_floor_per_player", self.lag_floor_per_player, 0, 100),
                   ("min_gap", self.min_gap, 0.0, 60.0), ("max_credit", self.max_credit, 1.0, 100.0),
                   ("urgent_credit", self.urgent_credit, 0.0, 100.0),
+                  ("urgent_borrow", self.urgent_borrow, 0.0, 100.0),
                   ("striker_weight", self.striker_weight, 0.1, 20.0),
                   ("penalized_weight", self.penalized_weight, 0.0, 20.0),
                   ("heartbeat_factor", self.heartbeat_factor, 1.0, 10.0),
                   ("ball_move_threshold", self.ball_move_threshold, 0.0, 20.0),
                   ("urgent_repeats", self.urgent_repeats, 0, 10),
                   ("urgent_repeat_after", self.urgent_repeat_after, 0.0, 60.0),
+                  ("fall_repeats", self.fall_repeats, 0, 10),
+                  ("fall_repeat_after", self.fall_repeat_after, 0.0, 60.0),
                   ("uncounted_interval", self.uncounted_interval, 0.01, 600.0),
                   ("unbudgeted_interval", self.unbudgeted_interval, 0.01, 600.0),
                   ("half_duration", self.half_duration, 1.0, 1e5))
@@ -133,6 +143,7 @@ class TeamSendPolicy:
         self.sent = 0
         self.rate = 0.0                   # messages/s this robot may send now (for the debug stream)
         self.repeats_left = 0
+        self.repeat_after = params.urgent_repeat_after
         self.last_reason = ""
 
     def step(self, now: float, game, snapshot: SendSnapshot, urgent: bool = False) -> bool:
@@ -166,12 +177,21 @@ class TeamSendPolicy:
         self.credit = min(p.max_credit + p.urgent_credit, self.credit + rate * dt)
         if since < p.min_gap:
             return False
-        if urgent_change and self.credit >= 0.0:
-            self.repeats_left = p.urgent_repeats
+        if urgent_change and self.credit >= -p.urgent_borrow:
+            last = self.sent_snapshot
+            out_of_play = (snapshot.fallen or snapshot.penalized) and \
+                (last is None or not (last.fallen or last.penalized))
+            falling = out_of_play or (self.repeats_left > 0 and self.repeat_after == p.fall_repeat_after)
+            self.repeats_left = max(self.repeats_left, p.urgent_repeats, p.fall_repeats if out_of_play else 0)
+            self.repeat_after = p.fall_repeat_after if falling else p.urgent_repeat_after
             return self._send(now, snapshot, "urgent change")
-        if self.repeats_left > 0 and since >= p.urgent_repeat_after and self.credit >= 0.0:
-            self.repeats_left -= 1
-            return self._send(now, snapshot, "urgent repeat")
+        if self.repeats_left > 0 and since >= self.repeat_after:
+            if self.repeat_after == p.fall_repeat_after:   # a fall's copies: outside the credit
+                self.repeats_left -= 1
+                return self._send(now, snapshot, "fall repeat", 0.0)
+            if self.credit >= -p.urgent_borrow:
+                self.repeats_left -= 1
+                return self._send(now, snapshot, "urgent repeat")
         spare = self.credit - p.urgent_credit
         if change and spare >= 1.0:
             return self._send(now, snapshot, "change")
@@ -184,9 +204,9 @@ class TeamSendPolicy:
         last = self.sent_snapshot
         if last is None:
             return True, True
-        urgent = (snap.claims_striker != last.claims_striker or snap.role != last.role
+        urgent = (snap.claims_striker != last.claims_striker
                   or snap.fallen != last.fallen or snap.penalized != last.penalized)
-        if urgent or snap.ball_valid != last.ball_valid:
+        if urgent or snap.ball_valid != last.ball_valid or snap.role != last.role:
             return True, urgent
         if snap.ball_team is not None and last.ball_team is not None:
             moved = math.hypot(snap.ball_team[0] - last.ball_team[0], snap.ball_team[1] - last.ball_team[1])

@@ -60,14 +60,32 @@ def test_an_urgent_change_goes_out_within_the_min_gap_when_credit_is_there():
     assert policy.last_reason == "urgent change"
 
 
+def _reasons(policy, snaps, seconds, t0=0.0, game=None):
+    game = game or _playing(1000)
+    out = []
+    for k in range(1, int(seconds * 100)):
+        t = t0 + 0.01 * k
+        if policy.step(t, game, snaps(t)):
+            out.append((round(t, 2), policy.last_reason))
+    return out
+
+
 def test_urgent_changes_are_repeated_once():
     policy = TeamSendPolicy(SendPolicyParams(urgent_repeats=1, urgent_repeat_after=1.0))
-    game = _playing(1000)
-    reasons = []
-    for k in range(1, 200):               # 2 s
-        if policy.step(0.01 * k, game, SendSnapshot(fallen=True)):
-            reasons.append(policy.last_reason)
-    assert reasons[:2] == ["urgent change", "urgent repeat"]
+    _reasons(policy, lambda t: SendSnapshot(), 20.0)                  # settled, credit full
+    sent = _reasons(policy, lambda t: SendSnapshot(role="striker", claims_striker=True), 2.5, t0=20.0)
+    assert [r for _, r in sent[:2]] == ["urgent change", "urgent repeat"]
+    assert sent[1][0] - sent[0][0] == pytest.approx(1.0, abs=0.02)
+
+
+def test_a_fall_is_repeated_outside_the_credit():
+    p = SendPolicyParams(fall_repeats=2, fall_repeat_after=0.6, urgent_repeats=1)
+    policy = TeamSendPolicy(p)
+    _reasons(policy, lambda t: SendSnapshot(role="striker", claims_striker=True), 20.0)
+    policy.credit = -p.urgent_borrow            # spent: a heartbeat or change would wait
+    sent = _reasons(policy, lambda t: SendSnapshot(fallen=True), 2.0, t0=20.0)
+    assert [r for _, r in sent] == ["urgent change", "fall repeat", "fall repeat"]
+    assert policy.credit < 0.0                  # the copies did not cost credit beyond the change
 
 
 def test_heartbeat_interval_follows_the_budget_left_over_the_time_left():
