@@ -1,15 +1,20 @@
 """The rUNSWift 2012 team (the default behaviour): jersey 1 (or a robot whose role is fixed
 to goalie) runs the seed's goalie (behaviours/goalie/, seed chapter 5); the field players
-run the team's field-player behaviour.
+run the team's field player (behaviours/team/: role allocation, striker handoff,
+positions), both on the same shared skills (behaviours/skills/).
 
-Parameters: `[behaviour.goalie]` (behaviours.goalie.params.GoalieParams)."""
+Parameters: `[behaviour.goalie]` (behaviours.goalie.params.GoalieParams) and
+`[behaviour.team]` (behaviours.team.params.TeamParams)."""
 from __future__ import annotations
 
 from behaviours.goalie import Goalie, GoalieParams
 from behaviours.registry import BehaviourContext, register, register_params
-from behaviours.simple import SimpleBehaviour
+from behaviours.team.field_player import FieldPlayer
+from behaviours.team.params import TeamParams
+from behaviours.team.shared_skills import SharedHead, SharedSkills
 
 register_params("goalie", GoalieParams)
+register_params("team", TeamParams)
 
 GOALIE_NUMBER = 1
 
@@ -22,4 +27,6 @@ def is_goalie(context: BehaviourContext) -> bool:
 def build(context: BehaviourContext):
     if is_goalie(context):
         return Goalie(context.section("goalie"), context.rules.field)
-    return SimpleBehaviour(context.players, context.section("simple"), context.rules)
+    params = context.section("team")
+    return FieldPlayer(context.player_number, params, context.rules, skills=SharedSkills(params),
+                       head=SharedHead(), fixed_role=context.role)

@@ -27,25 +27,22 @@ from match.messages import RobotHello, encode as encode_message
 from match.recording.schemas import BehaviourChange, RobotDebug, encode_msgpack
 from match.zenoh_session import config as session_config
 from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame
-from robots.runtime import RobotRuntime, TeamSendPolicy
+from robots.comm.send_policy import FixedIntervalPolicy, SendPolicyParams, TeamSendPolicy
+from robots.runtime import RobotRuntime
 
 DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (DESIGN.md key space)
 DEFAULT_IDLE_TIMEOUT = 60.0  # s without input after the first frame: the match is gone
-MIN_AUTO_INTERVAL = 0.5      # s: an automatic send interval never exceeds 2 Hz a robot
 INPUT_KINDS = ("team", "gc", "sensors", "stop")   # robot/<team>/<n>/in/<kind>
 
 
-def team_send_policy(number: int, players: int, interval: float, budget: int | None,
-                     game_time: float) -> TeamSendPolicy:
-    """Every `interval` s, or (interval 0) spread the team's budget over the game with a 10 %
-    reserve; players of a team are staggered across the interval."""
-    if interval <= 0.0:
-        if budget is None:
-            interval = 1.0
-        else:
-            interval = max(MIN_AUTO_INTERVAL, players * game_time / (0.9 * max(1, budget)))
-    ticks = max(1, round(interval / CONTROL_DT))
-    return TeamSendPolicy(interval_ticks=ticks, phase_ticks=((number - 1) * ticks) // max(1, players))
+def team_send_policy(number: int, players: int, interval: float, budget: int | None, game_time: float):
+    """With `interval` > 0, every `interval` s (players of a team staggered across it);
+    with 0, robots/comm/send_policy.py: changes a teammate acts on at once, the rest paced
+    by the team's budget left over the game time left, a reserve kept for the end."""
+    if interval > 0.0:
+        return FixedIntervalPolicy(interval, phase=(number - 1) * interval / max(1, players))
+    return TeamSendPolicy(SendPolicyParams(players=players, budget_total=budget,
+                                           half_duration=max(1.0, game_time / 2.0)))
 
 
 def build_behaviour(args: argparse.Namespace):

@@ -28,6 +28,7 @@ from typing import Any, Protocol
 
 from gamecontroller import wire
 from robots.comm import team_message
+from robots.comm.send_policy import SendPolicyParams, SendSnapshot, TeamSendPolicy, snapshot
 from robots.comm.team_message import TeamMessage, TeamMessageError
 from robots.game_info import game_info_from_packet
 from robots.interface import CAMERA_EVERY_TICKS, CONTROL_DT, ActuatorFrame, SensorFrame
@@ -64,17 +65,9 @@ class Behaviour(Protocol):
     def on_event(self, event: GameEvent) -> None: ...
 
 
-@dataclass(frozen=True)
-class TeamSendPolicy:
-    """Send every `interval_ticks`, player `phase_ticks` into the interval, while the
-    GameController says budget is left."""
-    interval_ticks: int = 100
-    phase_ticks: int = 0
-
-    def due(self, tick: int, game: GameInfo) -> bool:
-        if game.message_budget is not None and game.have_packet and game.message_budget <= 0:
-            return False
-        return (tick - self.phase_ticks) % self.interval_ticks == 0
+class SendPolicy(Protocol):
+    """When to send the team message (robots/comm/send_policy.py): True sends it now."""
+    def step(self, now: float, game: GameInfo, snapshot: SendSnapshot, urgent: bool = False) -> bool: ...
 
 
 @dataclass
@@ -95,7 +88,7 @@ _DECISION_FIELDS = ("role", "state", "sub_state", "head_action")
 class RobotRuntime:
     def __init__(self, player_number: int, team_number: int, sensing: SensingStage,
                  behaviour: Behaviour, motion: MotionStage,
-                 send_policy: TeamSendPolicy = TeamSendPolicy(), camera_phase: int = 0,
+                 send_policy: SendPolicy | None = None, camera_phase: int = 0,
                  teammate_timeout: float = 5.0):
         """`camera_phase`: the tick phase of this robot's camera frames
         (robots.interface.camera_phase), on which the behaviour runs; `teammate_timeout`:
@@ -103,7 +96,7 @@ class RobotRuntime:
         self.sensing = sensing
         self.behaviour = behaviour
         self.motion = motion
-        self.send_policy = send_policy
+        self.send_policy = send_policy if send_policy is not None else TeamSendPolicy(SendPolicyParams())
         self.board = Blackboard(player_number=player_number, team_number=team_number,
                                 teammate_timeout=teammate_timeout)
         self.output = BehaviourOutput()
@@ -132,7 +125,8 @@ class RobotRuntime:
             self._decide()
         output = self.output
         team_out = []
-        if self.send_policy.due(tick, board.game):
+        game = board.game
+        if self.send_policy.step(board.sim_time, game, snapshot(output.intent, estimate, game), output.intent.urgent):
             team_out.append(self._team_message(sensor))
         out = self.motion.step(output.motion, sensor, estimate.body, CONTROL_DT)
         self._odometry = out.odometry_delta

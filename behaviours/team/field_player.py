@@ -50,8 +50,11 @@ _STATE_NAMES = {s: s.name.lower() for s in GameState}
 class FieldPlayer:
     def __init__(self, number: int, params: TeamParams = TeamParams(), rules: RulePreset | None = None,
                  skills: Skills | None = None, head: HeadPolicy | None = None,
-                 head_params: FieldHeadParams = FieldHeadParams()) -> None:
+                 head_params: FieldHeadParams = FieldHeadParams(), fixed_role: str = "") -> None:
+        """`fixed_role` (scenarios): play this role in PLAYING whatever the allocation says
+        (the allocation still runs, so the claims in the messages stay true)."""
         self.number = number
+        self.fixed_role = fixed_role
         self.params = params
         self.rules = rules or rule_preset("current")
         self.dims = self.rules.field
@@ -89,7 +92,7 @@ class FieldPlayer:
         if playing:
             alloc = self.allocator.step(now, SelfView(self.number, ttb, pose[0] if pose else 0.0,
                                                       self.allocator.role, est.fallen, penalized), mates)
-            role = alloc.role
+            role = self.fixed_role or alloc.role
         else:
             self.allocator.drop_claim()
             alloc = None

@@ -9,7 +9,8 @@ from robots.comm.team_message import TeamMessage
 from robots.interface import ActuatorFrame, SensorFrame
 from robots.motion.engine import MotionEngine
 from robots.nao.poses import STAND
-from robots.runtime import RobotRuntime, TeamSendPolicy
+from robots.comm.send_policy import FixedIntervalPolicy
+from robots.runtime import RobotRuntime
 from robots.runtime_stages import BodySensing, EngineMotion, StandMotion
 
 TEAM = 5
@@ -29,7 +30,8 @@ def _packet(state=wire.GameState.PLAYING, penalty=wire.Penalty.NONE, budget=1200
     return wire.encode_game_control_data(wire.GameControlData(state=state, teams=teams))
 
 
-def _runtime(motion=None, policy=TeamSendPolicy(interval_ticks=10, phase_ticks=0)) -> RobotRuntime:
+def _runtime(motion=None, policy=None) -> RobotRuntime:
+    policy = policy or FixedIntervalPolicy(0.1)
     return RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(),
                         behaviour=SimpleBehaviour(players=3), motion=motion or EngineMotion(MotionEngine()),
                         send_policy=policy)
@@ -69,7 +71,7 @@ def test_teammate_messages_are_read_and_garbage_is_counted():
 
 
 def test_team_messages_follow_the_send_policy_and_stop_when_the_budget_is_spent():
-    rt = _runtime(policy=TeamSendPolicy(interval_ticks=10, phase_ticks=3))
+    rt = _runtime(policy=FixedIntervalPolicy(0.1, phase=0.03))
     sent_at = [t for t in range(40) if rt.step(_sensor(t), [], None)[1]]
     assert sent_at == [3, 13, 23, 33]
     _, out, _ = rt.step(_sensor(43), [], None)
@@ -273,7 +275,7 @@ def test_the_behaviours_intent_and_extra_bytes_go_into_the_team_message():
     b = _Scripted([BehaviourOutput(intent=TeamIntent(role="striker", intention="kick", time_to_ball=2.5,
                                                      extra=b"\x01claim"))])
     rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=b, motion=StandMotion(),
-                      send_policy=TeamSendPolicy(interval_ticks=1))
+                      send_policy=FixedIntervalPolicy(0.01))
     _, out, _ = rt.step(_sensor(0), [], None)
     msg = team_message.decode(out[0])
     assert (msg.role, msg.intention, msg.extra) == ("striker", "kick", b"\x01claim")

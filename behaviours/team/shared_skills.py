@@ -1,0 +1,51 @@
+"""The shared skills (behaviours/skills/) and head skills as the field player's Skills and
+HeadPolicy (behaviours/team/seam.py): the same walkToPoint, Striker skill and head
+skills the goalie uses, so a field player and the goalie walk, kick and look alike."""
+from __future__ import annotations
+
+from behaviours.skills import head as head_skills
+from behaviours.skills.search import search_for_ball
+from behaviours.skills.striker import striker
+from behaviours.skills.walk import walk_to_point
+from behaviours.team.params import TeamParams
+from robots.motion.request import MotionRequest
+from robots.representations import Blackboard, HeadRequest
+
+
+class SharedSkills:
+    def __init__(self, params: TeamParams = TeamParams()) -> None:
+        self.params = params
+
+    def walk_to_point(self, board: Blackboard, target_team, urgency: float = 1.0,
+                      keep_facing: bool = False, use_avoidance: bool = True) -> MotionRequest:
+        """keep_facing: face the ball while walking (walkToPoint's keepFacing); with
+        avoidance, the teammates' reported positions are obstacles beside the robot
+        filter's tracks."""
+        mates: tuple = ()
+        if use_avoidance:
+            mates = tuple(tuple(t.message.pose_team[:2]) for t in board.present_teammates())
+        return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
+                             keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
+
+    def strike(self, board: Blackboard, target_team) -> MotionRequest:
+        return striker(board, tuple(target_team)).motion
+
+    def search(self, board: Blackboard) -> MotionRequest:
+        return search_for_ball(board, board.estimate.team_ball.team)
+
+
+class SharedHead:
+    """trackBall and localise (seed 5.8's head skills); localise sweeps on its own clock."""
+
+    def __init__(self) -> None:
+        self._localise_since: float | None = None
+
+    def head(self, board: Blackboard, action: str) -> HeadRequest | None:
+        if action == "localise":
+            if self._localise_since is None:
+                self._localise_since = board.sim_time
+            return head_skills.localise(board.sim_time - self._localise_since)
+        self._localise_since = None
+        if action == "track_ball":
+            return head_skills.track_ball(board)
+        return None
