@@ -294,6 +294,7 @@ def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:
         sim_time=sim_time, team=team, number=board.player_number, role=decision.role or out.intent.role,
         behaviour_state=decision.state, sub_state=decision.sub_state, head_action=decision.head_action,
         intention=out.intent.intention, decision=dict(decision.values), changes=changes,
+        time_to_ball=out.intent.time_to_ball, fallen=est.fallen, penalized=board.game.penalized,
         pose_field_belief=pose,
         pose_uncertainty_m=max(est.pose.std[0], est.pose.std[1]) if pose is not None else None,
         ball_field_belief=ball, ball_age_s=est.ball.age if ball is not None else None,

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import msgspec
 
+from behaviours.team.metrics import RoleSample, team_play_metrics
+
 SAVE_WINDOW = 4.0        # s after the dive without a goal against: saved
 SHOT_SPEED = 0.3         # m/s toward the goal line: a shot, not a drifting ball
 BALL_DECELERATION = 0.4  # m/s^2, the carpet (seed 5.7.1: a = 400 mm/s^2)
@@ -38,6 +40,11 @@ class TeamBehaviourFigures(msgspec.Struct, frozen=True):
     own_goals: int                         # goals this team scored into its own goal
     falls_per_robot_minute: float          # falls in PLAYING per robot-minute of PLAYING
     penalized_share: float                 # robot time penalized / robot time in the match
+    no_striker_share: float = 0.0          # of PLAYING time (behaviours/team/metrics.py)
+    multi_striker_share: float = 0.0       # two or more strikers at once
+    handoffs: int = 0
+    handoff_times_s: list[float] = []
+    best_to_striker_median_s: float | None = None   # the best robot changing -> it striking
 
 
 @dataclass
@@ -72,9 +79,12 @@ class BehaviourTally:
     goals: list[tuple[float, int, bool]] = field(default_factory=list)   # time, scoring team, own goal
     falls: list[tuple[float, int]] = field(default_factory=list)         # time, team
     end_time: float = 0.0
+    role_samples: list[RoleSample] = field(default_factory=list)
 
-    def debug(self, team: int, number: int, sim_time: float, role: str, state: str, changes) -> None:
+    def debug(self, team: int, number: int, sim_time: float, role: str, state: str, changes,
+              time_to_ball: float | None = None, inactive: str = "") -> None:
         key = (team, number)
+        self.role_samples.append(RoleSample(sim_time, team, number, role, inactive or state, time_to_ball))
         roles = self.roles.setdefault(key, _Timeline())
         states = self.states.setdefault(key, _Timeline())
         for c in changes:
@@ -145,6 +155,7 @@ class BehaviourTally:
                 ) -> list[TeamBehaviourFigures]:
         intervals = self._intervals()
         playing_total = sum(b - a for a, b in intervals)
+        team_play = team_play_metrics(sorted(self.role_samples, key=lambda r: r.sim_time), intervals)
         out = []
         for team in (0, 1):
             robots = sorted(k for k in set(self.roles) | set(self.states) | set(robot_penalized_s) if k[0] == team)
@@ -180,5 +191,14 @@ class BehaviourTally:
                 shots_on_goal_against=(dives - false_dives) + conceded, own_goals=own,
                 falls_per_robot_minute=round(falls / robot_minutes, 4) if robot_minutes > 0 else 0.0,
                 penalized_share=round(penalized / (match_duration * max(1, len(robots))), 4)
-                if match_duration > 0 else 0.0))
+                if match_duration > 0 else 0.0,
+                **_team_play_fields(team_play.get(team))))
         return out
+
+
+def _team_play_fields(m) -> dict:
+    if m is None:
+        return {}
+    return dict(no_striker_share=round(m.no_striker_share, 4), multi_striker_share=round(m.multi_striker_share, 4),
+                handoffs=m.handoffs, handoff_times_s=[round(h.sim_time, 3) for h in m.handoff_events],
+                best_to_striker_median_s=m.best_to_striker_median_s)

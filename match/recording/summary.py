@@ -143,8 +143,9 @@ class SummaryBuilder:
                                         message.decoded.get("first_half"))
         elif isinstance(message, RobotDebug):
             self._time(message.sim_time)
+            inactive = "penalized" if message.penalized else "fallen" if message.fallen else ""
             self.behaviour.debug(message.team, message.number, message.sim_time, message.role,
-                                 message.behaviour_state, message.changes)
+                                 message.behaviour_state, message.changes, message.time_to_ball, inactive)
 
     def _world(self, frame: WorldStateFrame) -> None:
         for state in frame.robots:
