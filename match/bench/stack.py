@@ -3,7 +3,7 @@ simulated senses, stage by stage, in one process (no zenoh, no process boundarie
 
 A match of `--players` per team runs in lockstep in this process: the world (physics, sensor
 noise, simulated cameras) and every robot's RobotRuntime as match/robot_process.py wires it
-(sensing pipeline, simple behaviour, motion engine), each SensorFrame through the msgpack
+(sensing pipeline, the behaviour, motion engine), each SensorFrame through the msgpack
 codec as on the wire. Times are thread CPU time (time.thread_time), so other work on the
 machine inflates them less than wall time. Per stage: ms per tick (averaged over robots and
 ticks) and ms per call (the camera-frame stages run on every CAMERA_EVERY_TICKS-th tick).
@@ -45,7 +45,8 @@ class CacheEvictor:
         return total
 
 
-def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool = False) -> dict:
+def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool = False,
+        behaviour: str = "runswift2012") -> dict:
     from match import config as mc
     from match.robot_process import build_runtime, parse_args
     from match.world.robot_senses import RobotSenses
@@ -58,7 +59,8 @@ def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool 
     runtimes = {}
     for rid in world.robot_ids:
         args = parse_args(["--match-id", "stack", "--team", str(rid.team), "--number", str(rid.number),
-                           "--connect", "tcp/127.0.0.1:0", "--seed", str(seed), "--players", str(players)])
+                           "--connect", "tcp/127.0.0.1:0", "--seed", str(seed), "--players", str(players),
+                           "--behaviour", behaviour])
         rt = build_runtime(args)
         clock.wrap_runtime(rt)
         runtimes[rid] = rt
@@ -107,8 +109,9 @@ def main(argv: list[str]) -> int:
     p.add_argument("--cold", action="store_true",
                    help="evict the caches before every robot step (CacheEvictor), as the other "
                         "processes of a match do: the robot's CPU as in a match")
+    p.add_argument("--behaviour", default="runswift2012", help="the robots' behaviour (behaviours/registry.py)")
     args = p.parse_args(argv)
     for players in (int(x) for x in args.sizes.split(",")):
-        row = run(players, args.ticks, args.seed, args.state, args.cold)
+        row = run(players, args.ticks, args.seed, args.state, args.cold, args.behaviour)
         print(json.dumps(row) if args.json else row, flush=True)
     return 0

@@ -129,7 +129,8 @@ def run_seed(scenario: Scenario, seed: int, record_dir: str | None = None, view:
         if not verdict.ok:
             res.failures.append(Failure(f"expect[{i}] {expectation.describe()}", seed, verdict.time, verdict.value))
     res.passed = not res.failures
-    shutil.rmtree(workdir, ignore_errors=True)
+    if not os.environ.get("SPL_KEEP_SCENARIO_LOGS"):
+        shutil.rmtree(workdir, ignore_errors=True)
     return res
 
 

@@ -86,6 +86,9 @@ class Scenario:
         overrides = {"match.id": match_id, "match.seed": seed, "match.preset": self.preset,
                      "match.players": players, "match.half_length": max(60.0, self.duration + 30.0),
                      "match.max_sim_time": self.duration, "match.restart": s.get("restart", False),
+                     # a scenario judges behaviour, not the machine's speed: a robot starved of
+                     # CPU on a busy machine is not declared dead (kill_robot declares it itself)
+                     "match.dead_timeout": SCENARIO_DEAD_TIMEOUT,
                      "world.perception": s.get("perception", "simulated"),
                      "output.record": record, "output.view": view, "network.port": port}
         if "team_message_interval" in s:
@@ -273,6 +276,9 @@ def gc_start_commands(state: str, set_play: str, kicking_team: str, preset: str)
             commands.append({"action": "set_play", "set_play": set_play.lower(),
                              "team": 0 if kicking_team == "home" else 1})
     return commands
+
+
+SCENARIO_DEAD_TIMEOUT = 30.0   # s of wall time a scenario's robot may stay silent
 
 
 def available_behaviours() -> frozenset[str]:

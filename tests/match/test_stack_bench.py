@@ -16,7 +16,7 @@ def test_playing_robots_walk_and_cold_keeps_the_keys(capsys, monkeypatch):
         motions.add((self.board.game.state, self.board.active_motion))
         return out
     monkeypatch.setattr(RobotRuntime, "step", spy)
-    assert stack.main(["--json", "--sizes", "1", "--ticks", "120", "--state", "playing", "--cold"]) == 0
+    assert stack.main(["--json", "--sizes", "2", "--ticks", "200", "--state", "playing", "--cold"]) == 0
     (row,) = [json.loads(line) for line in capsys.readouterr().out.splitlines() if line.startswith("{")]
     assert row["state"] == "playing" and row["cold"] is True
     assert (GameState.PLAYING, "walk") in motions

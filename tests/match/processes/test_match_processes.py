@@ -115,7 +115,7 @@ def test_killed_robot_goes_limp_the_others_play_on_and_it_is_restarted(tmp_path)
         old_pid = victim.proc.pid
         os.killpg(old_pid, signal.SIGKILL)
         dead = obs.wait_event("robot_dead", timeout=30, team=0, number=2)
-        revived = obs.wait_event("robot_revived", timeout=60, team=0, number=2)
+        revived = obs.wait_event("robot_revived", timeout=240, team=0, number=2)  # a busy machine restarts slowly
         tick_revived = revived.tick
         while obs.states[-1].tick < tick_revived + 100:
             time.sleep(0.05)

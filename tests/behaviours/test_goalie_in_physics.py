@@ -1,0 +1,24 @@
+"""The goalie in physics, through the real process set (world, GameController, one process
+per robot, WiFi): scenarios/goalie_physics/, one seed each (the scenario suite runs all
+their seeds with SPL_LONG=1). Issue 13's checks: a ball rolled at the goal from 3 m at 2 m/s
+toward each third is met by the matching dive; a goalie placed beside the goal returns
+around the post and squats."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from match.scenario import spec
+from match.scenario.report import scenario_line
+from match.scenario.runner import run_all
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios" / "goalie_physics"
+
+
+@pytest.mark.parametrize("name", ["shot_left_third", "shot_centre_third", "shot_right_third",
+                                  "return_around_post_and_squat"])
+def test_goalie_in_physics(name):
+    scenario = spec.load(SCENARIOS / f"{name}.toml")
+    result, = run_all([scenario], seeds=[scenario.seeds[0]])
+    assert result.ok, scenario_line(result)
