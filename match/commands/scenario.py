@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import argparse
 import signal
-import sys
 import threading
 import time
 
@@ -38,6 +37,10 @@ def parse_seeds(text: str | None) -> list[int] | None:
     return seeds
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
 def run(args: argparse.Namespace) -> int:
     from match.scenario import spec
     from match.scenario.report import report_json, scenario_line, summary_table
@@ -50,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"{' '.join(args.paths)}: no .toml scenario files; allowed: files or folders of them")
     scenarios = [spec.load(f) for f in files]   # every file checked before any process starts
     if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+        signal.signal(signal.SIGTERM, _interrupt)   # a plain `kill` ends the runs like Ctrl-C
     started = time.monotonic()
 
     def done(result) -> None:
@@ -65,6 +68,3 @@ def run(args: argparse.Namespace) -> int:
     print(f"report: {args.report}")
     return 0 if all(r.ok for r in results) else 1
 
-
-if __name__ == "__main__":
-    sys.exit(run(argparse.Namespace()))
