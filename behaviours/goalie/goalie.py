@@ -16,7 +16,7 @@ from behaviours.goalie.cover_goal import WalkPlan, cover_goal, get_goal_cover_po
 from behaviours.goalie.dive import DiveSequence, choose_dive, dive_check
 from behaviours.goalie.intercept import intercept, should_be_aggressive, should_clear
 from behaviours.goalie.params import GoalieParams
-from behaviours.goalie.return_origin import my_distance_to_goal, origin_pose, return_heading, return_origin
+from behaviours.goalie.return_origin import my_distance_to_goal, return_heading, return_origin
 from behaviours.goalie.situation import Situation, situation
 from behaviours.head_action import LOCALISE, HeadActionMeter, HeadActionParams
 from behaviours.skills import head as head_skills
@@ -104,7 +104,7 @@ class Goalie:
     def _ready(self, board: Blackboard) -> BehaviourOutput:
         self._reset = True
         target = (-self.dims.half_length + self.params.ready_offset, 0.0, 0.0)
-        motion = walk_to_point(board, target, 1.0, False, True)
+        motion = walk_to_point(board, target, 1.0, False, True, fixed_obstacles_team=self._own_posts)
         if self._localise_since is None:
             self._localise_since = board.sim_time
         head = head_skills.localise(board.sim_time - self._localise_since)

@@ -103,21 +103,27 @@ def test_step8_striker_thinking_the_ball_is_in_the_goal_box_makes_the_goalie_cle
 
 
 def test_transition_out_widens_the_zone_and_loosens_the_distances():
-    ball = (GOAL_X + 1.15, 0.0)
+    # zones: +0.3 m (near the goal box: 1.0 m deep -> 1.3 m)
+    ball = (GOAL_X + 1.25, 0.0)
     assert clear(ball=ball) == (False, "5.4.1.4:False")
     assert clear(ball=ball, transition_out=True) == (True, "5.4.1.6:True")
     assert clear(ball=(GOAL_X + 1.35, 0.0), transition_out=True) == (False, "5.4.1.4:False")
+    # step 5: 700 mm -> 900 mm
     b = (GOAL_X + 0.9, 0.0)
-    pose = (b[0] - 0.8, 0.0, 0.0)
     enemy = [((b[0] + 0.25, 0.0), "opponent")]
-    assert clear(pose=pose, ball=b, robots=enemy) == (False, "5.4.1.5:False")
-    assert clear(pose=pose, ball=b, robots=enemy, transition_out=True) == (True, "5.4.1.6:True")
-    # step 7's margin 500 -> 300 mm
+    at_88 = (b[0] - 0.88, 0.0, 0.0)
+    at_92 = (b[0] - 0.92, 0.0, 0.0)
+    assert clear(pose=at_88, ball=b, robots=enemy) == (False, "5.4.1.5:False")
+    assert clear(pose=at_88, ball=b, robots=enemy, transition_out=True) == (True, "5.4.1.6:True")
+    assert clear(pose=at_92, ball=b, robots=enemy, transition_out=True) == (False, "5.4.1.5:False")
+    # step 7: the striker's margin 500 mm -> 300 mm
     my = 0.55
     ball7 = (ORIGIN[0] + my, 0.0)
-    s = teammate(2, pose=(ball7[0] + my + 0.4, 0.0, 0.0), ball=ball7)
-    assert clear(ball=ball7, teammates=[s]) == (False, "5.4.1.8:False")
-    assert clear(ball=ball7, teammates=[s], transition_out=True) == (True, "5.4.1.7:True")
+    s33 = teammate(2, pose=(ball7[0] + my + 0.33, 0.0, 0.0), ball=ball7)
+    s27 = teammate(2, pose=(ball7[0] + my + 0.27, 0.0, 0.0), ball=ball7)
+    assert clear(ball=ball7, teammates=[s33]) == (False, "5.4.1.8:False")
+    assert clear(ball=ball7, teammates=[s33], transition_out=True) == (True, "5.4.1.7:True")
+    assert clear(ball=ball7, teammates=[s27], transition_out=True) == (False, "5.4.1.8:False")
 
 
 # ---- 5.4.2 ------------------------------------------------------------------------------
@@ -140,12 +146,13 @@ def test_aggressive_step1_seen_and_in_the_aggro_zone():
 
 
 def test_aggressive_step2_only_with_nobody_within_500_mm_and_nobody_nearer():
-    pose = (AGGRO[0] - 0.45, AGGRO[1], 0.0)            # goalie 0.45 m from the ball
+    pose = (AGGRO[0] - 0.3, AGGRO[1], 0.0)             # goalie 0.3 m from the ball
     at_45 = [((AGGRO[0] + 0.45, AGGRO[1]), "opponent")]
     at_55 = [((AGGRO[0] + 0.55, AGGRO[1]), "unknown")]
     assert aggressive(pose=pose, ball=AGGRO, robots=at_45) == (False, "5.4.2.2:False")
     assert aggressive(pose=pose, ball=AGGRO, robots=at_55) == (True, "5.4.2.2:True")
     far_pose = (AGGRO[0] - 0.6, AGGRO[1], 0.0)         # the other robot is nearer than the goalie
+    assert aggressive(pose=far_pose, ball=AGGRO, robots=[((AGGRO[0] + 0.65, AGGRO[1]), "opponent")])[0] is True
     assert aggressive(pose=far_pose, ball=AGGRO, robots=at_55) == (False, "5.4.2.2:False")
     # a teammate's broadcast position counts too
     mate = teammate(2, pose=(AGGRO[0] + 0.4, AGGRO[1], 0.0), ball=None)
@@ -153,10 +160,21 @@ def test_aggressive_step2_only_with_nobody_within_500_mm_and_nobody_nearer():
 
 
 def test_aggressive_transition_out():
-    pose = (AGGRO[0] - 0.45, AGGRO[1], 0.0)
-    at_45 = [((AGGRO[0] + 0.45, AGGRO[1]), "opponent")]
-    assert aggressive(pose=pose, ball=AGGRO, robots=at_45, transition_out=True) == (True, "5.4.2.2:True")
-    assert aggressive(ball=(GOAL_X + 2.2, 0.5), transition_out=True)[0] is True
+    # step 2's 500 mm -> 300 mm, and the goalie may be 200 mm farther than the nearest robot
+    pose = (AGGRO[0] - 0.3, AGGRO[1], 0.0)
+    at_32 = [((AGGRO[0] + 0.32, AGGRO[1]), "opponent")]
+    at_28 = [((AGGRO[0] + 0.28, AGGRO[1]), "opponent")]
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_32) == (False, "5.4.2.2:False")
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_32, transition_out=True) == (True, "5.4.2.2:True")
+    assert aggressive(pose=pose, ball=AGGRO, robots=at_28, transition_out=True) == (False, "5.4.2.2:False")
+    farther = (AGGRO[0] - 0.75, AGGRO[1], 0.0)
+    at_60 = [((AGGRO[0] + 0.6, AGGRO[1]), "opponent")]
+    assert aggressive(pose=farther, ball=AGGRO, robots=at_60, transition_out=True) == (True, "5.4.2.2:True")
+    assert aggressive(pose=(AGGRO[0] - 0.85, AGGRO[1], 0.0), ball=AGGRO, robots=at_60,
+                      transition_out=True) == (False, "5.4.2.2:False")
+    # the aggro zone: 2.0 m deep -> 2.3 m
+    assert aggressive(ball=(GOAL_X + 2.25, 0.5), transition_out=True)[0] is True
+    assert aggressive(ball=(GOAL_X + 2.35, 0.5), transition_out=True)[0] is False
 
 
 # ---- the Striker skill with the goalie's exceptions -----------------------------------

@@ -3,8 +3,6 @@ hysteresis (5.9.2) and the Intercept commitment (5.9.3), as pure functions and t
 the state machine on hand-built blackboards."""
 import math
 
-import pytest
-
 from behaviours.goalie import Goalie, GoalieParams, get_goal_cover_pos
 from behaviours.goalie import transition as tr
 from boards import DIMS, GOAL_X, board
