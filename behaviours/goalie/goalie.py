@@ -140,7 +140,7 @@ class Goalie:
         values["should_be_aggressive"] = aggressive_label
 
         previous = self.state
-        next_state, label = self._transition(board, sit, check, clear, aggressive, values)
+        next_state, label = self._transition(sit, check, clear, aggressive, values)
         values["transition"] = label
         if next_state != previous:
             self._enter(next_state, now, sit, check, values)
@@ -155,7 +155,7 @@ class Goalie:
         return BehaviourOutput(motion=motion, head=head, intent=intent, decision=decision)
 
     # ---- 5.9 ------------------------------------------------------------------------
-    def _transition(self, board: Blackboard, sit: Situation, check, clear: bool, aggressive: bool,
+    def _transition(self, sit: Situation, check, clear: bool, aggressive: bool,
                     values: dict) -> tuple[str, str]:
         p, dims = self.params, self.dims
         state = self.state

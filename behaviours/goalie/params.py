@@ -99,7 +99,7 @@ class GoalieParams:
 
     # ---- 5.5.1 getGoalCoverPos and 5.5 CoverGoal ----------------------------------
     cover_near_line: float = field(default=0.1, metadata=_r(0.0, 1.0))          # m; step 1: ballx - GOAL_X < 100 mm
-    cover_near_line_x: float = field(default=0.1, metadata=_r(0.0, 1.0))        # m; step 1: GOAL_X + 100 mm
+    cover_near_line_x: float = field(default=0.1, metadata=_r(0.0, 1.0))        # m; step 1: GOAL_X + 100 mm (step 4 raises it to 150 mm)
     cover_near_line_y: float = field(default=0.05, metadata=_r(0.0, 1.0))       # m; step 1: GOAL_POST_Y + 50 mm
     cover_axis_tolerance: float = field(default=0.001, metadata=_r(0.0, 1.0))   # m; step 1: |bally - GOAL_Y| < 1 mm
     cover_axis_x: float = field(default=0.25, metadata=_r(0.0, 1.0))            # m; step 1: GOAL_X + 250 mm

@@ -34,14 +34,15 @@ def test_step1_ball_near_the_goal_line_uses_the_post_position():
     assert x == pytest.approx(GOAL_X + 0.15)          # GOAL_X + 100 mm, then step 4's cap
     x, y = get_goal_cover_pos((GOAL_X + 0.05, -1.5), DIMS)
     assert y == pytest.approx(-(POST_Y + 0.05))
-    # just beyond 100 mm the gradient is used (y no longer the post's)
+    # up to 100 mm the post position; just beyond, the gradient (y no longer the post's)
+    assert get_goal_cover_pos((GOAL_X + 0.09, 1.5), DIMS)[1] == pytest.approx(POST_Y + 0.05)
     _, y = get_goal_cover_pos((GOAL_X + 0.11, 1.5), DIMS)
     assert y != pytest.approx(POST_Y + 0.05)
 
 
 def test_step1_ball_on_the_goal_axis_stands_250_mm_out():
-    assert get_goal_cover_pos((0.0, 0.0005), DIMS) == pytest.approx((GOAL_X + 0.25, 0.0))
-    x, _ = get_goal_cover_pos((0.0, 0.0015), DIMS)    # beyond 1 mm: the seed's line of cover
+    assert get_goal_cover_pos((0.0, 0.0009), DIMS) == pytest.approx((GOAL_X + 0.25, 0.0))
+    x, _ = get_goal_cover_pos((0.0, 0.0011), DIMS)    # beyond 1 mm: the seed's line of cover
     assert x != pytest.approx(GOAL_X + 0.25)
 
 

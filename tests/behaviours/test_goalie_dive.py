@@ -160,3 +160,19 @@ def test_dive_threshold_is_a_parameter():
     slow = dataclasses.replace(P, dive_threshold=1.0)
     g = Goalie(slow, DIMS)
     assert g.decide(_shot(0.5, 0.9)).decision.state == "Dive"
+
+
+def test_step3_the_dive_is_decided_on_robot_relative_information_alone():
+    from robots.representations import PoseModel
+    shot = _shot(0.5, 0.4)
+    wrong = _shot(0.5, 0.4)
+    wrong.estimate = msgspec_replace(wrong.estimate, pose=PoseModel(pose_team=(1.0, 2.0, 2.5), is_lost=False))
+    none = _shot(0.5, 0.4)
+    none.estimate = msgspec_replace(none.estimate, pose=PoseModel())          # no pose at all, lost
+    kinds = {Goalie(P, DIMS).decide(b).motion.kind for b in (shot, wrong, none)}
+    assert kinds == {"dive_left"}
+
+
+def msgspec_replace(struct, **changes):
+    import msgspec
+    return msgspec.structs.replace(struct, **changes)
