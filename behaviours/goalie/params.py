@@ -32,7 +32,8 @@ Numbers the seed does not print are chosen here and say why:
     DiveLeft/DiveRight put a ball-stopping part of the body 0.28 m to the side after
     0.20 s, 0.35 m after 0.33 s and 0.40 m (of 0.42 m at most) after 0.53-0.55 s;
     DiveCentre covers +-0.20 m after 0.25 s and reaches its full block after 0.37 s
-    (docs/motion.md). The slowest useful case, a side dive reaching 0.40 m: 0.55 s.
+    (docs/motion.md), +-0.27 m to both sides (with the ball's 0.05 m radius, the seed's
+    280 mm DiveCentre band). The slowest useful case, a side dive reaching 0.40 m: 0.55 s.
   * the ball estimate is one camera frame old when the behaviour sees it: 0.03 s;
   * the motion request acts one control tick later (the lockstep's actuation latency):
     0.01 s;
