@@ -16,7 +16,7 @@ from behaviours.goalie.cover_goal import WalkPlan, cover_goal, get_goal_cover_po
 from behaviours.goalie.dive import DiveSequence, choose_dive, dive_check
 from behaviours.goalie.intercept import intercept, should_be_aggressive, should_clear
 from behaviours.goalie.params import GoalieParams
-from behaviours.goalie.return_origin import my_distance_to_goal, origin_pose, return_heading, return_origin
+from behaviours.goalie.return_origin import my_distance_to_goal, return_heading, return_origin
 from behaviours.goalie.situation import Situation, situation
 from behaviours.head_action import LOCALISE, HeadActionMeter, HeadActionParams
 from behaviours.skills import head as head_skills
@@ -104,7 +104,7 @@ class Goalie:
     def _ready(self, board: Blackboard) -> BehaviourOutput:
         self._reset = True
         target = (-self.dims.half_length + self.params.ready_offset, 0.0, 0.0)
-        motion = walk_to_point(board, target, 1.0, False, True)
+        motion = walk_to_point(board, target, 1.0, False, True, fixed_obstacles_team=self._own_posts)
         if self._localise_since is None:
             self._localise_since = board.sim_time
         head = head_skills.localise(board.sim_time - self._localise_since)
@@ -140,7 +140,7 @@ class Goalie:
         values["should_be_aggressive"] = aggressive_label
 
         previous = self.state
-        next_state, label = self._transition(board, sit, check, clear, aggressive, values)
+        next_state, label = self._transition(sit, check, clear, aggressive, values)
         values["transition"] = label
         if next_state != previous:
             self._enter(next_state, now, sit, check, values)
@@ -155,7 +155,7 @@ class Goalie:
         return BehaviourOutput(motion=motion, head=head, intent=intent, decision=decision)
 
     # ---- 5.9 ------------------------------------------------------------------------
-    def _transition(self, board: Blackboard, sit: Situation, check, clear: bool, aggressive: bool,
+    def _transition(self, sit: Situation, check, clear: bool, aggressive: bool,
                     values: dict) -> tuple[str, str]:
         p, dims = self.params, self.dims
         state = self.state

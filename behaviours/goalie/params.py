@@ -32,7 +32,8 @@ Numbers the seed does not print are chosen here and say why:
     DiveLeft/DiveRight put a ball-stopping part of the body 0.28 m to the side after
     0.20 s, 0.35 m after 0.33 s and 0.40 m (of 0.42 m at most) after 0.53-0.55 s;
     DiveCentre covers +-0.20 m after 0.25 s and reaches its full block after 0.37 s
-    (docs/motion.md). The slowest useful case, a side dive reaching 0.40 m: 0.55 s.
+    (docs/motion.md), +-0.27 m to both sides (with the ball's 0.05 m radius, the seed's
+    280 mm DiveCentre band). The slowest useful case, a side dive reaching 0.40 m: 0.55 s.
   * the ball estimate is one camera frame old when the behaviour sees it: 0.03 s;
   * the motion request acts one control tick later (the lockstep's actuation latency):
     0.01 s;
@@ -99,7 +100,7 @@ class GoalieParams:
 
     # ---- 5.5.1 getGoalCoverPos and 5.5 CoverGoal ----------------------------------
     cover_near_line: float = field(default=0.1, metadata=_r(0.0, 1.0))          # m; step 1: ballx - GOAL_X < 100 mm
-    cover_near_line_x: float = field(default=0.1, metadata=_r(0.0, 1.0))        # m; step 1: GOAL_X + 100 mm
+    cover_near_line_x: float = field(default=0.1, metadata=_r(0.0, 1.0))        # m; step 1: GOAL_X + 100 mm (step 4 raises it to 150 mm)
     cover_near_line_y: float = field(default=0.05, metadata=_r(0.0, 1.0))       # m; step 1: GOAL_POST_Y + 50 mm
     cover_axis_tolerance: float = field(default=0.001, metadata=_r(0.0, 1.0))   # m; step 1: |bally - GOAL_Y| < 1 mm
     cover_axis_x: float = field(default=0.25, metadata=_r(0.0, 1.0))            # m; step 1: GOAL_X + 250 mm
