@@ -30,15 +30,19 @@ from match.recording.schemas import (
     WorldStateFrame,
     decode_msgpack,
 )
-from match.recording.writer import LogClosedError, MatchLogWriter
+from match.recording.writer import COMPRESSIONS, LogClosedError, MatchLogWriter, WriterParams
 from match.zenoh_session import open_session
 
 MODEL_WAIT = 10.0    # s to wait for the world's model before recording starts without it
+# zstd chunks closed each second: a 2 x 10 min 5v5 stays well under 100 MB, and a killed
+# recorder loses about its last second (writer.py)
+COMPRESSION = "zstd"
 
 
 class ZenohRecorder:
     def __init__(self, match_id: str, connect: list[str], output: str,
-                 config_path: str | None = None, model_wait: float = MODEL_WAIT) -> None:
+                 config_path: str | None = None, model_wait: float = MODEL_WAIT,
+                 compression: str = COMPRESSION) -> None:
         self.session = open_session(connect=connect)
         self.sim_time = 0.0
         self.rejected: dict[str, int] = {}
@@ -49,7 +53,7 @@ class ZenohRecorder:
         conf = load_config(config_path) if config_path else None
         info = info_from_config(conf) if conf is not None else \
             fetch_info(self.session, match_id) or MatchInfo(match_id=match_id, teams=[], robots=[])
-        self.writer = w = MatchLogWriter(output, info)
+        self.writer = w = MatchLogWriter(output, info, params=WriterParams(compression=compression))
         # subscribe first: the match does not wait for the recorder
         self._subs = [
             self.session.declare_subscriber(key(match_id, "clock"), self._on_clock),
@@ -139,13 +143,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--output", required=True, metavar="FILE.mcap")
     p.add_argument("--config", default=None, help="resolved MatchConfig JSON (builds the model)")
     p.add_argument("--model-wait", type=float, default=MODEL_WAIT)
+    p.add_argument("--compression", choices=tuple(COMPRESSIONS), default=COMPRESSION,
+                   help="MCAP chunk compression (none: unchunked, nothing lost on a kill)")
     args = p.parse_args(argv)
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())
     try:
         recorder = ZenohRecorder(args.match_id, args.connect, args.output, args.config,
-                                 args.model_wait)
+                                 args.model_wait, args.compression)
     except (BusError, OSError, ValueError, zenoh.ZError) as exc:
         print(f"recorder: error: {exc}", file=sys.stderr)
         return 2

@@ -1,12 +1,18 @@
 """The MCAP match log writer.
 
 Written as the match runs, so that a match killed at any moment (even SIGKILL) leaves a
-log readable up to its last complete message: chunking is off (a chunk is only written
-when it is full, so an open chunk would die with the process) and the file is flushed to
-the OS after every record (the OS keeps what it was given when the process dies; only a
-power cut needs fsync). The price is no compression: about 3.5 KB per world state of 14
-robots as JSON. A clean `close()` appends the summary (an attachment, a metadata record
-and `<log>.summary.json` beside the log) and MCAP's summary section with indexes.
+log readable up to a recent message. Two modes (WriterParams.compression):
+
+- "none": no chunks, the file flushed to the OS after every record, so a killed writer
+  loses nothing it had written (the OS keeps what it was given when the process dies; only
+  a power cut needs fsync). About 3.5 KB per world state of 14 robots as JSON.
+- "zstd" (the recorder's) or "lz4": MCAP chunk compression with small chunks: a chunk is
+  closed and flushed after `chunk_seconds` of wall time (a timer closes it also when no
+  message comes) or at `chunk_bytes`, so a killed writer loses at most its open chunk,
+  about its last second. JSON world states compress about tenfold.
+
+A clean `close()` appends the summary (an attachment, a metadata record and
+`<log>.summary.json` beside the log) and MCAP's summary section with indexes.
 
 Messages are JSON with a JSON Schema per channel (schemas.py), so Foxglove opens the log.
 Log time is simulated time in nanoseconds; publish time is the wall clock.
@@ -65,10 +71,16 @@ class LogClosedError(RuntimeError):
     pass
 
 
+COMPRESSIONS = {"none": CompressionType.NONE, "zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4}
+
+
 @dataclass
 class WriterParams:
-    flush_every_message: bool = True    # False: caller flushes (e.g. once per tick)
+    flush_every_message: bool = True    # False: caller flushes (e.g. once per tick); "none" only
     write_summary_json: bool = True
+    compression: str = "none"           # none | zstd | lz4 (chunked)
+    chunk_seconds: float = 1.0          # s of wall time a chunk stays open at most
+    chunk_bytes: int = 4 * 1024 * 1024  # uncompressed bytes that close a chunk earlier
 
 
 class MatchLogWriter:
@@ -78,9 +90,16 @@ class MatchLogWriter:
                  params: WriterParams | None = None) -> None:
         self.path = Path(path)
         self.params = params or WriterParams()
+        if self.params.compression not in COMPRESSIONS:
+            raise ValueError(f"compression: {self.params.compression!r}; allowed: "
+                             f"{', '.join(COMPRESSIONS)}")
+        self._chunked = self.params.compression != "none"
         self._file = open(self.path, "wb")
-        self._mcap = Writer(self._file, use_chunking=False, compression=CompressionType.NONE)
+        self._mcap = Writer(self._file, use_chunking=self._chunked, chunk_size=self.params.chunk_bytes,
+                            compression=COMPRESSIONS[self.params.compression])
         self._mcap.start(profile=PROFILE, library="spl-match recording")
+        self._chunk_open_since: float | None = None   # monotonic time of the open chunk's first message
+        self._stop_timer = threading.Event()
         self._schemas: dict[type, int] = {}
         self._channels: dict[str, int] = {}
         self._lock = threading.Lock()
@@ -95,6 +114,26 @@ class MatchLogWriter:
         self._mcap.add_metadata(MATCH_METADATA, {"match_id": info.match_id,
                                                  "info_json": encode_json(info).decode()})
         self._write(TOPIC_INFO, info, 0.0)
+        if self._chunked:
+            self._close_chunk()   # the info is on disk from the start
+            threading.Thread(target=self._chunk_timer, name="mcap-chunks", daemon=True).start()
+
+    # ------------------------------------------------------------------ chunks
+    def _close_chunk(self) -> None:
+        """Write the open chunk (compressed) and flush the file; caller holds the lock or
+        is the constructor."""
+        self._mcap.flush()
+        self._chunk_open_since = None
+
+    def _chunk_timer(self) -> None:
+        """Close a chunk that has been open `chunk_seconds`, also when no message comes."""
+        while not self._stop_timer.wait(self.params.chunk_seconds / 4):
+            with self._lock:
+                if self._closed:
+                    return
+                since = self._chunk_open_since
+                if since is not None and time.monotonic() - since >= self.params.chunk_seconds:
+                    self._close_chunk()
 
     def attach_model(self, model: mujoco.MjModel) -> None:
         """The world model, for replay (an attachment: it may come after the first messages)."""
@@ -133,7 +172,13 @@ class MatchLogWriter:
             self._mcap.add_message(channel_id=channel, log_time=_ns(sim_time), data=data,
                                    publish_time=time.time_ns())
             self._summary.add(topic, message)
-            if self.params.flush_every_message:
+            if self._chunked:
+                now = time.monotonic()
+                if self._chunk_open_since is None:
+                    self._chunk_open_since = now
+                elif now - self._chunk_open_since >= self.params.chunk_seconds:
+                    self._close_chunk()
+            elif self.params.flush_every_message:
                 self._file.flush()
 
     # ------------------------------------------------------------------ per channel
@@ -170,8 +215,11 @@ class MatchLogWriter:
         self._write(TOPIC_EVENTS, event, event.sim_time)
 
     def flush(self) -> None:
+        """Everything written so far to the OS (an open chunk is closed first)."""
         with self._lock:
             if not self._closed:
+                if self._chunked:
+                    self._close_chunk()
                 self._file.flush()
 
     # ------------------------------------------------------------------ end
@@ -182,6 +230,7 @@ class MatchLogWriter:
                 assert self.summary is not None
                 return self.summary
             self._closed = True
+            self._stop_timer.set()
             summary = self._summary.summary(complete=True)
             blob = summary_json(summary)
             self._mcap.add_attachment(create_time=time.time_ns(),
