@@ -38,6 +38,12 @@ SIDE_INDEX = {"home": 0, "away": 1}
 NAME = re.compile(r"^[A-Za-z0-9_-]{1,40}$")
 MAX_REPEATS = 100_000
 NO_VARIANT = ""
+# Where a team's own behaviour and its parameters live in the match config (one place to
+# change if match/config.py names them otherwise): robots.behaviour of a variant becomes
+# teams.SIDE.<TEAM_BEHAVIOUR_NAME>, behaviour.SECTION.KEY becomes
+# teams.SIDE.<TEAM_BEHAVIOUR_PARAMS>.SECTION.KEY.
+TEAM_BEHAVIOUR_NAME = "behaviour"
+TEAM_BEHAVIOUR_PARAMS = "behaviour"
 
 
 class SweepConfigError(ValueError):
@@ -120,9 +126,9 @@ def team_key(side: str, dotted: str) -> str:
     teams.SIDE.KEY stays."""
     parts = dotted.split(".")
     if dotted == "robots.behaviour":
-        return f"teams.{side}.behaviour"
+        return f"teams.{side}.{TEAM_BEHAVIOUR_NAME}"
     if parts[0] == "behaviour" and len(parts) >= 3:
-        return f"teams.{side}.{dotted}"
+        return f"teams.{side}.{TEAM_BEHAVIOUR_PARAMS}.{'.'.join(parts[1:])}"
     if parts[0] == "wifi" and len(parts) == 2 and parts[1] != "budget":
         return f"wifi.team.{SIDE_INDEX[side]}.{parts[1]}"
     if parts[:2] == ["teams", side] and len(parts) >= 3:
