@@ -31,11 +31,11 @@ class LocalBackend:
     """`jobs` worker processes at once, each playing one match (`python -m
     match.sweep.worker`) with its own process set; a worker that dies is a crash row."""
 
-    def __init__(self, jobs: int, python: str = sys.executable) -> None:
+    def __init__(self, jobs: int, worker: list[str] | None = None) -> None:
         if jobs < 1:
             raise ValueError(f"--jobs: {jobs!r}; allowed: 1 or more")
         self.jobs = jobs
-        self.python = python
+        self.worker = worker or [sys.executable, "-m", "match.sweep.worker"]
         self._procs: set[subprocess.Popen] = set()
         self._lock = threading.Lock()
         self._stopping = threading.Event()
@@ -43,7 +43,7 @@ class LocalBackend:
     def _drive(self, task: dict, logs_dir: str | None) -> dict | None:
         if self._stopping.is_set():
             return None
-        argv = [self.python, "-m", "match.sweep.worker", *(["--logs", logs_dir] if logs_dir else [])]
+        argv = [*self.worker, *(["--logs", logs_dir] if logs_dir else [])]
         env = {**os.environ, "PYTHONPATH": os.pathsep.join(
             p for p in (PROJECT_ROOT, os.environ.get("PYTHONPATH", "")) if p)}
         proc = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,

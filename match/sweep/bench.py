@@ -85,15 +85,20 @@ def log_size(args) -> dict:
     compressed = sum(c.compressed_size for c in summary.chunk_indexes)
     uncompressed = sum(c.uncompressed_size for c in summary.chunk_indexes)
     size = path.stat().st_size
-    per_s = size / row["sim_time"]
+    fixed = size - compressed                       # the model attachment, indexes, summary
+    full_sim = row["sim_time"] - 2 * args.half_length + FULL_MATCH_S   # same kick-off overhead
+    per_s = compressed / row["sim_time"]
     result = {"bench": "sweep_log_size", "players": args.players, "half_length_s": args.half_length,
               "sim_time_s": round(row["sim_time"], 1), "file_bytes": size,
               "chunks": len(summary.chunk_indexes), "chunk_bytes_compressed": compressed,
               "chunk_bytes_uncompressed": uncompressed,
               "compression_ratio": round(uncompressed / compressed, 2) if compressed else None,
-              "bytes_per_sim_s": round(per_s),
-              "full_match_mb_estimate": round(per_s * FULL_MATCH_S / 1e6, 1),
-              "full_match_mb_uncompressed_estimate": round(uncompressed / row["sim_time"] * FULL_MATCH_S / 1e6, 1)}
+              "chunk_bytes_per_sim_s": round(per_s),
+              "fixed_bytes": fixed,
+              "full_match_sim_s": round(full_sim, 1),
+              "full_match_mb_estimate": round((fixed + per_s * full_sim) / 1e6, 1),
+              "full_match_mb_uncompressed_estimate": round(
+                  (fixed + uncompressed / row["sim_time"] * full_sim) / 1e6, 1)}
     shutil.rmtree(folder, ignore_errors=True)
     return result
 

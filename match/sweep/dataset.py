@@ -5,11 +5,14 @@ on disk the moment it ends and a killed sweep loses only the matches in flight.
     OUT/rows/MATCH_ID.parquet   one row (written to a temporary name, then renamed)
     OUT/summaries/MATCH_ID.summary.json   the match summary (small; always kept)
     OUT/logs/MATCH_ID.mcap  the match log, only with --keep-logs
+    OUT/work/               the matches' process logs while they run (a failed match's
+                            stay; emptied when the sweep starts)
 """
 from __future__ import annotations
 
 import json
 import os
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +69,7 @@ class ResultsFolder:
         self.rows = self.out / "rows"
         self.summaries = self.out / "summaries"
         self.logs = self.out / "logs"
+        self.work = self.out / "work"
         self.schema = schema(spec)
 
     def open(self, resume: bool) -> None:
@@ -81,7 +85,8 @@ class ResultsFolder:
                 raise ResultsFolderError(
                     f"--out: {str(self.out)!r} already has results of this sweep; allowed: --resume "
                     "to play only the missing matches, or a new folder")
-        for d in (self.out, self.rows, self.summaries, self.logs):
+        shutil.rmtree(self.work, ignore_errors=True)   # what matches killed with the sweep left
+        for d in (self.out, self.rows, self.summaries, self.logs, self.work):
             d.mkdir(parents=True, exist_ok=True)
         tmp = ident.with_suffix(".tmp")
         tmp.write_text(json.dumps(self.spec.identity(), indent=1))

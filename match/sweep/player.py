@@ -56,7 +56,12 @@ def play(task: dict, logs_dir: str | None) -> dict[str, Any] | None:
     when the match was interrupted (it is then missing, and --resume plays it again).
     `logs_dir`: keep the match log there; None: delete it after the summary is read."""
     start = time.monotonic()
-    workdir = tempfile.mkdtemp(prefix=f"spl-sweep-{task['match_id']}-")
+    root = task.get("work_root")
+    try:   # the results folder's work/ (on another host of a cluster: the temp folder)
+        os.makedirs(root, exist_ok=True) if root else None
+    except OSError:
+        root = None
+    workdir = tempfile.mkdtemp(prefix=f"{task['match_id']}-", dir=root)
     log_path = (Path(logs_dir) / f"{task['match_id']}.mcap") if logs_dir else Path(workdir) / "match.mcap"
     raw = json.loads(json.dumps(task["raw"]))
     raw["output"] = {**raw.get("output", {}), "record": str(log_path), "view": False,

@@ -61,7 +61,7 @@ def run_sweep(spec: SweepSpec, out: str | Path, backend, resume: bool = False,
     folder.open(resume)
     done = folder.done()
     jobs = spec.jobs()
-    todo = [task_of(j) for j in jobs if j.match_id not in done]
+    todo = [{**task_of(j), "work_root": str(folder.work.resolve())} for j in jobs if j.match_id not in done]
     bar = Progress(len(jobs), len(jobs) - len(todo), spec.name, progress)
 
     def on_row(row: dict) -> None:
