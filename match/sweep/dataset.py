@@ -1,7 +1,7 @@
 """The sweep's results folder: a Parquet dataset of one file per match, so a match's row is
 on disk the moment it ends and a killed sweep loses only the matches in flight.
 
-    OUT/sweep.json          the sweep's identity (name, seed, repeats, cells), for --resume
+    OUT/sweep.json          the sweep's identity (name, seed, cells), for --resume
     OUT/rows/MATCH_ID.parquet   one row (written to a temporary name, then renamed)
     OUT/summaries/MATCH_ID.summary.json   the match summary (small; always kept)
     OUT/logs/MATCH_ID.mcap  the match log, only with --keep-logs
@@ -80,7 +80,8 @@ class ResultsFolder:
             if stored != self.spec.identity():
                 raise ResultsFolderError(
                     f"--out: {str(self.out)!r} holds the results of another sweep ({stored.get('name')!r}, "
-                    "other cells, seed or repeats); allowed: a new folder, or the same sweep file")
+                    "other cells or seed); allowed: a new folder, or the same sweep file (its "
+                    "repeats may grow)")
             if not resume and any(self.rows.glob("*.parquet")):
                 raise ResultsFolderError(
                     f"--out: {str(self.out)!r} already has results of this sweep; allowed: --resume "

@@ -107,9 +107,9 @@ class SweepSpec:
                 for cell in self.cells for r in range(self.repeats)]
 
     def identity(self) -> dict:
-        """What a results folder must match to be resumed."""
-        return {"name": self.name, "seed": self.seed, "repeats": self.repeats,
-                "cells": [c.key for c in self.cells]}
+        """What a results folder must match to be resumed: the repeats may grow between
+        sittings (a match's seed does not depend on them)."""
+        return {"name": self.name, "seed": self.seed, "cells": [c.key for c in self.cells]}
 
 
 def match_seed(sweep_seed: int, cell_key: str, repeat: int) -> int:

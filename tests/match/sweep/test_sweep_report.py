@@ -116,3 +116,7 @@ def test_a_results_folder_of_another_sweep_is_refused(folder, tmp_path):
         same.open(resume=False)
     same.open(resume=True)
     assert len(same.done()) == 36
+    (tmp_path / "s3.toml").write_text(SWEEP.replace("repeats = 6", "repeats = 9"))
+    more = load(str(tmp_path / "s3.toml"))          # a later sitting with more repeats
+    ResultsFolder(folder, more).open(resume=True)
+    assert len([j for j in more.jobs() if j.match_id not in same.done()]) == 18
