@@ -9,7 +9,8 @@ log readable up to a recent message. Two modes (WriterParams.compression):
 - "zstd" (the recorder's) or "lz4": MCAP chunk compression with small chunks: a chunk is
   closed and flushed after `chunk_seconds` of wall time (a timer closes it also when no
   message comes) or at `chunk_bytes`, so a killed writer loses at most its open chunk:
-  its last 1.25 chunk_seconds at most (the timer looks four times a chunk's life). JSON world states compress about sixfold (docs/sweeps.md).
+  its last 1.25 chunk_seconds at most (the timer looks four times a chunk's life).
+  JSON world states compress about sixfold (docs/sweeps.md).
 
 A clean `close()` appends the summary (an attachment, a metadata record and
 `<log>.summary.json` beside the log) and MCAP's summary section with indexes.
