@@ -146,8 +146,8 @@ def set_dotted(raw: dict, dotted: str, value: Any, where: str) -> None:
     for i, part in enumerate(parts[:-1]):
         sub = table.setdefault(part, {})
         if not isinstance(sub, dict):
-            raise SweepConfigError(f"{where}: key {dotted!r}: {'.'.join(parts[:i + 1])} is "
-                                   f"{sub!r} in the base config, not a table")
+            raise SweepConfigError(f"{where}: key {dotted!r}: {'.'.join(parts[:i + 1])} is already "
+                                   f"{sub!r}; allowed: a key under a table")
         table = sub
     table[parts[-1]] = value
 
