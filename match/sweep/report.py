@@ -23,8 +23,9 @@ from match.sweep.stats import (ALPHA, bootstrap_mean, permutation_test,  # noqa:
 
 SIDES = ("home", "away")
 # per-team figures reported per cell (mean per match, with a bootstrap interval)
-BEHAVIOUR_METRICS = ("multi_striker_share", "handoffs", "dives", "saves", "falls",
-                     "penalties", "msgs_sent", "msgs_lost", "msgs_over_budget")
+BEHAVIOUR_METRICS = ("no_striker_share", "multi_striker_share", "handoffs", "dives", "saves", "false_dives",
+                     "own_goals", "falls", "falls_per_robot_minute", "penalized_share", "penalties",
+                     "msgs_sent", "msgs_lost", "msgs_over_budget")
 PLOTS = "plots"
 
 
@@ -76,7 +77,7 @@ def cell_stats(rows: list[dict]) -> list[dict]:
                     mean, low, high = bootstrap_mean(vals)
                     behaviour[f"{metric}_{side}"] = {"mean": mean, "low": low, "high": high,
                                                      "n": len(vals)}
-        for shares in ("goalie_states", "strikers_at_once"):
+        for shares in ("goalie_states",):
             for side in SIDES:
                 maps = [json.loads(r[f"{shares}_{side}"]) for r in ok if r.get(f"{shares}_{side}")]
                 if maps:
@@ -264,7 +265,7 @@ def write_report(out: str | Path) -> Path:
                     cols.append(_fmt_mean(b) + f" (n={b['n']})" if b else "-")
             lines.append(f"| c{c['cell']} | " + " | ".join(cols) + " |")
         lines += ["", "![per-team figures](plots/behaviour.png)", ""]
-    shares = [(c, k) for c in cells for k in c["behaviour"] if k.startswith(("goalie_states", "strikers_at_once"))]
+    shares = [(c, k) for c in cells for k in c["behaviour"] if k.startswith("goalie_states")]
     if shares:
         lines += ["## Shares of match time (mean over matches)", ""]
         for c, k in shares:

@@ -2,9 +2,10 @@
 (summary.json of the match log), or from the error when the match failed.
 
 Team figures are by side (home team index 0, away 1). Behaviour figures come from the
-summary's optional `behaviour` list (one entry per team: `strikers_at_once` {count: share
-of time}, `handoffs`, `goalie_states` {state: share of time}, `dives`, `saves`); a summary
-without them gives nulls.
+summary's `behaviour` list (match/recording/behaviour_figures.py, one entry per team:
+`goalie_state_share` {state: share of PLAYING time}, `dives`, `saves`, `false_dives`,
+`own_goals`, `no_striker_share`, `multi_striker_share`, `handoffs`,
+`falls_per_robot_minute`, `penalized_share`); a summary without them gives nulls.
 """
 from __future__ import annotations
 
@@ -25,13 +26,6 @@ def _team(entries: list[dict] | None, team: int) -> dict:
 
 def _share_json(value: Any) -> str | None:
     return None if value is None else json.dumps(value, sort_keys=True)
-
-
-def _multi_striker_share(shares: Any) -> float | None:
-    """Share of time with two or more strikers at once, from {count: share}."""
-    if not isinstance(shares, dict):
-        return None
-    return float(sum(v for k, v in shares.items() if int(k) >= 2))
 
 
 def result_fields(result: dict, summary: dict | None) -> dict:
@@ -62,12 +56,9 @@ def result_fields(result: dict, summary: dict | None) -> dict:
         row[f"msgs_delivered_{side}"] = m.get("delivered")
         row[f"msgs_over_budget_{side}"] = m.get("over_budget", w.get("over_budget"))
         b = _team(behaviour, team)
-        row[f"strikers_at_once_{side}"] = _share_json(b.get("strikers_at_once"))
-        row[f"multi_striker_share_{side}"] = _multi_striker_share(b.get("strikers_at_once"))
-        row[f"handoffs_{side}"] = b.get("handoffs")
-        row[f"goalie_states_{side}"] = _share_json(b.get("goalie_states"))
-        row[f"dives_{side}"] = b.get("dives")
-        row[f"saves_{side}"] = b.get("saves")
+        row[f"goalie_states_{side}"] = _share_json(b.get("goalie_state_share"))
+        for key in BEHAVIOUR_NUMBERS + BEHAVIOUR_FLOATS:
+            row[f"{key}_{side}"] = b.get(key)
     row["sim_time"] = float(result.get("sim_time", 0.0))
     row["rtf"] = float(result.get("rtf", 0.0))
     row["deaths"] = int(result.get("deaths", 0))
@@ -75,10 +66,11 @@ def result_fields(result: dict, summary: dict | None) -> dict:
     return row
 
 
+BEHAVIOUR_NUMBERS = ["handoffs", "dives", "saves", "false_dives", "own_goals"]
+BEHAVIOUR_FLOATS = ["no_striker_share", "multi_striker_share", "falls_per_robot_minute", "penalized_share"]
 OUTCOME_NUMBERS = ["score_home", "score_away", "goal_diff", "sim_time", "rtf", "deaths",
                    *(f"{k}_{s}" for s in ("home", "away")
                      for k in ("falls", "penalties", "msgs_sent", "msgs_lost", "msgs_delivered",
-                               "msgs_over_budget", "handoffs", "dives", "saves"))]
-OUTCOME_FLOATS = [f"multi_striker_share_{s}" for s in ("home", "away")]
-OUTCOME_STRINGS = ["winner", *(f"{k}_{s}" for s in ("home", "away")
-                               for k in ("strikers_at_once", "goalie_states"))]
+                               "msgs_over_budget", *BEHAVIOUR_NUMBERS))]
+OUTCOME_FLOATS = [f"{k}_{s}" for s in ("home", "away") for k in BEHAVIOUR_FLOATS]
+OUTCOME_STRINGS = ["winner", *(f"goalie_states_{s}" for s in ("home", "away"))]

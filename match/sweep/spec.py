@@ -38,11 +38,11 @@ SIDE_INDEX = {"home": 0, "away": 1}
 NAME = re.compile(r"^[A-Za-z0-9_-]{1,40}$")
 MAX_REPEATS = 100_000
 NO_VARIANT = ""
-# Where a team's own behaviour and its parameters live in the match config (one place to
-# change if match/config.py names them otherwise): robots.behaviour of a variant becomes
-# teams.SIDE.<TEAM_BEHAVIOUR_NAME>, behaviour.SECTION.KEY becomes
-# teams.SIDE.<TEAM_BEHAVIOUR_PARAMS>.SECTION.KEY.
-TEAM_BEHAVIOUR_NAME = "behaviour"
+# Where a team's own behaviour and its parameters live in the match config: the table
+# teams.SIDE.behaviour holds the name (`name`) beside the parameter sections, so
+# robots.behaviour of a variant becomes teams.SIDE.behaviour.name and
+# behaviour.SECTION.KEY becomes teams.SIDE.behaviour.SECTION.KEY.
+TEAM_BEHAVIOUR_NAME = "behaviour.name"
 TEAM_BEHAVIOUR_PARAMS = "behaviour"
 
 
@@ -121,7 +121,7 @@ def match_seed(sweep_seed: int, cell_key: str, repeat: int) -> int:
 
 def team_key(side: str, dotted: str) -> str:
     """A variant's key for one team, as a key of the match config:
-    robots.behaviour -> teams.SIDE.behaviour; behaviour.SECTION.KEY ->
+    robots.behaviour -> teams.SIDE.behaviour.name; behaviour.SECTION.KEY ->
     teams.SIDE.behaviour.SECTION.KEY; wifi.KEY -> wifi.team.N.KEY (N 0 home, 1 away);
     teams.SIDE.KEY stays."""
     parts = dotted.split(".")

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import pytest
 
-from match.config import BEHAVIOURS
 from match.sweep.spec import SweepConfigError, load
 
 
@@ -21,13 +20,16 @@ def test_talk_sweep_has_a_deaf_team_both_ways_round():
     assert deaf == [(0.0, 1.0), (1.0, 1.0), (0.0, 0.0), (1.0, 0.0)]
 
 
-def test_goalie_variant_sweep_needs_the_per_team_behaviour_keys():
-    """Valid once match/config.py has teams.SIDE.behaviour and the seed behaviour; until
-    then the one error names the key."""
-    if "runswift2012" in BEHAVIOURS:
-        spec = load("examples/sweeps/goalie_variant.toml")
-        assert [c.variants for c in spec.cells] == [{"home": "seed_goalie"}, {"home": "no_clear"}]
-        assert spec.cells[1].raw["teams"]["home"]["behaviour"]["goalie"]["should_clear"] is False
-    else:
-        with pytest.raises(SweepConfigError, match=r"cell 0 \(home=seed_goalie\): teams.home.behaviour"):
-            load("examples/sweeps/goalie_variant.toml")
+def test_goalie_variant_sweep_sets_one_teams_behaviour_and_goalie_parameters():
+    spec = load("examples/sweeps/goalie_variant.toml")
+    assert [c.variants for c in spec.cells] == [{"home": "seed_goalie"}, {"home": "no_clear"}]
+    home = spec.cells[1].raw["teams"]["home"]["behaviour"]
+    assert home["name"] == "runswift2012" and home["goalie"]["should_clear"] is False
+
+
+def test_a_variant_naming_an_unknown_behaviour_parameter_is_one_error_before_anything_runs(tmp_path):
+    (tmp_path / "base.toml").write_text("[match]\nplayers = 1\n")
+    (tmp_path / "s.toml").write_text('[sweep]\nname = "x"\nbase = "base.toml"\nrepeats = 1\nseed = 1\n'
+                                     '[variants.home]\nbad = { "behaviour.goalie.shuld_clear" = false }\n')
+    with pytest.raises(SweepConfigError, match="shuld_clear"):
+        load(str(tmp_path / "s.toml"))

@@ -33,11 +33,11 @@ def _summary(home: int, away: int, handoffs: int) -> dict:
             "penalties": [{"team": 1, "number": 1}],
             "team_messages": [{"team": 0, "sent": 100, "lost": 7, "delivered": 93, "over_budget": 0},
                               {"team": 1, "sent": 90, "lost": 30, "delivered": 60, "over_budget": 1}],
-            "behaviour": [{"team": 0, "strikers_at_once": {"0": 0.1, "1": 0.7, "2": 0.2},
-                           "handoffs": handoffs, "goalie_states": {"guard": 0.9, "clear": 0.1},
+            "behaviour": [{"team": 0, "no_striker_share": 0.1, "multi_striker_share": 0.2,
+                           "handoffs": handoffs, "goalie_state_share": {"guard": 0.9, "clear": 0.1},
                            "dives": 1, "saves": 0},
-                          {"team": 1, "strikers_at_once": {"1": 1.0}, "handoffs": 0,
-                           "goalie_states": {"guard": 1.0}, "dives": 0, "saves": 2}]}
+                          {"team": 1, "no_striker_share": 0.0, "multi_striker_share": 0.0, "handoffs": 0,
+                           "goalie_state_share": {"guard": 1.0}, "dives": 0, "saves": 2}]}
 
 
 @pytest.fixture

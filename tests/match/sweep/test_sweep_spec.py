@@ -61,7 +61,7 @@ def test_match_seeds_are_stable_distinct_and_independent_of_axis_order(tmp_path)
 
 
 def test_variants_of_one_team_map_to_team_level_keys():
-    assert team_key("home", "robots.behaviour") == "teams.home.behaviour"
+    assert team_key("home", "robots.behaviour") == "teams.home.behaviour.name"
     assert team_key("away", "behaviour.goalie.should_clear") == "teams.away.behaviour.goalie.should_clear"
     assert team_key("away", "wifi.packet_loss") == "wifi.team.1.packet_loss"
     assert team_key("home", "teams.home.color") == "teams.home.color"
@@ -91,7 +91,7 @@ talks = { "wifi.loss_model" = "bernoulli" }
     ('[axes]\n"wifi.packet_loss" = []\n', r"axes.'wifi.packet_loss': \[\]; allowed: a non-empty array"),
     ('[axes]\n"packet_loss" = [0.1]\n', r"key 'packet_loss'; allowed: \"section.key\" or deeper"),
     ('[axes]\n"nosuch.key" = [1]\n', r"nosuch: unknown section"),
-    ('[axes]\n"behaviour.goalie.should_clear" = [true, false]\n', r"cell 0 .*behaviour"),
+    ('[axes]\n"behaviour.goalie.shuld_clear" = [true, false]\n', r"cell 0 .*behaviour.goalie.shuld_clear: unknown key"),
     ('[variants.home]\nx = { "match.players" = 2 }\n', r"variants.home: key 'match.players' is not a key of one team"),
     ('[variants.left]\nx = { "robots.behaviour" = "simple" }\n', r"variants.left: unknown team"),
     ('[axes]\n"output.view" = [true]\n', r"allowed: off in a sweep"),
