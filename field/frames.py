@@ -1,6 +1,6 @@
 """Conversions between the project's 2D frames, for points (x, y) and poses (x, y, theta).
 
-Frames (DESIGN.md, Frames and units):
+Frames (docs/architecture.md, Frames and units):
 - field: origin at the centre spot, x towards the goal the home team (team 0) attacks in
   the first half, y left. The world, the GameController and the spectator use it.
 - team: own goal at negative x whatever the half. A team that attacks +x of the field is

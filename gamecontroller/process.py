@@ -11,7 +11,7 @@
   OperatorCommand in, JSON OperatorResult back), applied between ticks;
 - optionally bridges the packets to UDP (3838 out, 3939 in) for real SPL tools.
 Session: a client of the world's peer (peer only when it listens), multicast and gossip scouting off
-(shared/reference/measured.md).
+(docs/architecture.md, Processes).
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The zenoh key space of one match (DESIGN.md, Zenoh key space): every key in one place."""
+"""The zenoh key space of one match (docs/architecture.md, Zenoh key space): every key in one place."""
 from __future__ import annotations
 
 import re

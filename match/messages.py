@@ -1,4 +1,4 @@
-"""World-side message schemas on the zenoh bus (msgspec Structs as msgpack; DESIGN.md).
+"""World-side message schemas on the zenoh bus (msgspec Structs as msgpack; docs/architecture.md).
 
 Robot-side frames (SensorFrame, ActuatorFrame) live in robots/interface.py; team messages
 are robots/comm/team_message.py bytes; GameController packets are the official layout.

@@ -14,7 +14,7 @@ import msgspec
 
 from robots.nao.joints import NUM_JOINTS
 
-CONTROL_DT = 0.010          # s, 100 Hz motion cycle (DESIGN.md, Time)
+CONTROL_DT = 0.010          # s, 100 Hz motion cycle (docs/architecture.md, The tick)
 CAMERA_EVERY_TICKS = 3      # camera frame every 3rd tick: 33.3 Hz ("30 fps" of the seed)
 
 

@@ -1,4 +1,4 @@
-"""The robots' simulated cameras, at the percept level (DESIGN.md, What the world simulates).
+"""The robots' simulated cameras, at the percept level (docs/architecture.md).
 
 For each robot on each camera frame, from the true camera poses (the MuJoCo sites
 `t{team}p{n}/CameraTop` and `.../CameraBottom`, which move with the head joints and the

@@ -1,6 +1,6 @@
 """A minimal physics scene for motion development and tests: a ground plane and one Nao.
 
-Stiffness is applied as the world does (CONTRACTS.md): each actuator's force range is the
+Stiffness is applied as the world does (match/world/world.py): each actuator's force range is the
 motor's full force scaled by the stiffness, targets go to data.ctrl, one control tick is
 10 ms of 2 ms physics steps. robots/ may not import match/, so this stands alone, with the
 world's physics choices copied: the carpet contact of field/pitch.py (PitchParams), Newton

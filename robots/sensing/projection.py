@@ -1,7 +1,7 @@
 """Percept angles -> robot-relative ground positions, through the robot's own forward
 kinematics (joint encoders, robots.nao.kinematics) and its estimated torso tilt.
 
-Robot-relative frame (DESIGN.md): x forward (the torso's heading), y left, z up, origin
+Robot-relative frame (docs/architecture.md): x forward (the torso's heading), y left, z up, origin
 on the ground midway between the soles. IMU error therefore shows up as position error,
 as on a real Nao. Percept angles (robots.interface): in the camera frame (x along the
 optical axis, y left, z up) a direction d has yaw = atan2(d_y, d_x) (left positive) and
