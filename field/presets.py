@@ -1,7 +1,7 @@
 """SPL rule presets as frozen data (SI units).
 
 Each value carries its rulebook source. `current` follows the current SPL rulebook
-(RoboCup-SPL/Rules, as summarised in shared/reference/spl.md); `spl2012` the 2012 rulebook
+(RoboCup-SPL/Rules; the figures with their sources in docs/reference.md); `spl2012` the 2012 rulebook
 the seed thesis played under (Mexico City 2012).
 """
 from __future__ import annotations

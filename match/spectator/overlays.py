@@ -22,7 +22,7 @@ OVERLAY_LABELS = {
     "fov": "Field of view",
     "messages": "Team messages",
 }
-CAMERA_HFOV = math.radians(56.3)   # nao.md: V6 OV5640, 56.3 deg horizontal
+CAMERA_HFOV = math.radians(56.3)   # docs/reference.md: V6 OV5640, 56.3 deg horizontal
 FOV_RANGE = 3.0                    # m drawn on the ground (ball detection range is about this)
 FOV_SEGMENTS = 8
 GHOST_SIZE = (0.12, 0.24, 0.5)     # m, about a Nao's torso-and-legs box

@@ -27,7 +27,7 @@ from robots.nao.kinematics import THIGH_LENGTH, TIBIA_LENGTH
 
 DEG = math.pi / 180.0
 GRAVITY = 9.81
-ROBOT_MASS = 5.3   # kg, nao.md (URDF V5 5.305 kg): the FSR health check's expected load
+ROBOT_MASS = 5.3   # kg, docs/reference.md (URDF V5 5.305 kg): the FSR health check's expected load
 
 # joint limits as Python floats: the tick clips 25 scalars (numpy's per-call cost is larger)
 _LIMITS = tuple((float(j.lower), float(j.upper)) for j in JOINTS)

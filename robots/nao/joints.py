@@ -1,6 +1,6 @@
 """The Nao V6 joint table shared by the MJCF model and the robot software.
 
-Names, order, axes, limits and motor data from shared/reference/nao.md (Aldebaran
+Names, order, axes, limits and motor data from docs/reference.md (Aldebaran
 documentation, ros-naoqi nao_description URDF V5.0). Order: the V6 low-level interface
 (LoLA), 25 joints, no separate RHipYawPitch (it is coupled to LHipYawPitch).
 """

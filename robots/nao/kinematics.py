@@ -1,6 +1,6 @@
 """Forward kinematics of the Nao V6 in pure numpy: torso -> every link, cameras, soles.
 
-The published link offsets (shared/reference/nao.md; Aldebaran documentation, ros-naoqi
+The published link offsets (docs/reference.md; Aldebaran documentation, ros-naoqi
 nao_description URDF V5.0) are the named constants below, in metres. The MuJoCo model
 (robots/nao/model.py) is built from the same constants, and the motion engine's leg
 inverse kinematics uses them, so there is one source for the robot's geometry.
@@ -21,7 +21,7 @@ import numpy as np
 
 from robots.nao.joints import JOINTS, NUM_JOINTS, R_HIP_YAW_PITCH
 
-# --- link offsets (nao.md, "Link offsets") ---
+# --- link offsets (docs/reference.md, "link offsets") ---
 NECK_OFFSET_Z = 0.1265        # 126.5 mm: torso origin -> HeadYaw
 SHOULDER_OFFSET_Y = 0.098     # 98 mm
 SHOULDER_OFFSET_Z = 0.100     # 100 mm
@@ -36,7 +36,7 @@ THIGH_LENGTH = 0.100          # 100 mm: hip -> knee
 TIBIA_LENGTH = 0.1029         # 102.9 mm: knee -> ankle
 FOOT_HEIGHT = 0.04519         # 45.19 mm: ankle -> sole
 
-# --- cameras in the Head frame (nao.md; pitch positive = looking down) ---
+# --- cameras in the Head frame (docs/reference.md; pitch positive = looking down) ---
 TOP_CAMERA_POS = (0.05871, 0.0, 0.06364)       # (58.71, 0, 63.64) mm
 TOP_CAMERA_PITCH = math.radians(1.2)           # 1.2 deg
 BOTTOM_CAMERA_POS = (0.05071, 0.0, 0.01774)    # (50.71, 0, 17.74) mm
@@ -55,7 +55,7 @@ SOLE_WIDTH = 0.089            # 89 mm
 SOLE_CENTRE_X = (SOLE_TOE - SOLE_HEEL) / 2   # 25 mm forward of the ankle
 FSR_Z = -0.04511              # -45.11 mm: FSR plane in the ankle frame
 FSR_MAX_FORCE = 25.0          # N, range of each FSR
-# FSR (x, y) in the ankle frame, mm in the comments (nao.md)
+# FSR (x, y) in the ankle frame, mm in the comments (docs/reference.md)
 FSR_POSITIONS: dict[str, tuple[float, float]] = {
     "LFsrFL": (0.07025, 0.0299),     # (70.25, 29.9)
     "LFsrFR": (0.07025, -0.0231),    # (70.25, -23.1)

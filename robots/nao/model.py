@@ -1,6 +1,6 @@
 """The Nao V6 as a MuJoCo model, built with mujoco.MjSpec from the published data.
 
-Sources: shared/reference/nao.md (link offsets, masses, centres of mass, joint table, IMU,
+Sources: docs/reference.md (link offsets, masses, centres of mass, joint table, IMU,
 FSR and camera poses) through robots.nao.kinematics (offsets) and robots.nao.joints
 (axes, limits, motors). No meshes: every link is made of primitives.
 
@@ -38,13 +38,13 @@ from robots.nao.joints import JOINTS, R_HIP_YAW_PITCH, Joint
 
 TORSO_HEIGHT_ZERO_POSE = kin.TORSO_HEIGHT_ZERO_POSE   # m, 333.09 mm: torso origin above the soles
 CAMERA_FOV = kin.CAMERA_FOV                           # rad (horizontal, vertical): 56.3 x 43.7 deg
-CAMERA_RESOLUTION = (640, 480)                        # px, V6 default stream (nao.md)
-# Sensor ranges (nao.md): readings saturate there as on the robot (MuJoCo sensor cutoff).
+CAMERA_RESOLUTION = (640, 480)                        # px, V6 default stream (docs/reference.md)
+# Sensor ranges (docs/reference.md): readings saturate there as on the robot (MuJoCo sensor cutoff).
 GYRO_RANGE = math.radians(500.0)       # rad/s per axis: about +-500 deg/s
 ACCELEROMETER_RANGE = 2.0 * 9.80665    # m/s^2 per axis: about +-2 g
 FSR_MAX_FORCE = kin.FSR_MAX_FORCE      # N, each FSR reads 0..25 N
 
-# --- mass properties (nao.md, "Masses and centres of mass"; left side, link frame) ---
+# --- mass properties (docs/reference.md, "masses and centres of mass"; left side, link frame) ---
 # name -> (mass kg, CoM m); right-side links mirror y.
 LINK_MASS: dict[str, tuple[float, tuple[float, float, float]]] = {
     "torso": (1.04956, (-0.00413, 0.0, 0.04342)),
@@ -63,7 +63,7 @@ LINK_MASS: dict[str, tuple[float, tuple[float, float, float]]] = {
     "Foot": (0.17184, (0.02542, 0.00330, -0.03239)),
 }
 FINGER_MASS = 0.020   # kg, taken from the wrist/hand mass for the finger body
-PUBLISHED_TOTAL_MASS = 5.305   # kg, URDF V5 (nao.md); the V6 datasheet says 5.48 kg
+PUBLISHED_TOTAL_MASS = 5.305   # kg, URDF V5 (docs/reference.md); the V6 datasheet says 5.48 kg
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ MM = 1e-3
 ZERO = np.zeros(NUM_JOINTS)
 
 # Published zero-pose positions in the torso frame, worked out by hand from the offset
-# table of nao.md (mm), independent of the constants in robots.nao.kinematics.
+# table of docs/reference.md (mm), independent of the constants in robots.nao.kinematics.
 PUBLISHED_ZERO_POSE_MM = {
     "Neck": (0, 0, 126.5),
     "Head": (0, 0, 126.5),

@@ -14,7 +14,7 @@ from robots.nao.model import (ACTUATOR_FULL_FORCE, ACTUATOR_GAINS, COLLISION_GRO
                               TORSO_HEIGHT_ZERO_POSE, VISUAL_GROUP, NaoModelError, nao_spec)
 from robots.nao.poses import STAND, ZERO
 
-# The official table (nao.md), written out here so the test does not trust joints.py alone.
+# The official table (docs/reference.md), written out here so the test does not trust joints.py alone.
 PUBLISHED_LIMITS = {
     "HeadYaw": (-2.08567, 2.08567), "HeadPitch": (-0.67195, 0.51487),
     "LShoulderPitch": (-2.08567, 2.08567), "LShoulderRoll": (-0.31416, 1.32645),
@@ -95,7 +95,7 @@ def test_actuators_are_force_limited_position_servos(model):
 
 
 def test_total_mass_within_two_percent_of_the_published_mass(model):
-    # Published: 5.305 kg (ros-naoqi URDF V5). The model carries the link masses of nao.md,
+    # Published: 5.305 kg (ros-naoqi URDF V5). The model carries the link masses of docs/reference.md,
     # which sum to 5.360 kg (the V6 head is heavier than V5's).
     assert PUBLISHED_TOTAL_MASS == 5.305
     total = float(model.body_mass.sum())
