@@ -29,7 +29,7 @@ import msgspec
 
 from field.presets import PRESETS, preset as rule_preset
 from match.keys import check_match_id
-from match.wifi import LOSS_MODELS, LinkParams, WifiConfigError, WifiParams
+from match.world.wifi import LOSS_MODELS, LinkParams, WifiConfigError, WifiParams
 from match.zenoh_session import check_endpoint
 
 COLORS = ("blue", "red", "yellow", "black", "white", "green", "orange", "purple", "brown", "gray")

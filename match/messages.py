@@ -9,7 +9,7 @@ from typing import Any
 
 import msgspec
 
-from match.wifi import WifiCounters
+from match.world.wifi import WifiCounters
 
 
 class Clock(msgspec.Struct, frozen=True):

@@ -29,7 +29,7 @@ from match.recording.schemas import (
     decode_msgpack,
     is_debug_topic,
 )
-from match.wifi import WifiCounters
+from match.world.wifi import WifiCounters
 
 MESSAGE_SHOW_S = 0.6     # a team message stays drawn this long after it was sent
 DEBUG_STALE_S = 2.0      # a robot's debug state older than this is not drawn

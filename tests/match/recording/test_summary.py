@@ -12,7 +12,7 @@ from match.recording.schemas import (TOPIC_EVENTS, TOPIC_GC, TOPIC_TEAM_MESSAGES
                                      RobotEntry, TeamEntry)
 from match.recording.summary import SummaryBuilder, decode_summary
 from match.recording.writer import MatchLogWriter, summary_path_for
-from match.wifi import LinkCounters, TeamCounters, WifiCounters
+from match.world.wifi import LinkCounters, TeamCounters, WifiCounters
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ from __future__ import annotations
 from match.messages import RobotState, WorldState
 from match.spectator.state import LiveMailbox, messages_from_wifi
 from match.recording.schemas import encode_msgpack
-from match.wifi import LinkCounters, TeamCounters, WifiCounters
+from match.world.wifi import LinkCounters, TeamCounters, WifiCounters
 
 
 def counters(delivered: int, lost: int, over: int = 0) -> WifiCounters:

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from match.wifi import LinkParams, WifiConfigError, WifiEmulator, WifiParams, message_budget
+from match.world.wifi import LinkParams, WifiConfigError, WifiEmulator, WifiParams, message_budget
 
 TEAMS = {0: [1, 2, 3], 1: [1, 2, 3]}
 
