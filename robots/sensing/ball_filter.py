@@ -21,15 +21,6 @@ from dataclasses import dataclass
 
 import msgspec
 import numpy as np
-# The LAPACK gufuncs behind np.linalg.solve / inv / eigvalsh: the wrappers' checks cost
-# several times the 2x2 solve itself, a few times a camera frame in every robot. The
-# matrices here are covariances (positive definite by construction), so the wrappers'
-# singular-matrix errors cannot occur. A private module: a numpy without it gets the
-# public wrappers (the same values).
-try:
-    from numpy.linalg import _umath_linalg
-except ImportError:  # pragma: no cover - numpy's layout changed
-    _umath_linalg = None
 
 from robots.sensing.odometry_frame import OdometryFrame
 from robots.sensing.projection import BallObservation
@@ -52,28 +43,29 @@ def _near(a: tuple[float, float], bx: float, by: float, radius: float) -> bool:
     return math.sqrt(dx * dx + dy * dy) < radius
 
 
+# Every matrix the filter inverts or decomposes is a 2 x 2 covariance (positive definite
+# by construction, so never singular): closed forms, in place of numpy.linalg's wrappers,
+# whose checks cost several times the 2 x 2 arithmetic itself.
+
 def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """np.linalg.solve(a, b), b a vector or a matrix (the same LAPACK call)."""
-    if b.ndim == 1:
-        return _umath_linalg.solve1(a, b, signature="dd->d")
-    return _umath_linalg.solve(a, b, signature="dd->d")
+    """a^-1 b for a 2 x 2 matrix a and b a 2-vector or a 2 x k matrix (Cramer's rule)."""
+    (a00, a01), (a10, a11) = a.tolist()
+    det = a00 * a11 - a01 * a10
+    return np.array([(a11 * b[0] - a01 * b[1]) / det, (a00 * b[1] - a10 * b[0]) / det])
 
 
 def _inv(a: np.ndarray) -> np.ndarray:
-    """np.linalg.inv(a) (the same LAPACK call)."""
-    return _umath_linalg.inv(a, signature="d->d")
+    """The inverse of a 2 x 2 matrix (its adjugate over its determinant)."""
+    (a00, a01), (a10, a11) = a.tolist()
+    det = a00 * a11 - a01 * a10
+    return np.array([[a11 / det, -a01 / det], [-a10 / det, a00 / det]])
 
 
 def _largest_eigenvalue(sym: np.ndarray) -> float:
-    """np.linalg.eigvalsh(sym)[-1] (the same LAPACK call, lower triangle)."""
-    return float(_umath_linalg.eigvalsh_lo(sym, signature="d->d")[-1])
-
-
-if _umath_linalg is None:  # pragma: no cover
-    _solve, _inv = np.linalg.solve, np.linalg.inv
-
-    def _largest_eigenvalue(sym: np.ndarray) -> float:
-        return float(np.linalg.eigvalsh(sym)[-1])
+    """The larger eigenvalue of a symmetric 2 x 2 matrix (read from its lower triangle):
+    mean of the diagonal plus the radius sqrt(((a - c) / 2)^2 + b^2)."""
+    a, b, c = float(sym[0, 0]), float(sym[1, 0]), float(sym[1, 1])
+    return (a + c) / 2.0 + math.hypot((a - c) / 2.0, b)
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """The sensing stages' faster paths compute exactly what the generic ones do (issue 5: the
 speed-ups must not change a single bit): the head chain from two angles, the frame's rays
-in one stacked product, the ball filter's direct LAPACK calls, the robot filter's stacked
-frame transforms."""
+in one stacked product, the robot filter's stacked frame transforms; the ball filter's
+closed-form 2 x 2 algebra equals numpy.linalg's within 1e-12."""
 from __future__ import annotations
 
 import math
@@ -68,16 +68,71 @@ def test_stacked_rays_give_each_ray_s_own_ground_point():
         assert [(o.point_rel, o.point2_rel) for o in out.lines] == expected_lines
 
 
-def test_direct_lapack_calls_equal_numpy_linalg():
+def _close(a, b, tol=1e-12) -> bool:
+    """Equal within tol relative to the largest magnitude among them (absolute below 1)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return bool(np.all(np.abs(a - b) <= tol * max(1.0, float(np.max(np.abs(b))))))
+
+
+def test_ball_filter_closed_forms_equal_numpy_linalg_within_1e_12():
     rng = np.random.default_rng(5)
-    for _ in range(200):
-        a = rng.normal(size=(2, 2))
-        spd = a @ a.T + np.eye(2) * 1e-3
+    for _ in range(500):
+        # covariances as the filter meets them: any orientation and scale, a condition
+        # number up to 1e3 (an error of Cramer's rule or LAPACK grows with it)
+        turn = rng.uniform(0.0, math.pi)
+        rot = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+        scale = 10.0 ** rng.uniform(-4.0, 4.0)
+        spd = rot @ np.diag([scale, scale * 10.0 ** rng.uniform(-3.0, 0.0)]) @ rot.T
         b, m = rng.normal(size=2), rng.normal(size=(2, 2))
-        assert np.array_equal(ball_filter._solve(spd, b), np.linalg.solve(spd, b))
-        assert np.array_equal(ball_filter._solve(spd, m), np.linalg.solve(spd, m))
-        assert np.array_equal(ball_filter._inv(spd), np.linalg.inv(spd))
-        assert ball_filter._largest_eigenvalue(spd) == float(np.linalg.eigvalsh(spd)[-1])
+        assert _close(ball_filter._solve(spd, b), np.linalg.solve(spd, b))
+        assert _close(ball_filter._solve(spd, m), np.linalg.solve(spd, m))
+        assert _close(ball_filter._inv(spd), np.linalg.inv(spd))
+        assert _close(ball_filter._largest_eigenvalue(spd), float(np.linalg.eigvalsh(spd)[-1]))
+
+
+def _ball_run(seed: int) -> list:
+    """A ball at rest, kicked, rolling out and seen again after a gap, with false positives,
+    an unstable camera for a while and the robot walking: every estimate of the filter."""
+    from robots.sensing.projection import BallObservation
+    rng = np.random.default_rng(seed)
+    f = ball_filter.BallFilter()
+    pos, vel = np.array([rng.uniform(1.0, 3.0), rng.uniform(-1.0, 1.0)]), np.zeros(2)
+    out = []
+    for k in range(400):
+        if k == 60:
+            vel = rng.normal(0.0, 1.2, 2)
+        speed = float(np.hypot(*vel))
+        if speed > 0:
+            vel = vel * max(0.0, speed - 0.4 * 0.03) / speed
+        pos = pos + vel * 0.03
+        obs = []
+        if not 250 <= k < 280:
+            d = float(np.hypot(*pos))
+            noisy = pos + rng.normal(0.0, 0.02 + 0.01 * d, 2)
+            obs.append(BallObservation((float(noisy[0]), float(noisy[1])), d, 0))
+        if rng.random() < 0.05:
+            obs.append(BallObservation((float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3))), 1.0, 1))
+        odom = (0.003, 0.0, 0.002) if k % 100 < 50 else (0.0, 0.0, -0.004)
+        out.append(f.step(obs, odom, 0.03, camera_unstable=120 <= k < 130,
+                          extra_angle_std=0.002 * (k % 7)))
+    return out
+
+
+def test_ball_filter_estimates_equal_numpy_linalg_within_1e_12(monkeypatch):
+    closed = [_ball_run(seed) for seed in range(6)]
+    monkeypatch.setattr(ball_filter, "_solve", np.linalg.solve)
+    monkeypatch.setattr(ball_filter, "_inv", np.linalg.inv)
+    monkeypatch.setattr(ball_filter, "_largest_eigenvalue", lambda s: float(np.linalg.eigvalsh(s)[-1]))
+    reference = [_ball_run(seed) for seed in range(6)]
+    moving_frames = 0
+    for run, ref in zip(closed, reference):
+        for e, r in zip(run, ref):
+            assert (e.valid, e.seen_recently, e.ball_moving) == (r.valid, r.seen_recently, r.ball_moving)
+            assert _close(e.ball_rel, r.ball_rel) and _close(e.velocity_rel, r.velocity_rel)
+            assert _close(e.covariance_rel, r.covariance_rel) and _close(e.age, r.age)
+            assert _close(e.uncertainty, r.uncertainty)
+            moving_frames += e.ball_moving
+    assert moving_frames > 100   # the moving mode, its line fit and its prediction were exercised
 
 
 def test_robot_tracks_are_reported_through_the_odometry_frame_exactly():
