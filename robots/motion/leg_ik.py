@@ -49,8 +49,10 @@ def ankle_from_sole(sole_in_hip: np.ndarray, foot_rot: np.ndarray) -> np.ndarray
 
 
 # Scalar 3x3 algebra on row tuples: the IK runs twice a tick in every robot process, and
-# numpy's per-call overhead on 3x3 products cost four times the arithmetic (docs/performance.md).
-# Rotations are row tuples ((r00, r01, r02), (r10, ...), ...).
+# numpy's per-call overhead on 3x3 products costs four times the arithmetic. Rotations are
+# row tuples ((r00, r01, r02), (r10, ...), ...). A product with an elementary rotation
+# (about x or z) is written as the rows it mixes; only the entries that are read are
+# computed.
 def _mat(m) -> tuple:
     return tuple(map(tuple, m.tolist())) if isinstance(m, np.ndarray) else m
 
@@ -68,17 +70,7 @@ def _rx(a: float) -> tuple:
 _SIDE_ROT = {"left": _rx(-math.pi / 4), "right": _rx(math.pi / 4)}
 
 
-def _u_last_row(side_rot) -> tuple[float, float, float]:
-    """The last row of Rz(-yaw) times the side rotation (Rz's is (0, 0, 1)): the same for any
-    yaw, written as _leg_ik writes the other rows."""
-    (s00, s01, s02), (s10, s11, s12), (s20, s21, s22) = side_rot
-    return (0.0 * s00 + 0.0 * s10 + 1.0 * s20, 0.0 * s01 + 0.0 * s11 + 1.0 * s21, 0.0 * s02 + 0.0 * s12 + 1.0 * s22)
-
-
-_U_LAST_ROW = {side: _u_last_row(rot) for side, rot in _SIDE_ROT.items()}
-
-
-# The knee's constants, once (the same expressions as the law of cosines below would compute).
+# The knee's constants, once.
 _L1, _L2 = THIGH_LENGTH, TIBIA_LENGTH
 _MIN_REACH = abs(_L1 - _L2) + 1e-9
 _MAX_REACH = _L1 + _L2
@@ -88,7 +80,9 @@ _QUARTER_PI = math.pi / 4
 
 
 def _knee(dist: float) -> float:
-    # min/max written out as the builtins decide (same result, no call): runs twice a tick
+    """The knee angle that puts the ankle `dist` from the hip (law of cosines), the
+    distance clamped to what the leg reaches."""
+    # min/max written as comparisons (the same result as the builtins, no call)
     dist = _MIN_REACH if _MIN_REACH > dist else dist
     dist = _MAX_REACH if _MAX_REACH < dist else dist
     c = (_L1L1_L2L2 - dist * dist) / _TWO_L1L2
@@ -97,13 +91,8 @@ def _knee(dist: float) -> float:
     return math.pi - math.acos(c)
 
 
-# The two solvers below write the 3x3 products (rotation times vector, rotation times
-# rotation, row by column, terms summed left to right) out term by term, products with the
-# constant 0s and 1s of the elementary rotations included, so that they give the same floats
-# (signed zeros included) as the textbook composition in tests/robots/motion/test_leg_ik.py;
-# only the matrix entries that are read are computed. Twice as fast as composing tuples.
 def _rotate_pose(q, ankle_in_hip, foot_rot) -> tuple:
-    """(q ankle_in_hip, q foot_rot) for row-tuple rotations and a converted pose, written out."""
+    """(q ankle_in_hip, q foot_rot): a rotation (row tuples) applied to a converted pose."""
     (q00, q01, q02), (q10, q11, q12), (q20, q21, q22) = q
     a0, a1, a2 = ankle_in_hip
     (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = foot_rot
@@ -119,27 +108,20 @@ def required_hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
 
 
 def _hip_yaw_pitch(side: str, ankle_in_hip, foot_rot) -> float:
-    """required_hip_yaw_pitch for a pose converted by _vec and _mat."""
-    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (_, r21, r22)) = _rotate_pose(
+    """required_hip_yaw_pitch for a pose converted by _vec and _mat.
+
+    In the side frame the leg is Rz(yaw) Rx(roll) Ry(pitches) Rx(ankle roll). Seen from the
+    ankle (v = -r^T p, foot axes) the hip gives the ankle roll; undoing it leaves
+    Rz(yaw) Rx(roll) Ry(pitch), whose middle column does not depend on the pitch, so the
+    yaw follows from the foot's y axis alone (neither knee nor ankle pitch is needed)."""
+    (p0, p1, p2), ((_, r01, r02), (_, r11, r12), (_, r21, r22)) = _rotate_pose(
         _SIDE_ROT[side], ankle_in_hip, foot_rot)
-    # hip seen from the ankle, in foot axes: v = -(r^T p); its x component (with the knee
-    # and the ankle pitch it would give) is not needed: see m below
     v1 = -(r01 * p0 + r11 * p1 + r21 * p2)
     v2 = -(r02 * p0 + r12 * p1 + r22 * p2)
     ankle_roll = math.atan2(v1, v2)
     c, s = math.cos(ankle_roll), math.sin(ankle_roll)
-    ms = -s
-    # m = (r Rx^T) Ry(knee + ankle_pitch)^T = Rz(yaw) Rx(roll') Ry(pitch); only m[0][1] and
-    # m[1][1] are read, and Ry's middle column is (0, 1, 0): the yaw does not depend on the
-    # knee or the ankle pitch, so neither is computed
-    b00 = r00 * 1.0 + r01 * 0.0 + r02 * 0.0
-    b01 = r00 * 0.0 + r01 * c + r02 * ms
-    b02 = r00 * 0.0 + r01 * s + r02 * c
-    b10 = r10 * 1.0 + r11 * 0.0 + r12 * 0.0
-    b11 = r10 * 0.0 + r11 * c + r12 * ms
-    b12 = r10 * 0.0 + r11 * s + r12 * c
-    m01 = b00 * 0.0 + b01 * 1.0 + b02 * 0.0
-    m11 = b10 * 0.0 + b11 * 1.0 + b12 * 0.0
+    m01 = r01 * c - r02 * s          # (r Rx(ankle_roll)^T), column 1, rows 0 and 1
+    m11 = r11 * c - r12 * s
     yaw = math.atan2(-m01, m11)
     return -yaw if side == "left" else yaw
 
@@ -155,37 +137,31 @@ def leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> LegAngles
 def _leg_ik(side: str, ankle_in_hip, foot_rot, hip_yaw_pitch: float) -> tuple[float, ...]:
     """leg_ik's angles as a tuple (LegAngles order), for a pose converted by _vec and _mat."""
     yaw = -hip_yaw_pitch if side == "left" else hip_yaw_pitch
-    (s00, s01, s02), (s10, s11, s12), (s20, s21, s22) = _SIDE_ROT[side]
+    # u = Rz(-yaw) side rotation: undo the hip's yaw in the side frame
+    s0, s1, s2 = _SIDE_ROT[side]
     c, s = math.cos(-yaw), math.sin(-yaw)
-    z00, z01, z02, z10, z11, z12 = c, -s, 0.0, s, c, 0.0     # Rz(-yaw); last row (0, 0, 1)
-    u00 = z00 * s00 + z01 * s10 + z02 * s20                  # u = Rz(-yaw) side rotation
-    u01 = z00 * s01 + z01 * s11 + z02 * s21
-    u02 = z00 * s02 + z01 * s12 + z02 * s22
-    u10 = z10 * s00 + z11 * s10 + z12 * s20
-    u11 = z10 * s01 + z11 * s11 + z12 * s21
-    u12 = z10 * s02 + z11 * s12 + z12 * s22
-    u20, u21, u22 = _U_LAST_ROW[side]                        # Rz's last row: the side's, once
-    (p0, p1, p2), ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22)) = _rotate_pose(
-        ((u00, u01, u02), (u10, u11, u12), (u20, u21, u22)), ankle_in_hip, foot_rot)
-    # Position: hip roll from the lateral direction, then the planar pitch chain.
-    roll_q = math.atan2(p1, -p2)
-    c3, s3 = math.cos(-roll_q), math.sin(-roll_q)
-    ms3 = -s3
-    pp0 = 1.0 * p0 + 0.0 * p1 + 0.0 * p2                     # Rx(-roll_q) p: (x, 0, z)
-    pp1 = 0.0 * p0 + c3 * p1 + ms3 * p2
-    pp2 = 0.0 * p0 + s3 * p1 + c3 * p2
-    knee = _knee(math.sqrt(pp0 * pp0 + pp1 * pp1 + pp2 * pp2))
+    u = ((c * s0[0] - s * s1[0], c * s0[1] - s * s1[1], c * s0[2] - s * s1[2]),
+         (s * s0[0] + c * s1[0], s * s0[1] + c * s1[1], s * s0[2] + c * s1[2]),
+         s2)
+    (p0, p1, p2), ((r00, _, _), (r10, r11, r12), (r20, r21, r22)) = _rotate_pose(u, ankle_in_hip, foot_rot)
+    # Position: hip roll from the lateral direction, then the planar pitch chain in the
+    # leg's plane, Rx(-roll) p = (x, 0, z).
+    roll = math.atan2(p1, -p2)
+    c, s = math.cos(-roll), math.sin(-roll)
+    x, y, z = p0, c * p1 - s * p2, s * p1 + c * p2
+    knee = _knee(math.sqrt(x * x + y * y + z * z))
     alpha = math.atan2(_L2 * math.sin(knee), _L1 + _L2 * math.cos(knee))
-    hip_pitch = math.atan2(-pp0, -pp2) - alpha
-    # Orientation: what is left after hip roll must be Ry(pitch_sum) Rx(ankle_roll).
-    m00 = 1.0 * r00 + 0.0 * r10 + 0.0 * r20                  # m = Rx(-roll_q) r, entries read
-    m11 = 0.0 * r01 + c3 * r11 + ms3 * r21
-    m12 = 0.0 * r02 + c3 * r12 + ms3 * r22
-    m20 = 0.0 * r00 + s3 * r10 + c3 * r20
+    hip_pitch = math.atan2(-x, -z) - alpha
+    # Orientation: what is left after the hip roll, m = Rx(-roll) r, must be
+    # Ry(pitch sum) Rx(ankle roll).
+    m00 = r00
+    m11 = c * r11 - s * r21
+    m12 = c * r12 - s * r22
+    m20 = s * r10 + c * r20
     pitch_sum = math.atan2(-m20, m00)
     ankle_roll = math.atan2(-m12, m11)
     ankle_pitch = pitch_sum - hip_pitch - knee
-    hip_roll = roll_q + (_QUARTER_PI if side == "left" else -_QUARTER_PI)
+    hip_roll = roll + (_QUARTER_PI if side == "left" else -_QUARTER_PI)
     return (hip_yaw_pitch, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll)
 
 

@@ -1,4 +1,5 @@
-"""Leg IK round trip through the FK of robots/nao/kinematics.py."""
+"""Leg IK round trip through the FK of robots/nao/kinematics.py (to 1e-12), and the solver's
+floats against the textbook composition of its rotations."""
 import math
 
 import numpy as np
@@ -22,11 +23,11 @@ def test_round_trip_random_poses(side):
         ankle, rot = _ankle_target(side, q)
         hyp = required_hip_yaw_pitch(side, ankle, rot)
         got = leg_ik(side, ankle, rot, hyp).as_tuple()
-        assert np.allclose(got, q, atol=1e-9)
+        assert np.max(np.abs(np.subtract(got, q))) < 1e-12
         # and the FK of the answer reaches the target pose
         t = leg_to_sole(side, *got)
-        assert np.allclose(t[:3, :3], rot, atol=1e-9)
-        assert np.allclose(ankle_from_sole(t[:3, 3], t[:3, :3]) - hip_position(side), ankle, atol=1e-9)
+        assert np.max(np.abs(t[:3, :3] - rot)) < 1e-12
+        assert np.max(np.abs(ankle_from_sole(t[:3, 3], t[:3, :3]) - hip_position(side) - ankle)) < 1e-12
 
 
 def test_shared_hip_yaw_pitch_reaches_symmetric_yawed_feet():
@@ -39,8 +40,8 @@ def test_shared_hip_yaw_pitch_reaches_symmetric_yawed_feet():
     assert la.hip_yaw_pitch == ra.hip_yaw_pitch
     for side, ang, pos, r in (("left", la, left, rot_z(yaw)), ("right", ra, right, rot_z(-yaw))):
         t = leg_to_sole(side, *ang.as_tuple())
-        assert np.allclose(t[:3, :3], r, atol=1e-9)
-        assert np.allclose(t[:3, 3] + t[:3, :3] @ [0, 0, FOOT_HEIGHT] - hip_position(side), pos, atol=1e-9)
+        assert np.max(np.abs(t[:3, :3] - r)) < 1e-12
+        assert np.max(np.abs(t[:3, 3] + t[:3, :3] @ [0, 0, FOOT_HEIGHT] - hip_position(side) - pos)) < 1e-12
 
 
 def test_asymmetric_feet_share_a_compromise_hip_yaw_pitch():
