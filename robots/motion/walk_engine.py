@@ -23,11 +23,11 @@ import msgspec
 
 from robots.motion.leg_ik import legs_ik_tuples
 from robots.nao.joints import JOINT_INDEX, JOINTS, NUM_JOINTS
-from robots.nao.kinematics import THIGH_LENGTH, TIBIA_LENGTH
+from robots.nao.kinematics import ROBOT_MASS, THIGH_LENGTH, TIBIA_LENGTH
+from robots.sensing.fsr_faults import FootLoadCheck
 
 DEG = math.pi / 180.0
 GRAVITY = 9.81
-ROBOT_MASS = 5.3   # kg, docs/reference.md (URDF V5 5.305 kg): the FSR health check's expected load
 
 # joint limits as Python floats: the tick clips 25 scalars (numpy's per-call cost is larger)
 _LIMITS = tuple((float(j.lower), float(j.upper)) for j in JOINTS)
@@ -156,44 +156,6 @@ class _Feet:
         return _Feet(self.xl, self.yl, self.xr, self.yr, self.yaw)   # dataclasses.replace is slower
 
 
-class FsrHealth:
-    """Judges each foot's FSRs (the seed's unsolved malfunctioning-FSR case, 4.6.4).
-
-    A foot is faulty if a reading leaves the sensor's range, if it reads nothing while
-    the other foot also reads far less than the robot's weight (the load must go
-    somewhere), or if it has not changed at all for a second of walking (stuck)."""
-
-    def __init__(self, stuck_time: float = 1.0) -> None:
-        self.stuck_time = stuck_time
-        self._last = [None, None]
-        self._unchanged = [0.0, 0.0]
-        self._missing = [0.0, 0.0]
-        self.ok = [True, True]
-
-    def step(self, fsr_left, fsr_right, walking: bool, dt: float) -> tuple[bool, bool]:
-        weight = ROBOT_MASS * GRAVITY
-        totals = (sum(fsr_left), sum(fsr_right))
-        for i, fsr in enumerate((fsr_left, fsr_right)):
-            bad_range = False
-            for f in fsr:
-                if not (-1.0 <= f <= 30.0) or f != f:
-                    bad_range = True
-                    break
-            last = self._last[i]
-            if last is not None and walking and _max_abs_change(fsr, last) < 1e-6:
-                self._unchanged[i] += dt
-            else:
-                self._unchanged[i] = 0.0
-            self._last[i] = tuple(fsr)
-            other = totals[1 - i]
-            if totals[i] < 0.05 * weight and other < 0.7 * weight:
-                self._missing[i] += dt
-            else:
-                self._missing[i] = 0.0
-            self.ok[i] = not bad_range and self._unchanged[i] < self.stuck_time and self._missing[i] < 0.3
-        return self.ok[0], self.ok[1]
-
-
 def _max_abs_change(now, last) -> float:
     """max |now[i] - last[i]| (the same max() of the same floats, without a generator)."""
     return max(map(abs, map(operator.sub, now, last)))
@@ -202,7 +164,7 @@ def _max_abs_change(now, last) -> float:
 class WalkEngine:
     def __init__(self, params: WalkParameters | None = None) -> None:
         self.p = params or WalkParameters()
-        self.fsr_health = FsrHealth()
+        self.fsr_health = FootLoadCheck()
         self._stance_z_for: WalkParameters | None = None   # the parameters _stance_z_value is for
         self._stance_z_value = 0.0
         self.reset()

@@ -55,6 +55,7 @@ SOLE_WIDTH = 0.089            # 89 mm
 SOLE_CENTRE_X = (SOLE_TOE - SOLE_HEEL) / 2   # 25 mm forward of the ankle
 FSR_Z = -0.04511              # -45.11 mm: FSR plane in the ankle frame
 FSR_MAX_FORCE = 25.0          # N, range of each FSR
+ROBOT_MASS = 5.3              # kg, what the feet carry: about the published total (URDF V5 5.305 kg)
 # FSR (x, y) in the ankle frame, mm in the comments (docs/reference.md)
 FSR_POSITIONS: dict[str, tuple[float, float]] = {
     "LFsrFL": (0.07025, 0.0299),     # (70.25, 29.9)

@@ -1,10 +1,19 @@
 """Detects malfunctioning FSRs so that the centre of pressure and the support foot ignore
 them. A healthy FSR is never perfectly constant (it has noise) and stays in its range.
-Flagged (and latched) when, over a window:
+
+FsrFaultDetector judges each sensor (the body state runs it; the motion engine zeroes the
+sensors it flags). Flagged (and latched) when, over a window:
 - out of range: reads below -1 N or above 1.5x its 25 N range, or not a number;
 - stuck (or dead, stuck at 0): reads exactly the same value for 3 s while the same foot's
   other FSRs change (a lifted foot, where all four rest, is not evidence);
 - erratic: jumps between ticks far more than the foot's other FSRs do.
+
+FootLoadCheck judges each foot as a whole, tick by tick, for the walk's support switch
+(seed 4.6.4 left the malfunctioning-FSR case unsolved): a foot is not trusted while a
+reading is out of the same range, while none of its four FSRs has changed for a second
+of walking (what the per-sensor test cannot see: it needs a sibling that moves), or while
+it reads nothing although the other foot reads far less than the robot's weight (the load
+must go somewhere).
 """
 from __future__ import annotations
 
@@ -12,7 +21,8 @@ import math
 from dataclasses import dataclass
 from operator import add, sub
 
-from robots.nao.kinematics import FSR_MAX_FORCE
+from field.units import GRAVITY
+from robots.nao.kinematics import FSR_MAX_FORCE, ROBOT_MASS
 
 FSR_NAMES = ("LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR", "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR")
 
@@ -121,3 +131,55 @@ class FsrFaultDetector:
             # (sum + new) - old
             self._jump_sum = list(map(sub, map(add, self._jump_sum, d), old))
         self._unchanged = [u + 1 if a == 0.0 else 0 for u, a in zip(self._unchanged, d)]
+
+
+@dataclass(frozen=True)
+class FootLoadParams:
+    min_force: float = FsrFaultParams.min_force   # N: the per-sensor detector's range
+    max_force: float = FsrFaultParams.max_force
+    stuck_time: float = 1.0           # s of walking with no FSR of the foot changing
+    stuck_change: float = 1e-6        # N: a smaller change of every FSR counts as none
+    empty_fraction: float = 0.05      # of the robot's weight: a foot reading less carries nothing
+    other_fraction: float = 0.7       # ... and, the other foot reading less, the load is missing
+    missing_time: float = 0.3         # s the load may be missing before the foot is distrusted
+    robot_mass: float = ROBOT_MASS    # kg
+
+
+class FootLoadCheck:
+    """Whether each foot's FSRs can be trusted this tick (`ok`: left, right)."""
+
+    def __init__(self, params: FootLoadParams = FootLoadParams()) -> None:
+        self.params = params
+        self._last = [None, None]
+        self._unchanged = [0.0, 0.0]
+        self._missing = [0.0, 0.0]
+        self.ok = [True, True]
+
+    def step(self, fsr_left, fsr_right, walking: bool, dt: float) -> tuple[bool, bool]:
+        p = self.params
+        weight = p.robot_mass * GRAVITY
+        totals = (sum(fsr_left), sum(fsr_right))
+        for i, fsr in enumerate((fsr_left, fsr_right)):
+            bad_range = False
+            for f in fsr:
+                if not (p.min_force <= f <= p.max_force) or f != f:
+                    bad_range = True
+                    break
+            last = self._last[i]
+            if last is not None and walking and _max_abs_change(fsr, last) < p.stuck_change:
+                self._unchanged[i] += dt
+            else:
+                self._unchanged[i] = 0.0
+            self._last[i] = tuple(fsr)
+            other = totals[1 - i]
+            if totals[i] < p.empty_fraction * weight and other < p.other_fraction * weight:
+                self._missing[i] += dt
+            else:
+                self._missing[i] = 0.0
+            self.ok[i] = not bad_range and self._unchanged[i] < p.stuck_time and self._missing[i] < p.missing_time
+        return self.ok[0], self.ok[1]
+
+
+def _max_abs_change(now, last) -> float:
+    """max |now[i] - last[i]| (the same max() of the same floats, without a generator)."""
+    return max(map(abs, map(sub, now, last)))
