@@ -22,8 +22,8 @@ import mujoco
 from field.markings import (centre_circle_radius, goal_back_x, goal_posts, line_segments,
                             penalty_marks)
 from field.presets import RulePreset
+from field.units import GRAVITY
 
-G = 9.81  # m/s^2
 
 # Measured (2 m/s roll, mujoco 4.0.1, 2 and 5 ms steps; `python -m match.bench ball`): the
 # elliptic cone reproduces the rigid-body formula (stops at 1.004 x v^2/2a); the pyramidal
@@ -66,7 +66,7 @@ def ball_rolling_friction(deceleration: float, ball_radius: float) -> float:
     """MuJoCo rolling-friction coefficient (a length) that gives a ball rolling without
     slipping the constant deceleration `deceleration`: the torque mu_r N dissipates
     mu_r m g v / r, the kinetic energy is (1 + k) m v^2 / 2, so a = mu_r g / (r (1 + k))."""
-    return deceleration * ball_radius * (1.0 + BALL_INERTIA_FACTOR) / G
+    return deceleration * ball_radius * (1.0 + BALL_INERTIA_FACTOR) / GRAVITY
 
 
 def _visual_box(body, name: str, pos, size, rgba, zrot: float = 0.0) -> None:

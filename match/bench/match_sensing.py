@@ -23,6 +23,7 @@ import tempfile
 
 import numpy as np
 
+from field.frames import wrap_angle
 from field.presets import preset
 from match import config as mc
 from match.conductor import Conductor
@@ -36,9 +37,6 @@ ON_THE_GROUND = frozenset({"falling", "fallen", "getup_back", "getup_front", "li
 MIRROR_MARGIN = 1.0   # m: a belief this much nearer the mirrored pose than the true one
 BALL_FRESH = 1.0      # s: the robot's own ball counts while seen this recently
 
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def _stats(values: list[float]) -> dict:
@@ -72,7 +70,7 @@ def compare(log, half_x: float, half_y: float) -> dict:
             err = math.hypot(bx - x, by - y)
             samples += 1
             pos.append(err)
-            head.append(abs(_wrap(bth - th)))
+            head.append(abs(wrap_angle(bth - th)))
             if math.hypot(bx + x, by + y) + MIRROR_MARGIN < err:
                 mirrored += 1
             bx_true, by_true = state.ball_position[0], state.ball_position[1]

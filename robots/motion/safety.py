@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-DEG = math.pi / 180.0
+from field.units import DEG
 
 
 @dataclass(frozen=True)

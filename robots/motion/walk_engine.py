@@ -21,13 +21,12 @@ from dataclasses import dataclass, replace
 
 import msgspec
 
+from field.units import DEG, GRAVITY
 from robots.motion.leg_ik import legs_ik_tuples
 from robots.nao.joints import JOINT_INDEX, JOINTS, NUM_JOINTS
 from robots.nao.kinematics import ROBOT_MASS, THIGH_LENGTH, TIBIA_LENGTH
 from robots.sensing.fsr_faults import FootLoadCheck
 
-DEG = math.pi / 180.0
-GRAVITY = 9.81
 
 # joint limits as Python floats: the tick clips 25 scalars (numpy's per-call cost is larger)
 _LIMITS = tuple((float(j.lower), float(j.upper)) for j in JOINTS)

@@ -34,6 +34,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from field.frames import wrap_angle
 from field.presets import FieldDims
 from robots.sensing.feature_grid import FeatureGrid, feature_grid
 from robots.sensing.feature_likelihood import ModelParams, frame_observations, pose_costs, unit_complex
@@ -120,13 +121,6 @@ class _Anchor:
     std_theta: float
 
 
-def _wrap(a):
-    out = a + np.pi                 # (a + pi) % 2 pi - pi, in place on one temporary
-    np.remainder(out, 2 * np.pi, out=out)
-    out -= np.pi
-    return out
-
-
 def _xy(poses: np.ndarray) -> np.ndarray:
     """(N,) x + iy of C-contiguous (N, 3) poses, a view (writes move the poses)."""
     return poses[:, :2].view(complex)[:, 0]
@@ -144,7 +138,7 @@ def _root_exponents(m: int) -> np.ndarray:
 def _mirror(poses: np.ndarray) -> np.ndarray:
     out = poses.copy()
     out[:, :2] *= -1.0
-    out[:, 2] = _wrap(out[:, 2] + np.pi)
+    out[:, 2] = wrap_angle(out[:, 2] + np.pi)
     return out
 
 
@@ -245,7 +239,7 @@ class Localisation:
         idx = np.arange(n) % len(poses)
         base = np.asarray(poses, dtype=float)[idx]
         self._set_particles(base + self.rng.normal(0, 1, (n, 3)) * np.array([std_xy, std_xy, std_theta]))
-        self.p[:, 2] = _wrap(self.p[:, 2])
+        self.p[:, 2] = wrap_angle(self.p[:, 2])
         self.quality = self.slow_quality = 0.5
         self._confirmed = prm.confirm_frames  # a pose given by the rules is trusted
         # ... and so is the side it gives: one known pose is a sure pose, whose mirror
@@ -268,7 +262,7 @@ class Localisation:
         self._apply_odometry()
         n = len(self.p)
         self.p[:, :2] += self.rng.normal(0, 0.1, (n, 2))
-        self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, 0.4, n))
+        self.p[:, 2] = wrap_angle(self.p[:, 2] + self.rng.normal(0, 0.4, n))
         self._rot_valid = False
         if self._anchor is not None:
             self._anchor.std_xy += 0.1
@@ -309,7 +303,7 @@ class Localisation:
         vx, vy, vt = self._odo_var
         noise = self._noise              # (4, n): the draws of dx, dy, dtheta, then ones
         self.rng.standard_normal(out=noise[:3])
-        # per particle: sigma times the noise plus the mean (+ pi: _wrap's), transposed to
+        # per particle: sigma times the noise plus the mean (+ pi: wrap_angle's), transposed to
         # rows of (dx, dy, dtheta): one product with the ones row (few calls: issue 5)
         step = self._step
         np.matmul(noise.T, np.array(((math.sqrt(vx), 0.0, 0.0), (0.0, math.sqrt(vy), 0.0),
@@ -319,7 +313,7 @@ class Localisation:
         self._xy += step_xy
         th = self._th
         th += self._step_th
-        np.remainder(th, 2 * np.pi, out=th)              # _wrap in place
+        np.remainder(th, 2 * np.pi, out=th)              # wrap_angle in place
         th -= np.pi
         self._rot_valid = False
         a = self._anchor
@@ -546,7 +540,7 @@ class Localisation:
         idx = np.searchsorted(np.cumsum(self.w), positions).clip(0, n - 1)
         self._set_particles(self.p[idx])
         self.p[:, :2] += self.rng.normal(0, prm.diffusion_xy, (target, 2))
-        self.p[:, 2] = _wrap(self.p[:, 2] + self.rng.normal(0, prm.diffusion_theta, target))
+        self.p[:, 2] = wrap_angle(self.p[:, 2] + self.rng.normal(0, prm.diffusion_theta, target))
         self.w = np.full(target, 1.0 / target)
         k = int(round(inject * target))
         if k > 0:
@@ -608,7 +602,7 @@ class Localisation:
         base = pool[self.rng.choice(len(pool), k, p=self._proposal_weights(pool))]
         noise = self.rng.normal(0, 1, (k, 3)) * noise_scale
         out = base + noise
-        out[:, 2] = _wrap(out[:, 2])
+        out[:, 2] = wrap_angle(out[:, 2])
         hl, hw, mg = self.map.half_length, self.map.half_width, prm.field_margin
         keep = (np.abs(out[:, 0]) < hl + mg) & (np.abs(out[:, 1]) < hw + mg)
         if self._own_half_prior:

@@ -10,9 +10,9 @@ import math
 
 import numpy as np
 
+from field.units import GRAVITY  # noqa: F401 (re-exported: the IMU filters read it here)
 from robots.nao.kinematics import rot_x, rot_y, rot_z, rpy_to_matrix  # noqa: F401 (re-exported)
 
-GRAVITY = 9.81  # m/s^2
 
 
 def matrix_to_rpy(r: np.ndarray) -> tuple[float, float, float]:
@@ -54,6 +54,3 @@ def euler_rates_to_body_rates(roll: float, pitch: float,
     sp, cp = math.sin(pitch), math.cos(pitch)
     return np.array([rd - yd * sp, pd * cr + yd * sr * cp, -pd * sr + yd * cr * cp])
 
-
-def wrap_angle(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi

@@ -30,6 +30,13 @@ def test_wrap_angle_range_and_values():
         assert -math.pi <= wrap_angle(a) < math.pi
 
 
+def test_wrap_angle_wraps_numpy_arrays_as_it_wraps_each_float():
+    """The particle filter wraps its particles' headings as one array."""
+    import numpy as np
+    a = np.random.default_rng(0).uniform(-30.0, 30.0, 1000)
+    assert wrap_angle(a).tolist() == [wrap_angle(float(x)) for x in a]
+
+
 def test_rel_to_field_worked_cases():
     robot = (1.0, 2.0, math.pi / 2)           # at (1, 2), facing +y
     # 1 m ahead of it is (1, 3); 1 m to its left is (0, 2)
