@@ -7,10 +7,11 @@ import math
 import numpy as np
 import pytest
 
+from field.units import GRAVITY
 from robots.nao.joints import JOINT_NAMES
 from robots.nao.poses import STAND, TORSO_HEIGHT_STAND
 
-G = 9.81
+
 FSRS = ["LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR", "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR"]
 
 
@@ -57,10 +58,10 @@ def test_fsrs_and_imu_read_the_standing_robot(plane_world):
     fsr = np.array([w.sensor(n)[0] for n in FSRS])
     total_mass = float(w.model.body_mass.sum())
     assert np.all(fsr > 0.5)                                   # all eight pressed
-    assert fsr.sum() == pytest.approx(total_mass * G, rel=0.03)  # they carry the robot
+    assert fsr.sum() == pytest.approx(total_mass * GRAVITY, rel=0.03)  # they carry the robot
     assert fsr[:4].sum() == pytest.approx(fsr[4:].sum(), rel=0.05)  # symmetric stance
     acc = w.sensor("accelerometer")
-    np.testing.assert_allclose(acc, [0, 0, G], atol=0.15)      # specific force: +g up at rest
+    np.testing.assert_allclose(acc, [0, 0, GRAVITY], atol=0.15)      # specific force: +g up at rest
     np.testing.assert_allclose(w.sensor("gyro"), [0, 0, 0], atol=0.01)
     quat = w.sensor("torso_quat")
     assert abs(quat[0]) > math.cos(math.radians(2) / 2)
