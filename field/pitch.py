@@ -40,8 +40,8 @@ BALL_INERTIA_FACTOR = 0.4
 class PitchParams:
     """Tunables of the pitch model (contact and look, not the rules' dimensions)."""
     carpet_friction: tuple[float, float, float] = (1.0, 0.005, 0.0001)   # slide, torsion, roll
-    # twice as stiff as MuJoCo's default (0.02, 1): halves the feet's peak penetration when
-    # robots stamp and fall (19 -> 9 mm measured, 10 flailing robots), no cost in speed
+    # twice as stiff as MuJoCo's default (0.02, 1): half the feet's peak penetration when
+    # robots stamp and fall, at no cost in speed (docs/performance.md, Contact settings)
     carpet_solref: tuple[float, float] = (0.01, 1.0)
     carpet_solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
     ball_slide_friction: float = 0.6       # foam on artificial turf

@@ -31,9 +31,8 @@ def check_endpoint(endpoint: str, flag: str = "endpoint") -> str:
 
 CONNECT_TIMEOUT_MS = 30000  # a client waits this long for the world to answer
 # zenoh's receive task keeps rx buffer_size / batch_size (default 65535 / 65535: one) batch
-# buffers and allocates a fresh zeroed 64 KiB one whenever that one is still held; measured
-# in a robot process that happened for 60 % of the inputs and the zeroing was 15 % of all
-# its instructions (and 64 KiB of cache traffic a tick). With four, one is always free.
+# buffers and allocates a fresh zeroed 64 KiB one whenever that one is still held, as it
+# often is in a robot process (docs/performance.md). With four, one is always free.
 RX_BUFFER_BYTES = 4 * 65535
 
 

@@ -8,7 +8,7 @@ own pipeline (robots/sensing/pipeline.py).
 - rolling: balls rolled past the robot at 0.8-2.5 m/s; velocity error while the filter
   says moving, delay until it says so;
 - localisation: a scripted walk around the pitch (commands from the true pose towards
-  waypoints, MotionEngine walk, head sweeping) for --walk-seconds (300: the issue's 5
+  waypoints, MotionEngine walk, head sweeping) for --walk-seconds (300: five
   minutes); position and heading error median and 95th percentile, fraction of time lost.
 `--robot-side` adds robots/sensing/bench.py's measurements (IMU, gyro offset, team ball).
 """

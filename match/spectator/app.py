@@ -24,7 +24,7 @@ TIMELINE_UPDATE_EVERY = 0.2   # s of wall time between programmatic slider moves
 
 @dataclass(frozen=True)
 class SpectatorParams:
-    host: str = "127.0.0.1"     # loopback only unless the user asks (issue 5: --listen)
+    host: str = "127.0.0.1"     # loopback only unless the user asks (--listen)
     port: int = 8080
     title: str = "SPL match"
 

@@ -22,7 +22,7 @@ import numpy as np
 from field.presets import FieldDims
 from robots.sensing.field_features import field_features
 
-ORIENTATION_ARM = 0.25   # m from the intersection to its second point (issue 7)
+ORIENTATION_ARM = 0.25   # m from the intersection to its second point (LinePercept)
 _ON_LINE = 1e-4          # m: a point this close to a line lies on it
 _END = 1e-4              # m: ... and this close to its end is at the end
 

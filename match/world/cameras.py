@@ -11,7 +11,7 @@ camera's angular speed (motion blur), a detection probability falling with dista
 rare false positives, and a robot's team colour within 2 m (seed 5.4.1) with occasional
 misclassification. Every noise level is in PerceptionConfig, one table.
 
-Line intersections carry a direction (issue 7; robots.interface.LinePercept): an L, T or X
+Line intersections carry a direction (robots.interface.LinePercept): an L, T or X
 also reports the angles of a second ground point ORIENTATION_ARM (0.25 m) from it along its
 characteristic direction (match/world/camera_geometry.py: an L's bisector, a T's stem, an
 X along the halfway line away from the centre spot), with the detection's noise, when that

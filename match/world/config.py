@@ -27,8 +27,8 @@ TEAM_COLOURS: dict[str, tuple[float, float, float, float]] = {
 }
 
 # Chosen from measurements (docs/performance.md, `python -m match.bench physics_settings`):
-# at 2 ms falling robots' contacts are as accurate as at 1 ms and the speed targets are
-# met; 5 ms runs 2.4x faster but lets falling robots sink twice as deep into the carpet.
+# 2.5 ms stands as stably as 2 ms and lets falling robots sink about as deep (10 against
+# 9 mm) at 25 % more speed; 5 ms runs faster still but lets them sink twice as deep.
 DEFAULT_TIMESTEP = 0.0025
 # s; the carpet's contact time constant (0.01 s, field/pitch.py) needs a step of at most
 # half of it, or MuJoCo silently softens the contact

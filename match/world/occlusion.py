@@ -2,7 +2,7 @@
 
 The occluders are what mj_ray sees in the world model's geom groups 0 (pitch, goals,
 ball) and 3 (robot collision geoms), the camera's own head excluded. Casting every ray
-is what made the cameras slow: one mj_multiRay costs ~60 us whatever the number of rays
+would make the cameras slow: one mj_multiRay costs ~60 us whatever the number of rays
 (a set-up per geom), one mj_ray ~4.5 us (a loop over all ~730 geoms of a 5v5 model),
 while most rays of a frame pass far from everything. So:
 1. rays are culled in numpy: against bounding spheres of the ball and of each other

@@ -1,4 +1,5 @@
-"""Motion benchmark: the issue-4 figures measured in physics, printed as JSON.
+"""Motion benchmark: the walk's, keyframes' and safety skill's figures measured in physics,
+printed as JSON (docs/motion.md).
 
 python -m robots.motion.bench --json [--quick]
 

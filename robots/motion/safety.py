@@ -1,5 +1,5 @@
 """The SafetySkill: notice a fall, go limp to soften the impact, tell which side the
-robot lies on, and ask for the matching get-up once it has settled (issue 4, Safety).
+robot lies on, and ask for the matching get-up once it has settled (docs/motion.md, Safety).
 
 Falling: the torso tilt passes `falling_angle`, or passes `tilt_rate_angle` while still
 tipping faster than `falling_rate`. Fallen side: the sign of the larger of pitch (front /

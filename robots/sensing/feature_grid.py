@@ -1,5 +1,5 @@
-"""Nearest-landmark lookup tables over the field (issue 5: the localisation's likelihood
-without a loop over map features).
+"""Nearest-landmark lookup tables over the field (the localisation's likelihood without a
+loop over map features).
 
 For every cell of a grid over the pitch and its surroundings (5 cm cells), the index of
 the nearest landmark of each point kind and of the nearest line. The localisation places
@@ -41,7 +41,7 @@ class FeatureGrid:
     kind_rows: dict[str, slice]   # kind -> its rows of `points`
     points_complex: np.ndarray    # (M,) `points` as x + iy
     # the nearest point of each kind and the nearest line, raveled into one table (the
-    # lines after the K point kinds, at offset LINE_TABLE * H * W; issue 5): one flat index
+    # lines after the K point kinds, at offset LINE_TABLE * H * W): one flat index
     # (table * H * W + row * W + column) per camera frame for points and segment midpoints
     nearest_flat: np.ndarray          # ((K + 1) * H * W,) as intp: its results index further
     # per line: start, conj(vector) / |vector|^2 and vector (x + iy): one lookup of all three,

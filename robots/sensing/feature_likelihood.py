@@ -1,6 +1,6 @@
 """The localisation's measurement model, vectorised: one numpy pass scores every particle
-against every observation of a camera frame (issue 5: no Python loop over particles,
-observations or map features).
+against every observation of a camera frame (no Python loop over particles, observations
+or map features).
 
 Each observation is placed through every particle into the team frame, its map feature
 found in the lookup grid (robots.sensing.feature_grid), and the pair compared in the
@@ -26,7 +26,7 @@ from robots.sensing.field_features import ANGLE_PERIOD, POINT_KINDS
 from robots.sensing.projection import GroundPercepts
 
 ORIENTED_KINDS = tuple(ANGLE_PERIOD)
-ARM_LENGTH = 0.25   # m, a corner's second point from it (issue 7's contract with the cameras)
+ARM_LENGTH = 0.25   # m, a corner's second point from it (the cameras' ORIENTATION_ARM)
 
 
 @dataclass(frozen=True)
@@ -117,7 +117,7 @@ def frame_observations(percepts: GroundPercepts, grid: FeatureGrid, prm: ModelPa
         elif line.kind in POINT_KINDS:
             kinds.append(line.kind)
             pts.append(line.point_rel)
-            # The direction only with its second point (the contract of issue 7): a
+            # The direction only with its second point (as the cameras report it): a
             # percept without one carries a placeholder orientation.
             known = (line.kind in ORIENTED_KINDS and line.point2_rel is not None
                      and math.isfinite(line.orientation))
@@ -225,7 +225,7 @@ def pose_costs(pos: np.ndarray, rot: np.ndarray, th: np.ndarray, obs: FrameObser
                grid: FeatureGrid) -> np.ndarray:
     """observation_costs transposed, (P + S, N), for poses given as pos = x + iy (N,),
     rot = exp(i theta) (N,) and theta (N,). Ground points as complex numbers: a pose's
-    rotation is one multiplication. Issue 5: the particles along the last axis, so that
+    rotation is one multiplication. The particles lie along the last axis, so that
     every numpy call runs one long inner loop per feature (a frame's few features along
     it would cost a loop start per particle), and a fixed, small number of calls per frame:
     one grid lookup for points and segments, one error array for all angles and one

@@ -3,8 +3,8 @@ them: goal posts, line segments, L/T/X line intersections, the centre circle (it
 and the penalty marks. Derived from field.markings, in the field frame, which for a
 point-symmetric pitch is also the team frame of the team attacking +x.
 
-Intersections carry their characteristic direction (the contract of issue 7 with the
-cameras, robots.sensing.projection.LineObservation): L the bisector of its two arms,
+Intersections carry their characteristic direction (as the cameras report it,
+robots.sensing.projection.LineObservation): L the bisector of its two arms,
 pointing between them; T along the stem, away from the bar; X along one of its two
 crossing lines, either sense: known only modulo ANGLE_PERIOD["X"]."""
 from __future__ import annotations

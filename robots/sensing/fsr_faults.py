@@ -49,8 +49,8 @@ class FsrFaultDetector:
         self._count = 0
         self.faulty = [False] * 8
         self._stuck_for = [0] * 8
-        # Running statistics of the window, O(1) a tick: this runs at 100 Hz in every robot
-        # and the full window pass cost 60 us. |jump| of the window's window-1 steps, as a
+        # Running statistics of the window, O(1) a tick: this runs at 100 Hz in every robot,
+        # where a pass over the whole window would cost tens of us. |jump| of the window's window-1 steps, as a
         # ring and its sum (re-summed exactly once a window against rounding drift); the
         # number of unchanged steps in a row (span 0 <=> the whole window unchanged).
         self._jumps = [[0.0] * 8 for _ in range(params.window - 1)]

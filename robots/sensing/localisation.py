@@ -6,7 +6,7 @@ centre circle and the penalty marks, with walk odometry.
   the camera's own terms, bearing and depression angle, against its map feature found in
   a lookup grid, all particles and features in one numpy pass. The features of one image
   share its camera-pose error, so an image counts as sqrt(n) of its n features.
-- Cost (issue 5): 300 particles while lost or after a reset, `particles_tracking` (100)
+- Cost: 300 particles while lost or after a reset, `particles_tracking` (100)
   once the pose is confirmed and tight; odometry is applied once per camera frame (its
   noise summed as per tick); resampling only when the effective sample size drops.
 - Symmetry: the pitch is point-symmetric, so features alone leave two mirrored clusters
@@ -45,7 +45,7 @@ from robots.sensing.projection import GroundPercepts
 @dataclass(frozen=True)
 class LocalisationParams:
     particles: int = 300                # while lost, after a reset
-    particles_tracking: int = 100       # once confirmed and tight (issue 5)
+    particles_tracking: int = 100       # once confirmed and tight
     tracking_std_xy: float = 0.25       # m: tight enough to track with fewer particles
     odom_trans_noise: float = 0.10      # 1-sigma, fraction of the distance walked per tick
     odom_rot_noise: float = 0.10        # fraction of the rotation
@@ -180,8 +180,8 @@ class Localisation:
     def _set_particles(self, poses: np.ndarray) -> None:
         """self.p (n, 3): the first n rows of a buffer whose last row carries the estimate
         through the measurement model (update), with the views of it and the particles'
-        exp(i theta) that every camera frame uses, made once here (issue 5: fewer numpy
-        calls per frame). Writes to self.p in place must clear _rot_valid."""
+        exp(i theta) that every camera frame uses, made once here (fewer numpy calls per
+        frame). Writes to self.p in place must clear _rot_valid."""
         n = len(poses)
         buf = np.zeros((n + 1, 3))
         buf[:n] = poses
@@ -304,7 +304,7 @@ class Localisation:
         noise = self._noise              # (4, n): the draws of dx, dy, dtheta, then ones
         self.rng.standard_normal(out=noise[:3])
         # per particle: sigma times the noise plus the mean (+ pi: wrap_angle's), transposed to
-        # rows of (dx, dy, dtheta): one product with the ones row (few calls: issue 5)
+        # rows of (dx, dy, dtheta): one product with the ones row (few numpy calls)
         step = self._step
         np.matmul(noise.T, np.array(((math.sqrt(vx), 0.0, 0.0), (0.0, math.sqrt(vy), 0.0),
                                      (0.0, 0.0, math.sqrt(vt)), (dx, dy, dth + np.pi))), out=step)
@@ -376,7 +376,7 @@ class Localisation:
             explained = sum(c > -0.5 * prm.quality_gate ** 2 for c in log_lik[:, n].tolist())
             # Per particle the product over features of floor + exp(-cost / 2) (a few dozen
             # factors >= floor: no underflow), so the weights are updated as products, not
-            # as sums of logs (fewer numpy calls: issue 5).
+            # as sums of logs (fewer numpy calls).
             np.exp(log_lik, out=log_lik)
             log_lik += prm.outlier_floor
             lik_prod = np.multiply.reduce(log_lik, axis=0)[:n]

@@ -11,7 +11,7 @@ from robots.nao.kinematics import CAMERA_FOV
 from robots.sensing.field_features import FieldFeatures
 from robots.sensing.projection import GroundPercepts, LineObservation, PostObservation
 
-ARM = 0.25   # m, a corner's second point along its direction (issue 7)
+ARM = 0.25   # m, a corner's second point along its direction (the cameras' ORIENTATION_ARM)
 
 
 def _rel(p, pose):
@@ -29,7 +29,7 @@ def visible_ground_percepts(features: FieldFeatures, pose_team: tuple[float, flo
                             corner_directions: bool = False,
                             range_scale: float = 1.0, bearing_offset: float = 0.0) -> GroundPercepts:
     """corner_directions: L/T/X carry a second point 0.25 m along their direction and its
-    orientation (issue 7's contract; X with a random sense), else point2 None and NaN.
+    orientation (as the cameras report them; X with a random sense), else point2 None and NaN.
     range_scale, bearing_offset: a systematic projection error (a wrong torso tilt or
     camera pose), applied to every seen point before the noise."""
     def visible(rel):

@@ -1,4 +1,4 @@
-"""`python -m match.bench lockstep --json` prints the issue's keys for each size (a short
+"""`python -m match.bench lockstep --json` prints its keys for each size (a short
 real match; speed itself is not tested)."""
 import json
 

@@ -1,4 +1,4 @@
-"""Gyro offset while walking (issue 7): the gait is periodic, so over each gait cycle the
+"""Gyro offset while walking: the gait is periodic, so over each gait cycle the
 integrated gyro must match the accelerometer's change of mean lean; the calibration's
 walking estimate follows a drifting x/y offset although the robot never stands still."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Issue 7 and 5 on synthetic percepts: a lone robot (no team ball) keeps its side through
+"""On synthetic percepts: a lone robot (no team ball) keeps its side through
 spells without usable features, corner directions tell corners apart, the vectorised
 likelihood scores as the per-landmark one, and the particle count adapts."""
 from __future__ import annotations
@@ -20,8 +20,7 @@ DIMS = preset("current").field
 FEATURES = field_features(DIMS)
 @pytest.mark.parametrize("seed", [1, 2])
 def test_solo_walk_with_blind_spells_never_takes_the_mirror(seed):
-    # Measured on 300 s (seeds 1-3): before this issue 14, 51 and 37 % of the time
-    # mirrored; now 0, 0.3 and 0.04 %.
+    # how often the mirror was taken before the side anchor, and after: docs/sensing.md
     mirrored, n, good = 0, 0, []
     for t, pose, est in solo_walk_blind_spells(130.0, seed):
         x, y, _ = pose

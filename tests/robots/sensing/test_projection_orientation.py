@@ -1,4 +1,4 @@
-"""Line percepts with a direction (issue 7): L/T/X second points, segments, no-direction kinds."""
+"""Line percepts with a direction: L/T/X second points, segments, no-direction kinds."""
 from __future__ import annotations
 
 import math

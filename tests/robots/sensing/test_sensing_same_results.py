@@ -1,5 +1,5 @@
-"""The sensing stages' faster paths compute exactly what the generic ones do (issue 5: the
-speed-ups must not change a single bit): the head chain from two angles, the frame's rays
+"""The sensing stages' faster paths compute exactly what the generic ones do (a faster
+path must not change a single bit): the head chain from two angles, the frame's rays
 in one stacked product, the robot filter's stacked frame transforms; the ball filter's
 closed-form 2 x 2 algebra equals numpy.linalg's within 1e-12."""
 from __future__ import annotations
