@@ -15,14 +15,16 @@ centre circle and the penalty marks, with walk odometry.
   (a robot that sees the ball weights its particles by how well its own ball, placed
   through them, lands on the team ball), and continuity: the side belief (`anchor`), the
   last sure pose carried along by odometry with a region growing with the distance walked.
-  It moves only with sure poses near it, never with one at its mirror. Without a team
-  ball, particles (and new candidates) closer to the anchor's mirror than to the anchor
-  are replaced by their mirror image, which explains the same features: a mirror
-  hypothesis cannot grow, however the particles were drawn.
+  It moves only with sure poses near it, never with one at its mirror
+  (robots/sensing/side_anchor.py). Without a team ball, particles (and new candidates)
+  closer to the anchor's mirror than to the anchor are replaced by their mirror image,
+  which explains the same features: a mirror hypothesis cannot grow, however the
+  particles were drawn.
 - Kidnapping and recovery (augmented MCL): when the estimate stops explaining what is
   seen for a while (the slow quality), particles are injected from the current
-  observations (two matched point features give a pose; a corner with its direction
-  gives one per map corner of its kind; one feature gives a pose for a random heading).
+  observations (robots/sensing/pose_proposals.py: two matched point features give a
+  pose; a corner with its direction gives one per map corner of its kind; one feature
+  gives a pose for a random heading).
 - is_lost: the share of observed features the estimate explains (smoothed), the spread,
   the main cluster's weight, and a jumped estimate not yet confirmed.
 """
@@ -38,8 +40,11 @@ from field.frames import wrap_angle
 from field.presets import FieldDims
 from robots.sensing.feature_grid import FeatureGrid, feature_grid
 from robots.sensing.feature_likelihood import ModelParams, frame_observations, pose_costs, unit_complex
-from robots.sensing.field_features import ANGLE_PERIOD, FieldFeatures, field_features
+from robots.sensing.field_features import FieldFeatures, field_features
+from robots.sensing.pose_proposals import proposals
 from robots.sensing.projection import GroundPercepts
+from robots.sensing.side_anchor import (SideAnchor, mirror_closeness, mirror_poses, pose_xy, scaled_distance2,
+                                        sure_pose_moves_anchor)
 
 
 @dataclass(frozen=True)
@@ -113,32 +118,12 @@ class LocalisationEstimate:
     cluster_weight: float                    # share of the particles in the estimate's cluster
 
 
-@dataclass
-class _Anchor:
-    """The side belief: the last sure pose, moved by odometry, and its region's sigmas."""
-    pose: tuple[float, float, float]
-    std_xy: float
-    std_theta: float
-
-
-def _xy(poses: np.ndarray) -> np.ndarray:
-    """(N,) x + iy of C-contiguous (N, 3) poses, a view (writes move the poses)."""
-    return poses[:, :2].view(complex)[:, 0]
-
-
 @lru_cache(maxsize=64)
 def _root_exponents(m: int) -> np.ndarray:
     """(2, 1): 1 / m and 1 / sqrt(m), the likelihood product's roots per feature and per
     image, in one power call (cached: a frame has at most a few dozen features)."""
     out = np.array([[1.0 / m], [1.0 / math.sqrt(m)]])
     out.flags.writeable = False
-    return out
-
-
-def _mirror(poses: np.ndarray) -> np.ndarray:
-    out = poses.copy()
-    out[:, :2] *= -1.0
-    out[:, 2] = wrap_angle(out[:, 2] + np.pi)
     return out
 
 
@@ -163,7 +148,7 @@ class Localisation:
         self.slow_quality = 0.0
         self._confirmed = 0
         self._own_half_prior = False
-        self._anchor: _Anchor | None = None
+        self._anchor: SideAnchor | None = None
         self._extra_angle_std = 0.0
         self._camera = (0.0, 0.0, params.camera_height)
         self._ball_now = None
@@ -187,7 +172,7 @@ class Localisation:
         buf[:n] = poses
         self._poses = buf
         self.p = buf[:n]
-        self._xy_all = _xy(buf)                 # (n + 1,) x + iy
+        self._xy_all = pose_xy(buf)                 # (n + 1,) x + iy
         self._xy = self._xy_all[:n]
         self._th_all = buf[:, 2]
         self._th = buf[:n, 2]
@@ -197,7 +182,7 @@ class Localisation:
         self._rot_valid = False
         self._noise = np.ones((4, n))           # odometry: the draws, and a row of ones
         self._step = np.empty((n, 3))           # ... the particles' steps, robot frame
-        self._step_xy = _xy(self._step)
+        self._step_xy = pose_xy(self._step)
         self._step_th = self._step[:, 2]
 
     def _rotations(self) -> np.ndarray:
@@ -245,7 +230,7 @@ class Localisation:
         # ... and so is the side it gives: one known pose is a sure pose, whose mirror
         # particles avoid (without it, a robot whose first frames explain little got
         # mirrored candidates at full weight and could settle on the mirror at kick-off).
-        self._anchor = (_Anchor(tuple(float(v) for v in poses[0]), prm.anchor_std_xy, prm.anchor_std_theta)
+        self._anchor = (SideAnchor(tuple(float(v) for v in poses[0]), prm.anchor_std_xy, prm.anchor_std_theta)
                         if len(poses) == 1 else None)
 
     def penalty_return(self) -> None:
@@ -409,7 +394,7 @@ class Localisation:
                 if self._anchor is not None:
                     # The team ball decides the side: the anchor only keeps a mirror
                     # cluster at a fifth of its weight per image.
-                    w *= 1.0 - (1.0 - prm.mirror_weight) * self._mirror_closeness(self.p, rot)
+                    w *= 1.0 - (1.0 - prm.mirror_weight) * mirror_closeness(self._anchor, self.p, rot)
             w /= np.add.reduce(w)
             self.w = w
             if self._resample(obs):
@@ -446,49 +431,10 @@ class Localisation:
         a = self._anchor
         pose = e.pose_field
         if a is None:
-            self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
+            self._anchor = SideAnchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
             return
-        ax, ay, at = a.pose
-        gate2 = prm.anchor_gate ** 2
-
-        def d2(cx, cy, ct):   # as _closeness, in scalars: once per frame
-            return (((pose[0] - cx) ** 2 + (pose[1] - cy) ** 2) / a.std_xy ** 2
-                    + 2.0 * (1.0 - math.cos(pose[2] - ct)) / a.std_theta ** 2)
-        if d2(ax, ay, at) < gate2 or (d2(-ax, -ay, at + math.pi) > gate2
-                                      and self._confirmed >= prm.own_half_release_frames):
-            self._anchor = _Anchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
-
-    @staticmethod
-    def _scaled_distance2(xy: np.ndarray, rot: np.ndarray, centre, a: _Anchor) -> np.ndarray:
-        """std_xy^2 (d^2 - k) of poses (x + iy and exp(i theta)) against a centre pose,
-        where d^2 = |xy - c|^2 / std_xy^2 + k (1 - cos(theta - ct)), k = 2 / std_theta^2, is
-        the distance in the anchor's sigmas (2 (1 - cos) for the squared angle: no wrap,
-        the same near 0). Scaled, it is one call shorter: cos(theta - ct) is
-        Re(exp(i theta) exp(-i ct)), times -k std_xy^2 in the same product."""
-        cx, cy, ct = centre
-        d2 = np.abs(xy - complex(cx, cy))
-        d2 *= d2
-        ks2 = 2.0 * a.std_xy ** 2 / a.std_theta ** 2
-        d2 += (rot * complex(-ks2 * math.cos(ct), ks2 * math.sin(ct))).real
-        return d2
-
-    def _closeness(self, xy: np.ndarray, rot: np.ndarray, centre, a: _Anchor) -> np.ndarray:
-        """exp(-d^2/2) of poses against a centre pose, in the anchor's sigmas."""
-        d2 = self._scaled_distance2(xy, rot, centre, a)
-        d2 *= -0.5 / a.std_xy ** 2
-        d2 -= 1.0 / a.std_theta ** 2                   # - k / 2
-        return np.exp(d2, out=d2)
-
-    def _mirror_closeness(self, poses: np.ndarray, rot: np.ndarray | None = None) -> np.ndarray:
-        """How close poses (C-contiguous (N, 3); rot: their exp(i theta) if known) are to the
-        mirror (-x, -y, theta + pi) of the anchor; 0 without one."""
-        a = self._anchor
-        if a is None:
-            return np.zeros(len(poses))
-        if rot is None:
-            rot = unit_complex(poses[:, 2])
-        ax, ay, at = a.pose
-        return self._closeness(_xy(poses), rot, (-ax, -ay, at + math.pi), a)
+        if sure_pose_moves_anchor(a, pose, prm.anchor_gate, self._confirmed >= prm.own_half_release_frames):
+            self._anchor = SideAnchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
 
     def _reflect_to_anchor(self) -> None:
         """Particles closer to the anchor's mirror than to the anchor take their mirror
@@ -498,16 +444,15 @@ class Localisation:
         a = self._anchor
         if a is None:
             return
-        ax, ay, at = a.pose
         rot = self._rot
-        mirror = self._scaled_distance2(self._xy, rot, (-ax, -ay, at + math.pi), a)
+        mirror = scaled_distance2(self._xy, rot, a.mirror, a)
         # d^2 < limit in the scaled distance: std_xy^2 (limit - k)
         limit = a.std_xy ** 2 * (-2.0 * math.log(self.params.reflect_closeness) - 2.0 / a.std_theta ** 2)
         if np.minimum.reduce(mirror) >= limit:
             return
         near = (mirror < limit).nonzero()[0]
-        flip = near[mirror[near] < self._scaled_distance2(self._xy[near], rot[near], a.pose, a)]
-        self.p[flip] = _mirror(self.p[flip])
+        flip = near[mirror[near] < scaled_distance2(self._xy[near], rot[near], a.pose, a)]
+        self.p[flip] = mirror_poses(self.p[flip])
         rot[flip] = unit_complex(self.p[flip, 2])
 
     # ---- resampling and new particles -------------------------------------------------
@@ -544,90 +489,12 @@ class Localisation:
         self.w = np.full(target, 1.0 / target)
         k = int(round(inject * target))
         if k > 0:
-            new = self._proposals(obs, k)
+            new = proposals(obs, k, self.rng, self.map, self.grid, prm, self._anchor, self._ball_now,
+                            self._own_half_prior)
             if len(new):
                 slots = self.rng.choice(target, len(new), replace=False)
                 self.p[slots] = new
         return True
-
-    def _proposals(self, obs, k: int) -> np.ndarray:
-        """Poses that explain the current observations: from pairs of point features
-        matched to pairs of map features of the same kinds and spacing, and from each
-        corner whose direction is known matched to each map corner of its kind; else one
-        point feature and a random heading."""
-        prm = self.params
-        points = obs.points
-        pts = [(kind, points[i], obs.orientation_list[i]) for i, kind in enumerate(obs.kinds)]
-        if not pts:
-            return np.zeros((0, 3))
-        cands = []
-        for i in range(len(pts)):
-            for j in range(i + 1, len(pts)):
-                (k1, o1, _), (k2, o2, _) = pts[i], pts[j]
-                do = o2 - o1
-                sep = float(np.hypot(*do))
-                if sep < 0.3:
-                    continue
-                for m1 in self._landmarks(k1):
-                    for m2 in self._landmarks(k2):
-                        dm = m2 - m1
-                        if abs(float(np.hypot(*dm)) - sep) > prm.pair_distance_tolerance:
-                            continue
-                        th = math.atan2(dm[1], dm[0]) - math.atan2(do[1], do[0])
-                        c, s = math.cos(th), math.sin(th)
-                        pos = m1 - np.array([c * o1[0] - s * o1[1], s * o1[0] + c * o1[1]])
-                        cands.append((pos[0], pos[1], th))
-        for kind, o, phi in pts:
-            if not math.isfinite(phi):
-                continue
-            period = ANGLE_PERIOD[kind]
-            for m, ang in zip(self.map.points[kind], self.map.point_angles[kind]):
-                for turn in np.arange(0.0, 2 * math.pi - 1e-9, period):
-                    th = ang + turn - phi
-                    c, s = math.cos(th), math.sin(th)
-                    cands.append((m[0] - (c * o[0] - s * o[1]), m[1] - (s * o[0] + c * o[1]), th))
-        if cands:
-            pool = np.array(cands)
-            noise_scale = np.array([0.1, 0.1, 0.05])
-        else:
-            pool = np.zeros((4 * k, 3))
-            for r in range(len(pool)):
-                kind, o, _ = pts[int(self.rng.integers(0, len(pts)))]
-                marks = self._landmarks(kind)
-                m = marks[self.rng.integers(0, len(marks))]
-                th = self.rng.uniform(-np.pi, np.pi)
-                c, s = math.cos(th), math.sin(th)
-                pool[r] = (m[0] - (c * o[0] - s * o[1]), m[1] - (s * o[0] + c * o[1]), th)
-            noise_scale = np.array([0.05, 0.05, 0.02])
-        base = pool[self.rng.choice(len(pool), k, p=self._proposal_weights(pool))]
-        noise = self.rng.normal(0, 1, (k, 3)) * noise_scale
-        out = base + noise
-        out[:, 2] = wrap_angle(out[:, 2])
-        hl, hw, mg = self.map.half_length, self.map.half_width, prm.field_margin
-        keep = (np.abs(out[:, 0]) < hl + mg) & (np.abs(out[:, 1]) < hw + mg)
-        if self._own_half_prior:
-            keep &= out[:, 0] < 0.0
-        return out[keep]
-
-    def _landmarks(self, kind: str) -> np.ndarray:
-        return self.grid.landmarks(kind)
-
-    def _proposal_weights(self, pool: np.ndarray) -> np.ndarray:
-        """Sampling weights of candidate poses. The pitch is point-symmetric, so every
-        pair of features matches the true pose and its mirror (-x, -y, theta + pi) equally;
-        a robot that just lost track is almost never at the mirror of where it last was
-        sure, so candidates there are rare (a kidnapped robot anywhere else recovers)."""
-        prm = self.params
-        w = 1.0 - (1.0 - prm.mirror_floor) * self._mirror_closeness(np.ascontiguousarray(pool))
-        if self._ball_now is not None:
-            # The team ball tells a candidate from its mirror: the own ball, placed through
-            # the candidate, must land near it.
-            (bx, by), ((tx, ty), s2) = self._ball_now
-            c, s = np.cos(pool[:, 2]), np.sin(pool[:, 2])
-            qx = pool[:, 0] + c * bx - s * by
-            qy = pool[:, 1] + s * bx + c * by
-            w = w * (prm.team_ball_floor + np.exp(-((qx - tx) ** 2 + (qy - ty) ** 2) / (2 * s2)))
-        return w / w.sum()
 
     # ---- the estimate -----------------------------------------------------------------
     def _compute_estimate(self, rot: np.ndarray | None = None) -> LocalisationEstimate:
