@@ -6,7 +6,8 @@ from __future__ import annotations
 
 from msgspec.structs import replace
 
-from match.world.cameras import Cameras, PerceptionConfig
+from match.world.cameras import Cameras
+from match.world.perception_config import PerceptionConfig
 from match.world.ids import RobotId
 from match.world.sensor_noise import SensorNoise, SensorNoiseConfig
 from robots.interface import SensorFrame, is_camera_tick

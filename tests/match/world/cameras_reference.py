@@ -26,7 +26,7 @@ import numpy as np
 
 from field import markings
 from match.world.camera_geometry import ORIENTATION_ARM, feature_directions, line_samples
-from match.world.cameras import PerceptionConfig
+from match.world.perception_config import PerceptionConfig
 from robots.interface import BallPercept, LinePercept, Percepts, PostPercept, RobotPercept
 from robots.nao.kinematics import CAMERA_FOV
 from robots.sensing.field_features import field_features

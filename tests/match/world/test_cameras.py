@@ -7,7 +7,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from match.world.cameras import Cameras, DetectionNoise, PerceptionConfig, PerceptionConfigError
+from match.world.cameras import Cameras
+from match.world.perception_config import DetectionNoise, PerceptionConfig, PerceptionConfigError
 from match.world.config import PlayerSpec, TeamSpec, WorldConfig
 from match.world.ids import RobotId
 from match.world.robot_senses import RobotSenses

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import math
 
-from match.world.cameras import Cameras, PerceptionConfig
+from match.world.cameras import Cameras
+from match.world.perception_config import PerceptionConfig
 from match.world.config import PlayerSpec, TeamSpec, WorldConfig
 from match.world.world import World
 from robots.interface import ActuatorFrame
