@@ -43,6 +43,15 @@ def _moving_speed(history: list[np.ndarray], window: int) -> float:
     return float(np.hypot(d[0], d[1]) / (window * DT))
 
 
+def _stays_up(h, r, req, seconds: float) -> bool:
+    """Whether the robot stays upright while `req` is held for `seconds` (stops at a fall)."""
+    for _ in range(int(seconds / DT)):
+        r.step(req)
+        if not h.upright():
+            return False
+    return True
+
+
 def forward_speed(seconds: float) -> dict:
     """Highest forward command held `seconds` without falling, and the speed it reached."""
     top = WalkParameters().max_forward
@@ -51,13 +60,7 @@ def forward_speed(seconds: float) -> dict:
         req = MotionRequest("walk", walk=(command, 0.0, 0.0))
         r.run(req, 2.5)
         x0 = h.pose2d()[0]
-        fell = False
-        for _ in range(int(seconds / DT)):
-            r.step(req)
-            if not h.upright():
-                fell = True
-                break
-        if not fell:
+        if _stays_up(h, r, req, seconds):
             return {"forward_speed_mps": (h.pose2d()[0] - x0) / seconds, "forward_command_mps": command,
                     "forward_held_s": seconds, "forward_odometry_error": abs(r.odometry[0] - h.pose2d()[0]) / max(h.pose2d()[0], 1e-6)}
     return {"forward_speed_mps": 0.0, "forward_command_mps": None, "forward_held_s": seconds}
@@ -319,13 +322,7 @@ def pushes(trial_s: float = 3.0) -> dict:
             fx = direction[0] * math.cos(th) - direction[1] * math.sin(th)
             fy = direction[0] * math.sin(th) + direction[1] * math.cos(th)
             h.push((fx * mid / 0.1, fy * mid / 0.1, 0.0), 0.1)
-            survived = True
-            for _ in range(int(trial_s / DT)):
-                r.step(req)
-                if not h.upright():
-                    survived = False
-                    break
-            lo, hi = (mid, hi) if survived else (lo, mid)
+            lo, hi = (mid, hi) if _stays_up(h, r, req, trial_s) else (lo, mid)
         out[key] = lo
     return out
 

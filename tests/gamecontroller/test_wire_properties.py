@@ -66,27 +66,31 @@ def test_random_bytes_never_crash_the_decoders(data):
     assert counter.accepted + counter.rejected == 2
 
 
+def _corrupted(encode, decode, packet, index: int, value: int):
+    """(bytes, decoded packet or None, PacketError or None) of `packet` with byte `index` set."""
+    data = bytearray(encode(packet))
+    data[index] = value
+    try:
+        return bytes(data), decode(bytes(data)), None
+    except PacketError as err:
+        return bytes(data), None, err
+
+
 @settings(max_examples=300, deadline=None)
 @given(control_packets(), st.integers(0, 117), u8)
 def test_one_corrupted_byte_is_decoded_or_rejected_with_a_field(packet, index, value):
-    data = bytearray(encode_game_control_data(packet))
-    data[index] = value
-    try:
-        decoded = decode_game_control_data(bytes(data))
-    except PacketError as err:
+    data, decoded, err = _corrupted(encode_game_control_data, decode_game_control_data, packet, index, value)
+    if err is not None:
         assert err.field and "allowed" in str(err)
     else:
-        assert encode_game_control_data(decoded) == bytes(data)
+        assert encode_game_control_data(decoded) == data
 
 
 @settings(max_examples=200, deadline=None)
 @given(return_packets, st.integers(0, 31), u8)
 def test_one_corrupted_return_byte_is_decoded_or_rejected(packet, index, value):
-    data = bytearray(encode_return_data(packet))
-    data[index] = value
-    try:
-        decoded = decode_return_data(bytes(data))
-    except PacketError as err:
+    _, decoded, err = _corrupted(encode_return_data, decode_return_data, packet, index, value)
+    if err is not None:
         assert err.field
     else:
         assert decoded.player_num in range(1, MAX_NUM_PLAYERS + 1)

@@ -18,6 +18,7 @@ from robots.interface import ActuatorFrame, camera_phase
 from robots.nao.joints import JOINT_INDEX
 from robots.nao.poses import STAND
 from robots.sensing.projection import Projector
+from tests.match.world.scenes import crowded_world, turn_heads
 
 A, B = RobotId(0, 1), RobotId(1, 1)
 
@@ -248,12 +249,7 @@ def test_culled_ray_casts_give_what_casting_every_ray_gives():
     own arms in its view)."""
     import mujoco
     from match.world.occlusion import Occlusion
-    poses = [[(-3.6, 0.2, 0.1), (-3.0, -0.3, 0.5), (-2.6, 0.6, -0.4)],
-             [(-3.9, 0.6, 3.0), (-3.3, 0.0, 2.6), (-3.8, -0.9, 3.6)]]
-    cfg = WorldConfig(teams=tuple(TeamSpec(t + 1, c, [PlayerSpec(n + 1, p) for n, p in enumerate(poses[t])])
-                                  for t, c in enumerate(("blue", "red"))), seed=4, ball_start=(-3.3, 0.4))
-    w = World(cfg)
-    w.settle(0.1)
+    w = crowded_world()
     cams = Cameras(w, 1, PerceptionConfig(level="perfect"))
     occ = cams.occlusion
     m, d = w.model, w.data
@@ -279,15 +275,7 @@ def test_culled_ray_casts_give_what_casting_every_ray_gives():
 
     occ.clear = checked_clear
     for k in range(24):
-        acts = {}
-        for rid in w.robot_ids:
-            target = list(STAND)
-            target[JOINT_INDEX["HeadYaw"]] = 1.1 * math.sin(0.25 * k + rid.number)
-            target[JOINT_INDEX["HeadPitch"]] = 0.4 * math.sin(0.2 * k + rid.team)
-            if rid == A:
-                target[JOINT_INDEX["LShoulderPitch"]] = target[JOINT_INDEX["RShoulderPitch"]] = 0.0
-            acts[rid] = ActuatorFrame(tick=w.tick, joint_target=target, joint_stiffness=[1.0] * 25)
-        w.step(acts)
+        turn_heads(w, k)
         for rid in w.robot_ids:
             cams.percepts(rid)
     assert checked["rays"] > 2000 and checked["hidden"] > 100

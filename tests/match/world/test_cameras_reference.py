@@ -2,16 +2,10 @@
 (tests/match/world/cameras_reference.py), robot by robot, in perception level perfect."""
 from __future__ import annotations
 
-import math
-
 from match.world.cameras import Cameras
 from match.world.perception_config import PerceptionConfig
-from match.world.config import PlayerSpec, TeamSpec, WorldConfig
-from match.world.world import World
-from robots.interface import ActuatorFrame
-from robots.nao.joints import JOINT_INDEX
-from robots.nao.poses import STAND
 from tests.match.world.cameras_reference import ReferenceCameras
+from tests.match.world.scenes import CROWD, crowded_world, turn_heads
 
 TOL = 1e-9   # rad: the batch's products and the reference's differ in rounding only
 
@@ -35,25 +29,12 @@ def _same(batch, reference) -> bool:
 def test_the_batched_cameras_see_what_the_per_robot_reference_sees():
     """Crowded robots in front of a goal (hiding lines, posts, the ball and each other),
     heads turning, one robot's arms forward; every robot's frame on every tick."""
-    poses = [[(-3.6, 0.2, 0.1), (-3.0, -0.3, 0.5), (-2.6, 0.6, -0.4), (-1.0, 1.5, 2.5)],
-             [(-3.9, 0.6, 3.0), (-3.3, 0.0, 2.6), (-3.8, -0.9, 3.6), (0.5, -1.0, 2.0)]]
-    cfg = WorldConfig(teams=tuple(TeamSpec(t + 1, c, [PlayerSpec(n + 1, p) for n, p in enumerate(poses[t])])
-                                  for t, c in enumerate(("blue", "red"))), seed=4, ball_start=(-3.3, 0.4))
-    w = World(cfg)
-    w.settle(0.1)
+    w = crowded_world([[*CROWD[0], (-1.0, 1.5, 2.5)], [*CROWD[1], (0.5, -1.0, 2.0)]])
     perception = PerceptionConfig(level="perfect")
     batch, reference = Cameras(w, 1, perception), ReferenceCameras(w, perception)
     seen = {"frames": 0, "balls": 0, "posts": 0, "lines": 0, "robots": 0}
     for k in range(12):
-        acts = {}
-        for rid in w.robot_ids:
-            target = list(STAND)
-            target[JOINT_INDEX["HeadYaw"]] = 1.1 * math.sin(0.5 * k + rid.number)
-            target[JOINT_INDEX["HeadPitch"]] = 0.4 * math.sin(0.4 * k + rid.team)
-            if rid.number == 1 and rid.team == 0:
-                target[JOINT_INDEX["LShoulderPitch"]] = target[JOINT_INDEX["RShoulderPitch"]] = 0.0
-            acts[rid] = ActuatorFrame(tick=w.tick, joint_target=target, joint_stiffness=[1.0] * 25)
-        w.step(acts)
+        turn_heads(w, k, rate=2.0)
         for rid in w.robot_ids:
             got, want = batch.percepts(rid), reference.percepts(rid)
             assert _same(got, want), (k, rid, _rows(got), _rows(want))
