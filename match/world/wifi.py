@@ -191,6 +191,13 @@ class WifiEmulator:
             fates.append((receiver, "over_budget" if over else "delivered", delay))
         return fates
 
+    def set_link_params(self, params: LinkParams, team: int | None = None) -> None:
+        """New loss and delay parameters for every link (of `team` only, when given) from
+        now on; each link keeps its random stream and counters (a scenario's set_wifi)."""
+        for key, link in self.links.items():
+            if team is None or key[0] == team:
+                self.links[key] = _Link(params, link.rng, link.counters)
+
     def due(self, tick: int) -> dict[tuple[int, int], list[bytes]]:
         """Messages arriving at tick `tick`, per (team, receiver), in a deterministic order
         (earlier due tick first, then sender number, then sending order)."""
