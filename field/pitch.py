@@ -22,8 +22,8 @@ import mujoco
 from field.markings import (centre_circle_radius, goal_back_x, goal_posts, line_segments,
                             penalty_marks)
 from field.presets import RulePreset
+from field.units import GRAVITY
 
-G = 9.81  # m/s^2
 
 # Measured (2 m/s roll, mujoco 4.0.1, 2 and 5 ms steps; `python -m match.bench ball`): the
 # elliptic cone reproduces the rigid-body formula (stops at 1.004 x v^2/2a); the pyramidal
@@ -40,8 +40,8 @@ BALL_INERTIA_FACTOR = 0.4
 class PitchParams:
     """Tunables of the pitch model (contact and look, not the rules' dimensions)."""
     carpet_friction: tuple[float, float, float] = (1.0, 0.005, 0.0001)   # slide, torsion, roll
-    # twice as stiff as MuJoCo's default (0.02, 1): halves the feet's peak penetration when
-    # robots stamp and fall (19 -> 9 mm measured, 10 flailing robots), no cost in speed
+    # twice as stiff as MuJoCo's default (0.02, 1): half the feet's peak penetration when
+    # robots stamp and fall, at no cost in speed (docs/performance.md, Contact settings)
     carpet_solref: tuple[float, float] = (0.01, 1.0)
     carpet_solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
     ball_slide_friction: float = 0.6       # foam on artificial turf
@@ -66,7 +66,7 @@ def ball_rolling_friction(deceleration: float, ball_radius: float) -> float:
     """MuJoCo rolling-friction coefficient (a length) that gives a ball rolling without
     slipping the constant deceleration `deceleration`: the torque mu_r N dissipates
     mu_r m g v / r, the kinetic energy is (1 + k) m v^2 / 2, so a = mu_r g / (r (1 + k))."""
-    return deceleration * ball_radius * (1.0 + BALL_INERTIA_FACTOR) / G
+    return deceleration * ball_radius * (1.0 + BALL_INERTIA_FACTOR) / GRAVITY
 
 
 def _visual_box(body, name: str, pos, size, rgba, zrot: float = 0.0) -> None:

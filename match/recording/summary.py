@@ -103,7 +103,7 @@ class SummaryBuilder:
     messages: dict[int, dict[str, int]] = field(default_factory=dict)
     counts: dict[str, int] = field(default_factory=dict)
     last_gc: GcPacketRecord | None = None
-    last_wifi: object | None = None     # match.wifi.WifiCounters of the last world state
+    last_wifi: object | None = None     # match.world.wifi.WifiCounters of the last world state
     start_time: float | None = None
     end_time: float = 0.0
     behaviour: BehaviourTally = field(default_factory=BehaviourTally)

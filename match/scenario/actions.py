@@ -14,7 +14,7 @@ from gamecontroller.operator import PENALTIES, SET_PLAYS, STATES
 from match.scenario.checks import (POINT, POSE, ROBOT, VELOCITY, Check, ScenarioError, check_table, choice,
                                    integer, number, parse_robot)
 from match.scenario.plan import PlannedAction
-from match.wifi import LOSS_MODELS, LinkParams, WifiConfigError
+from match.world.wifi import LOSS_MODELS, LinkParams, WifiConfigError
 from robots.interface import CONTROL_DT
 
 TEAM = choice(("home", "away"))

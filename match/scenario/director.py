@@ -11,7 +11,7 @@ from collections.abc import Callable
 from typing import Any
 
 from match.scenario.plan import PlannedAction, ScenarioPlan
-from match.wifi import LinkParams
+from match.world.wifi import LinkParams
 from match.world.ids import RobotId
 
 OPERATOR_WAIT = 20.0   # s of wall time the GameController gets to answer at start-up

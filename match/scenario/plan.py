@@ -21,7 +21,7 @@ class PlannedAction(msgspec.Struct, frozen=True):
     velocity: tuple[float, float] | None = None    # m/s, world frame (place_ball)
     pose: tuple[float, float, float] | None = None  # world frame
     operator: dict[str, Any] | None = None         # gamecontroller.operator.OperatorCommand fields
-    wifi: dict[str, Any] | None = None             # match.wifi.LinkParams fields
+    wifi: dict[str, Any] | None = None             # match.world.wifi.LinkParams fields
     team: int | None = None                        # set_wifi: only this team's links
 
 

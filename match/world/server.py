@@ -47,7 +47,7 @@ from match.config import MatchConfig, from_json
 from match.keys import Keys
 from match.process_guard import batch_helper_threads
 from match.messages import Clock, Event, RobotHello, RobotState, WorldState, decoder, encode as encode_msg
-from match.wifi import WifiEmulator
+from match.world.wifi import WifiEmulator
 from match.world.ids import RobotId
 from match.world.inbox import Inbox
 from match.zenoh_session import open_session

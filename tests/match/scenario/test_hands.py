@@ -15,7 +15,7 @@ from gamecontroller.config import GameConfig
 from match.conductor import Conductor
 from match.config import MatchConfig, StartSpot
 from match.scenario.spec import gc_start_commands
-from match.wifi import LinkParams, WifiEmulator, WifiParams
+from match.world.wifi import LinkParams, WifiEmulator, WifiParams
 from match.world.ids import RobotId
 
 
