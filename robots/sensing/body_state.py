@@ -32,8 +32,13 @@ class BodyStateParams:
     # fixed pendulum Kalman filter beats the complementary one while walking (the gait's
     # sideways sway acceleration leaks through alpha = 0.02); beyond kalman_max_tilt
     # (falls) the linearised pendulum is wrong and the complementary filter takes over.
+    # The Kalman filter's measured noise values give it a slow accelerometer blend
+    # (time constant 6-14 s): where it leaves the complementary filter by more than
+    # kalman_max_disagreement, or beyond kalman_max_tilt, it is restarted from the
+    # complementary filter's state (after a fall its linearised model had diverged).
     primary: str = "kalman"
     kalman_max_tilt: float = math.radians(30.0)
+    kalman_max_disagreement: float = 0.2        # rad; walking, the two differ by < 0.1
     complementary: ComplementaryParams = field(default_factory=ComplementaryParams)
     kalman: KalmanImuParams = field(default_factory=KalmanImuParams)
     gyro: GyroCalibrationParams = field(default_factory=GyroCalibrationParams)
@@ -150,20 +155,26 @@ class BodyStateEstimator:
             support = "both"
         f = support_cop_offset(fsr, totals)
         k = self.kalman.step(cal.calibrated_gyro, sensor.accelerometer, dt, f)
+        tilt_max = max(abs(tilt.roll), abs(tilt.pitch))
+        kalman_ok = (tilt_max < p.kalman_max_tilt and abs(k.roll - tilt.roll) < p.kalman_max_disagreement
+                     and abs(k.pitch - tilt.pitch) < p.kalman_max_disagreement)
+        if not kalman_ok:
+            self.kalman.reset(tilt.roll, tilt.pitch, tilt.roll_rate, tilt.pitch_rate)
+        if p.primary == "kalman" and kalman_ok:
+            roll, pitch, roll_rate, pitch_rate = k.roll, k.pitch, k.roll_rate, k.pitch_rate
+        else:
+            roll, pitch, roll_rate, pitch_rate = tilt.roll, tilt.pitch, tilt.roll_rate, tilt.pitch_rate
         contact = total >= p.foot_contact_force
-        joint_position, kalman_roll, kalman_pitch = sensor.joint_position, k.roll, k.pitch
+        # the CoP's torso tilt: the Kalman filter's while it is in its range
+        joint_position, cop_roll, cop_pitch = (sensor.joint_position, *((k.roll, k.pitch) if kalman_ok
+                                                                         else (tilt.roll, tilt.pitch)))
         computed: list = []   # cop_rel's value, once computed
 
         def cop_rel() -> tuple[float, float] | None:
             if not computed:
-                computed.append(_centre_of_pressure(joint_position, kalman_roll, kalman_pitch, fsr, total)
+                computed.append(_centre_of_pressure(joint_position, cop_roll, cop_pitch, fsr, total)
                                 if contact else None)
             return computed[0]
-        tilt_max = max(abs(tilt.roll), abs(tilt.pitch))
-        if p.primary == "kalman" and tilt_max < p.kalman_max_tilt:
-            roll, pitch, roll_rate, pitch_rate = k.roll, k.pitch, k.roll_rate, k.pitch_rate
-        else:
-            roll, pitch, roll_rate, pitch_rate = tilt.roll, tilt.pitch, tilt.roll_rate, tilt.pitch_rate
         self._tilt = (roll, pitch)
         if self._fallen:
             self._fallen = tilt_max > p.upright_angle

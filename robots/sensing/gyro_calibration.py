@@ -32,16 +32,26 @@ from robots.sensing.orientation import body_rates_to_euler_rates, tilt_from_grav
 
 @dataclass(frozen=True)
 class GyroCalibrationParams:
+    """The seed (3.3) gives the method, no numbers. Where each value comes from: "measured"
+    = `python -m robots.sensing.bench --json --parts gyro,derivation` (the simulated IMU:
+    physics + the world's sensor-noise model, match/world/sensor_noise.py), docs/sensing.md."""
+    # FSR noise is 0.1 N (world); a standing foot carries ~25 N, a swing foot < 1 N.
     foot_contact_force: float = 5.0     # N, a foot with this total load is on the ground
+    # Measured standing: the lean rate below has std 0.002 rad/s, 99th percentile 0.005
+    # (the accelerometer's 0.05 m/s^2 noise through the low-pass and a 0.2 s difference);
+    # walking it stays below 0.05 rad/s only ~5 % of the ticks. 0.05 = 10x the standing p99.
     still_rate: float = 0.05            # rad/s, |backward-difference lean rate| below this is still
     lean_filter_time: float = 0.05      # s, low-pass of the accelerometer lean before differencing
     difference_ticks: int = 20          # backward difference over this many ticks (eq. 3.1 at lag n)
     still_ticks: int = 10               # consecutive still ticks before samples are used
-    average_window: int = 100           # samples in the running average
+    average_window: int = 100           # samples in the running average (1 s at 100 Hz)
+    # The 1-D Kalman filter's noise, from the noise model measured: the offset's random walk
+    # (Allan variance at 10 s: 2e-4 rad/s per sqrt(s), the world's gyro_random_walk) and
+    # one reading's white noise (Allan deviation at one tick: 0.010 rad/s).
     offset_drift_std: float = 2e-4      # rad/s per sqrt(s): random walk of the true offset
-    sample_std: float = 0.02            # rad/s, gyro noise of one sample
-    initial_std: float = 0.1            # rad/s
-    # walking (gait-cycle) estimate of the x/y offset
+    sample_std: float = 0.010           # rad/s, gyro noise of one sample
+    initial_std: float = 0.1            # rad/s (the world's offsets: 0.02 rad/s std per axis)
+    # walking (gait-cycle) estimate of the x/y offset (issue 7; tuned on the bench's walks)
     walk: bool = True
     cycle_min: float = 0.25             # s, shorter or longer "cycles" are not a walk
     cycle_max: float = 2.0
@@ -52,13 +62,68 @@ class GyroCalibrationParams:
     # Turning at yaw rate wz couples the lean into the Euler rates (wz * tilt): a lean
     # error of 0.01 rad is 0.007 rad/s at 0.7 rad/s, more than the drift it would correct.
     walk_max_turn_rate: float = 0.25    # rad/s, mean over the span; faster: the offset is held
+    # "scalar" (the 100 Hz default: three scalar 1-D filters) or "filterpy" (the same
+    # filters on filterpy's KalmanFilter: the reference the scalar one is tested against)
+    backend: str = "scalar"
 
     def __post_init__(self) -> None:
         if self.walk_span_cycles < 1:
             raise ValueError(f"GyroCalibrationParams.walk_span_cycles: {self.walk_span_cycles!r}; allowed: >= 1")
+        if self.backend not in _BACKENDS:
+            raise ValueError(f"GyroCalibrationParams.backend: {self.backend!r}; allowed: {', '.join(_BACKENDS)}")
         if not 0.0 < self.cycle_min < self.cycle_max:
             raise ValueError(f"GyroCalibrationParams.cycle_min, cycle_max: {self.cycle_min!r}, {self.cycle_max!r}; "
                              "allowed: 0 < cycle_min < cycle_max")
+
+
+class _ScalarOffsets:
+    """Three 1-D Kalman filters (state: the offset, F = H = 1) in plain floats."""
+
+    def __init__(self, initial_std: float) -> None:
+        self.x = [0.0, 0.0, 0.0]
+        self.p = [initial_std ** 2] * 3
+
+    def predict(self, q0: float, q1: float, q2: float) -> None:
+        v = self.p
+        self.p = [v[0] + q0, v[1] + q1, v[2] + q2]
+
+    def update(self, i: int, z: float, r: float) -> None:
+        gain = self.p[i] / (self.p[i] + r)
+        self.x[i] += gain * (z - self.x[i])
+        self.p[i] *= (1.0 - gain)
+
+
+class _FilterpyOffsets:
+    """The same three filters on filterpy's KalmanFilter (Joseph-form update)."""
+
+    def __init__(self, initial_std: float) -> None:
+        from filterpy.kalman import KalmanFilter   # 0.6 s import: only when asked for
+        self.kf = []
+        for _ in range(3):
+            kf = KalmanFilter(dim_x=1, dim_z=1)
+            kf.x = np.zeros((1, 1))
+            kf.P = np.eye(1) * initial_std ** 2
+            kf.F = np.eye(1)
+            kf.H = np.eye(1)
+            self.kf.append(kf)
+
+    @property
+    def x(self) -> list[float]:
+        return [float(kf.x[0, 0]) for kf in self.kf]
+
+    @property
+    def p(self) -> list[float]:
+        return [float(kf.P[0, 0]) for kf in self.kf]
+
+    def predict(self, q0: float, q1: float, q2: float) -> None:
+        for kf, q in zip(self.kf, (q0, q1, q2)):
+            kf.predict(Q=np.array([[q]]))
+
+    def update(self, i: int, z: float, r: float) -> None:
+        self.kf[i].update(np.array([[z]]), R=np.array([[r]]))
+
+
+_BACKENDS = {"scalar": _ScalarOffsets, "filterpy": _FilterpyOffsets}
 
 
 # A frozen Struct, not a frozen dataclass: made every tick, and built
@@ -78,8 +143,7 @@ class GyroCalibrator:
         self._still_count = 0
         self._samples = [deque(maxlen=params.average_window) for _ in range(3)]
         # 1-D Kalman state and variance per axis (scalars: this runs every tick)
-        self._x = [0.0, 0.0, 0.0]
-        self._p = [params.initial_std ** 2] * 3
+        self._kf = _BACKENDS[params.backend](params.initial_std)
         self._walk = _GaitCycleOffset(params)
         self._dt_cache = (None,)   # _dt_terms(dt) of the last step: dt rarely changes
 
@@ -120,9 +184,12 @@ class GyroCalibrator:
         still_now = (left_on or right_on) and abs(rate[0]) < p.still_rate and abs(rate[1]) < p.still_rate
         self._still_count = self._still_count + 1 if still_now else 0
         still = self._still_count >= p.still_ticks
-        # Random walk of the true offset between ticks.
-        v = self._p
-        self._p = [v[0] + drift, v[1] + drift, v[2] + drift]
+        # Random walk of the true offset between ticks (while walking, faster for x/y).
+        kf = self._kf
+        if still or not p.walk:
+            kf.predict(drift, drift, drift)
+        else:
+            kf.predict(drift + extra, drift + extra, drift)
         if still:
             axes = (0, 1, 2) if (left_on and right_on) else (0, 1)
             for i in axes:
@@ -130,23 +197,17 @@ class GyroCalibrator:
                 n = len(self._samples[i])
                 avg = sum(self._samples[i]) / n
                 r = p.sample_std ** 2 / n + p.offset_drift_std ** 2 * n * dt / 2.0
-                gain = self._p[i] / (self._p[i] + r)
-                self._x[i] += gain * (avg - self._x[i])
-                self._p[i] *= (1.0 - gain)
+                kf.update(i, avg, r)
             self._walk.reset()
         elif p.walk:
-            self._p[0] += extra
-            self._p[1] += extra
-            slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(self._x[2]),
+            slope = self._walk.step(g, roll, pitch, tilt or self._lean, float(kf.x[2]),
                                     load_left, load_right, dt)
             if slope is not None:
                 (b_roll, b_pitch), r = slope
-                for i, b in ((0, b_roll), (1, b_pitch)):
-                    gain = self._p[i] / (self._p[i] + r)
-                    self._x[i] += gain * (b - self._x[i])
-                    self._p[i] *= (1.0 - gain)
-        x = self._x
-        v = self._p
+                kf.update(0, b_roll, r)
+                kf.update(1, b_pitch, r)
+        x = kf.x
+        v = kf.p
         return GyroCalibration((x[0], x[1], x[2]), (math.sqrt(v[0]), math.sqrt(v[1]), math.sqrt(v[2])), still,
                                (g[0] - x[0], g[1] - x[1], g[2] - x[2]))
 

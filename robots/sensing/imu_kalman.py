@@ -9,9 +9,11 @@ the robot (torso above the ground). Observations: the accelerometer's tilt angle
 calibrated gyro rate. One two-state Kalman filter per axis (pitch: f = CoP x, roll: f = CoP y
 with the sign that makes a positive roll move the torso towards -y), written out in
 scalars: filterpy's KalmanFilter runs the same equations (predict x = Fx + Bu,
-P = FPF' + Q; update with H = I and the Joseph form) at about 8 times the cost, which
-every robot pays 100 times a second. `backend="filterpy"` runs the filter on filterpy
-itself: the reference the scalar version is tested against, step for step.
+P = FPF' + Q; update with H = I and the Joseph form) at about 8 times the cost (measured
+by `python -m robots.sensing.bench --json --parts cost`: +55-60 us a tick, 14 % of a
+robot's tick, an estimated 7 % of 5v5 RTF; docs/sensing.md). `backend="filterpy"` runs
+the filter on filterpy itself: the reference the scalar version is tested against, step
+for step. The noise values are measured from the simulated IMU (KalmanImuParams).
 """
 from __future__ import annotations
 
@@ -26,10 +28,35 @@ from robots.sensing.orientation import GRAVITY, body_rates_to_euler_rates, tilt_
 
 @dataclass(frozen=True)
 class KalmanImuParams:
+    """The noise values are measured, not tuned: `python -m robots.sensing.bench --json
+    --parts derivation`, entry "kalman_noise_derivation" (robots/sensing/imu_noise.py says
+    how), from the simulated IMU of one Nao in physics (robots/motion/sim_harness.py, the
+    robot's own walk) through the world's sensor-noise model (match/world/sensor_noise.py,
+    SensorNoiseConfig): a 120 s standing recording for the gyro, five 20 s walks (on the
+    spot with pushes, forward, turning, sideways, forward and turning) for the rest; three
+    trials (noise seeds, push phases), mean (spread in docs/sensing.md):
+    - gyro_std: Allan deviation of the gyro's error at one tick (its white noise):
+      0.0100 rad/s (the world's gyro_std is 0.01);
+    - accel_roll_std / accel_pitch_std: the error of the accelerometer tilt (eq. 3.2)
+      against the true tilt while walking (the sway and step accelerations; the sensor's own
+      0.05 m/s^2 is 0.005 rad of it) as a white-equivalent noise at 2 s (four gait
+      cycles): 0.127 and 0.057 rad. The error's plain std is 0.25 and 0.10 rad, but it is
+      periodic and averages out over gait cycles, which is all a filter blending it over
+      seconds sees;
+    - roll/pitch_disturbance_std: the true angular acceleration per tick minus the
+      pendulum model's, while walking and pushed: 8.4 and 9.4 rad/s^2 (the model explains
+      little: the angular acceleration's own std is 7.5-10 rad/s^2).
+    The steady-state gain follows (imu_noise.steady_state_gain): the rate takes 0.99 of the
+    gyro (the simulated gyro's 0.01 rad/s is 8 times less than what the walk's unmodelled
+    angular acceleration adds in one tick, 0.085 rad/s: the model cannot predict the rate
+    better than the gyro measures it), the angle 0.0007 (roll) and 0.0017 (pitch) of the
+    accelerometer, against 0.004 with the unmeasured values (UNMEASURED_PARAMS)."""
     torso_height: float = 0.33      # m, h: torso above the ground in the walk stance
-    accel_angle_std: float = 0.05   # rad, accelerometer tilt noise (incl. walk accelerations)
-    gyro_std: float = 0.02          # rad/s
-    accel_disturbance_std: float = 15.0  # rad/s^2, unmodelled angular acceleration (pushes, gait)
+    gyro_std: float = 0.010         # rad/s, R for the rate (measured, see above)
+    accel_roll_std: float = 0.127   # rad, R for the accelerometer roll (measured)
+    accel_pitch_std: float = 0.057  # rad, R for the accelerometer pitch (measured)
+    roll_disturbance_std: float = 8.4    # rad/s^2, Q: unmodelled angular acceleration (measured)
+    pitch_disturbance_std: float = 9.4   # rad/s^2
     initial_std: float = 0.2        # rad and rad/s
     euler_rates: bool = True        # False: the seed's filter, gyro x/y taken as roll/pitch rates
     # The pendulum's pivot offset f is the CoP relative to the ankle. A standing robot's
@@ -39,6 +66,18 @@ class KalmanImuParams:
     # keeps the seed's model.
     cop_highpass_time: float | None = 2.0   # s
     backend: str = "scalar"         # "scalar" (the 100 Hz default) or "filterpy" (the reference)
+
+    def axis_noise(self, axis: str) -> tuple[float, float, float]:
+        """(accelerometer angle std, gyro std, disturbance std) of axis "roll" or "pitch"."""
+        if axis == "roll":
+            return self.accel_roll_std, self.gyro_std, self.roll_disturbance_std
+        return self.accel_pitch_std, self.gyro_std, self.pitch_disturbance_std
+
+
+# The values this filter ran with before they were measured (a hand-tuned guess): the
+# bench's "without" column.
+UNMEASURED_PARAMS = dict(gyro_std=0.02, accel_roll_std=0.05, accel_pitch_std=0.05,
+                         roll_disturbance_std=15.0, pitch_disturbance_std=15.0)
 
 
 # A frozen Struct, not a frozen dataclass: made every tick, and built
@@ -56,15 +95,20 @@ class _AxisFilter:
     """One axis: state x = (theta, theta'), covariance P (2x2, row-major scalars),
     observation z = (accelerometer tilt, gyro rate) with H = I and diagonal R."""
 
-    def __init__(self, params: KalmanImuParams) -> None:
+    def __init__(self, params: KalmanImuParams, axis: str) -> None:
         self.x0 = self.x1 = 0.0
         v = params.initial_std ** 2
         self.p00, self.p01, self.p10, self.p11 = v, 0.0, 0.0, v
-        self.r0, self.r1 = params.accel_angle_std ** 2, params.gyro_std ** 2
+        accel_std, gyro_std, _ = params.axis_noise(axis)
+        self.r0, self.r1 = accel_std ** 2, gyro_std ** 2
 
     @property
     def x(self) -> np.ndarray:
         return np.array([[self.x0], [self.x1]])
+
+    def reset(self, x0: float, x1: float, variance: float) -> None:
+        self.x0, self.x1 = x0, x1
+        self.p00, self.p01, self.p10, self.p11 = variance, 0.0, 0.0, variance
 
     @property
     def P(self) -> np.ndarray:
@@ -112,17 +156,22 @@ class _AxisFilter:
 class _FilterpyAxisFilter:
     """The same axis filter on filterpy's KalmanFilter (x = Fx + Bu, Joseph-form update)."""
 
-    def __init__(self, params: KalmanImuParams) -> None:
+    def __init__(self, params: KalmanImuParams, axis: str) -> None:
         from filterpy.kalman import KalmanFilter   # 0.6 s import: only when asked for
         self.kf = KalmanFilter(dim_x=2, dim_z=2, dim_u=1)
         self.kf.x = np.zeros((2, 1))
         self.kf.P = np.eye(2) * params.initial_std ** 2
         self.kf.H = np.eye(2)
-        self.kf.R = np.diag([params.accel_angle_std ** 2, params.gyro_std ** 2])
+        accel_std, gyro_std, _ = params.axis_noise(axis)
+        self.kf.R = np.diag([accel_std ** 2, gyro_std ** 2])
 
     x0 = property(lambda self: float(self.kf.x[0, 0]), lambda self, v: self.kf.x.__setitem__((0, 0), v))
     x1 = property(lambda self: float(self.kf.x[1, 0]), lambda self, v: self.kf.x.__setitem__((1, 0), v))
     p00 = property(lambda self: float(self.kf.P[0, 0]))
+
+    def reset(self, x0: float, x1: float, variance: float) -> None:
+        self.kf.x = np.array([[x0], [x1]])
+        self.kf.P = np.eye(2) * variance
 
     def predict(self, f00: float, f01: float, f10: float, f11: float,
                 b0: float, b1: float, u: float, q00: float, q01: float, q11: float) -> None:
@@ -144,27 +193,37 @@ class PendulumKalman:
         if params.backend not in _BACKENDS:
             raise ValueError(f"KalmanImuParams.backend: {params.backend!r}; allowed: {', '.join(_BACKENDS)}")
         axis = _BACKENDS[params.backend]
-        self._kf = {"roll": axis(params), "pitch": axis(params)}
+        self._kf = {"roll": axis(params, "roll"), "pitch": axis(params, "pitch")}
         self._started = False
         self._cop_mean = (0.0, 0.0)
         self._dt_cache = (None,)   # _dt_terms(dt) of the last step: dt rarely changes
 
+    def reset(self, roll: float, pitch: float, roll_rate: float, pitch_rate: float) -> None:
+        """Start again from this state (initial_std): after the pendulum model has left its
+        range (a fall, a dive), where its tiny accelerometer gain would take tens of
+        seconds to pull a diverged estimate back."""
+        v = self.params.initial_std ** 2
+        self._kf["roll"].reset(roll, roll_rate, v)
+        self._kf["pitch"].reset(pitch, pitch_rate, v)
+        self._started = True
+
     def _dt_terms(self, dt: float) -> tuple:
-        """(dt, the CoP high-pass gain, dt^2/2 and the process noise Q's entries): what
-        depends on dt alone, computed again only when dt changes."""
+        """(dt, the CoP high-pass gain, dt^2/2, the roll and the pitch process noise Q's
+        entries): what depends on dt alone, computed again only when dt changes."""
         if self._dt_cache[0] != dt:
             p = self.params
-            q = p.accel_disturbance_std ** 2
             gain = None if p.cop_highpass_time is None else 1.0 - math.exp(-dt / p.cop_highpass_time)
-            self._dt_cache = (dt, gain, dt * dt / 2.0, q * (dt ** 4 / 4.0), q * (dt ** 3 / 2.0), q * (dt * dt))
+            qs = tuple((q * (dt ** 4 / 4.0), q * (dt ** 3 / 2.0), q * (dt * dt))
+                       for q in (p.roll_disturbance_std ** 2, p.pitch_disturbance_std ** 2))
+            self._dt_cache = (dt, gain, dt * dt / 2.0, *qs)
         return self._dt_cache
 
-    def _predict(self, kf: _AxisFilter, f: float, dt: float, terms: tuple) -> None:
+    def _predict(self, kf: _AxisFilter, f: float, dt: float, half_dt2: float, q: tuple) -> None:
         h = self.params.torso_height
         alpha = math.atan2(f, h)
         k = GRAVITY / math.hypot(f, h)
         # theta'' = k * (theta - alpha): linear in theta plus a constant input -k*alpha.
-        _, _, half_dt2, q00, q01, q11 = terms
+        q00, q01, q11 = q
         kdt = k * dt
         kf.predict(1.0 + kdt * dt / 2.0, dt, kdt, 1.0, half_dt2, dt, -k * alpha, q00, q01, q11)
 
@@ -199,8 +258,8 @@ class PendulumKalman:
         # (nose down positive) leans towards +x. For roll, positive roll leans to -y.
         # Both axes written out (not a loop over dicts): this runs every tick.
         if self._started:
-            self._predict(r, -cy, dt, terms)
-            self._predict(p, cx, dt, terms)
+            self._predict(r, -cy, dt, terms[2], terms[3])
+            self._predict(p, cx, dt, terms[2], terms[4])
         else:
             r.x0, r.x1 = roll_acc, rr
             p.x0, p.x1 = pitch_acc, pr

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robots.sensing.gyro_calibration import GyroCalibrator
+from robots.sensing.gyro_calibration import GyroCalibrationParams, GyroCalibrator
 from robots.sensing.imu_complementary import ComplementaryFilter, ComplementaryParams
 from robots.sensing.imu_kalman import KalmanImuParams, PendulumKalman
 from robots.sensing.imu_synthetic import circle_walk
@@ -142,3 +142,27 @@ def test_gyro_offset_not_updated_while_airborne_or_rocking():
     stills = [cal.step(tr.gyro[i], tr.accel[i], tr.fsr_left[i], tr.fsr_right[i], dt).still
               for i in range(len(tr.roll))]
     assert np.mean(stills) < 0.2
+
+
+def test_scalar_gyro_calibration_equals_the_filterpy_reference_step_for_step():
+    """The calibration's three 1-D Kalman filters in scalars are filterpy's, to rounding:
+    standing (every tick an update) and walking (the gait-cycle updates)."""
+    stand = circle_walk(duration=3.0, speed=0.0, turn_rate=0.0, rock_roll=0.0, rock_pitch=0.0,
+                        gyro_bias=(0.02, -0.01, 0.005), rng=np.random.default_rng(10))
+    walk = circle_walk(duration=10.0, turn_rate=0.0, gyro_bias=(0.02, -0.01, 0.005),
+                       rng=np.random.default_rng(11))
+    fast, ref = GyroCalibrator(), GyroCalibrator(GyroCalibrationParams(backend="filterpy"))
+    n_walk_updates = 0
+    prev = None
+    for tr, standing in ((stand, True), (walk, False)):
+        for i in range(len(tr.roll)):
+            fl, fr = ((12.5,) * 4, (12.5,) * 4) if standing else (tr.fsr_left[i], tr.fsr_right[i])
+            a = fast.step(tr.gyro[i], tr.accel[i], fl, fr, tr.dt, (tr.roll[i], tr.pitch[i]))
+            b = ref.step(tr.gyro[i], tr.accel[i], fl, fr, tr.dt, (tr.roll[i], tr.pitch[i]))
+            assert a.offset == pytest.approx(b.offset, abs=1e-12)
+            assert a.offset_std == pytest.approx(b.offset_std, rel=1e-9)
+            n_walk_updates += (not standing) and prev is not None and a.offset[0] != prev[0]
+            prev = a.offset
+    assert a.still is False and n_walk_updates >= 3   # the walking estimate ran, too (1 s cycles)
+    with pytest.raises(ValueError, match="backend: 'numba'; allowed: scalar, filterpy"):
+        GyroCalibrationParams(backend="numba")
