@@ -1,13 +1,18 @@
 """Sensing measurements against ground truth that need no world: `python -m
 robots.sensing.bench [--json] [--seconds S] [--seed N]`.
 
-- IMU: torso roll/pitch RMSE and angular-velocity RMSE of raw readings, the seed's and
-  the fixed Kalman filter, the seed's and the fixed complementary filter, in physics
-  (robots/motion/sim_harness.py: one Nao, the MotionEngine walk), walking on the spot
-  with pushes, walking forward, turning in a circle (the seed's failure case, 3.4.4).
-  The gyro gets noise, an offset and a slow drift; each run stands 4 s first (the gyro
-  calibration's still periods), then walks; the offset error is measured at the end of
-  each run (the calibration holds its offset while walking) and after standing.
+- IMU (issue 18, `--parts imu,derivation,gyro,cost`), in physics (robots/motion/sim_harness.py:
+  one Nao, the MotionEngine walk) with the world's sensor-noise model (WorldImuNoise):
+  imu: roll, pitch and their rates against the truth for the raw readings (accelerometer
+  tilt, calibrated gyro), the Kalman filter with its measured noise values and with the
+  unmeasured ones, the seed's Kalman filter, the fixed and the seed's complementary filter;
+  standing, walking on the spot with pushes (the seed's test, 3.4.2), forward, turning in
+  a circle (3.4.4), and the second after each push; `--trials` runs each, mean and std.
+  derivation: the Kalman filter's noise values measured (robots/sensing/imu_noise.py) and
+  the steady-state gains. gyro: the calibration's offset error after standing and after
+  walking against the simulated offset's drift, with and without the walking estimate, and
+  the still detector's lean rate standing and walking. cost: the scalar filters' cost per
+  tick against filterpy's, and the 5v5 RTF effect estimated from it.
 - Team ball: error of the fused team ball against the true ball with 0, 30 and 60 %
   packet loss (synthetic teammates and ball, team messages at 1 Hz).
 - Localisation on synthetic percepts from the field map (robots.sensing.percept_synthetic)
@@ -24,6 +29,7 @@ import json
 import math
 import sys
 import time
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -32,29 +38,83 @@ from robots.interface import CONTROL_DT
 from robots.motion.request import MotionRequest
 from robots.sensing.body_state import support_cop_offset
 from robots.sensing.field_features import field_features
-from robots.sensing.gyro_calibration import GyroCalibrator
+from robots.sensing.gyro_calibration import GyroCalibrationParams, GyroCalibrator
 from robots.sensing.imu_complementary import ComplementaryFilter, ComplementaryParams
-from robots.sensing.imu_kalman import KalmanImuParams, PendulumKalman
+from robots.sensing.imu_kalman import UNMEASURED_PARAMS, KalmanImuParams, PendulumKalman
+from robots.sensing.imu_noise import (ImuRecording, accelerometer_tilt, derive_noise,
+                                      steady_state_gain)
+from robots.sensing.imu_synthetic import circle_walk
 from robots.sensing.localisation import Localisation
 from robots.sensing.orientation import body_rates_to_euler_rates
 from robots.sensing.percept_synthetic import visible_ground_percepts
 from robots.sensing.projection import LineObservation
 from robots.sensing.team_ball import BallReport, TeamBall
 
-GYRO_STD = 0.01                 # rad/s
-GYRO_BIAS = (0.02, -0.015, 0.01)  # rad/s
-GYRO_DRIFT = (3e-4, 2e-4, -2e-4)  # rad/s per s: the seed's temperature drift (3.3), made linear
-ACCEL_STD = 0.05                # m/s^2
+# The world's IMU noise model (match/world/sensor_noise.py, SensorNoiseConfig's defaults;
+# robots/ may not import match/, tests/robots/sensing/test_imu_noise.py checks these are the
+# world's values and that the world's own SensorNoise measures the same).
+@dataclass(frozen=True)
+class WorldImuNoiseConfig:
+    gyro_std: float = 0.01               # rad/s per reading
+    gyro_bias_std: float = 0.02          # rad/s, initial offset per axis
+    gyro_drift_std: float = 0.01         # rad/s, size of the slow (thermal) offset change
+    gyro_drift_time: float = 120.0       # s, time constant of that change
+    gyro_random_walk: float = 2e-4       # rad/s per sqrt(s)
+    accel_std: float = 0.05              # m/s^2
+    accel_bias_std: float = 0.02         # m/s^2
+
+
+class WorldImuNoise:
+    """The world's gyro and accelerometer imperfections (the same process as
+    match/world/sensor_noise.SensorNoise: an initial offset, a creep towards a drawn
+    target, a random walk, white noise), one Generator per run."""
+
+    def __init__(self, rng: np.random.Generator, config: WorldImuNoiseConfig = WorldImuNoiseConfig()) -> None:
+        c = self.config = config
+        self.rng = rng
+        self._bias0 = rng.normal(0, c.gyro_bias_std, 3)
+        self._target = rng.normal(0, c.gyro_drift_std, 3)
+        self._drift = np.zeros(3)
+        self._walk = np.zeros(3)
+        self._accel_bias = rng.normal(0, c.accel_bias_std, 3)
+
+    def apply(self, gyro, accel, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        c = self.config
+        self._drift += (1.0 - math.exp(-dt / c.gyro_drift_time)) * (self._target - self._drift)
+        self._walk += c.gyro_random_walk * math.sqrt(dt) * self.rng.standard_normal(3)
+        z = self.rng.standard_normal(6)
+        return (np.asarray(gyro, float) + self.gyro_bias + c.gyro_std * z[:3],
+                np.asarray(accel, float) + self._accel_bias + c.accel_std * z[3:])
+
+    @property
+    def gyro_bias(self) -> np.ndarray:
+        """The gyro offset now (truth: what the calibration should find)."""
+        return self._bias0 + self._drift + self._walk
+
+
 PUSH_FORCE = 12.0               # N on the torso ...
 PUSH_TIME = 0.1                 # s, every ...
 PUSH_EVERY = 3.0                # s, alternating forward / sideways
+AFTER_PUSH = 1.0                # s after a push's start: the "after a push" errors
 STAND_FIRST = 4.0               # s standing before each walk (INITIAL/SET): gyro calibration
+SETTLE = 2.0                    # s into the walk before errors count
 BLIND_SPELL = (20.0, 45.0)      # s of every minute in which the camera sees only spurious corners
 
+# name: walk velocity (None: standing) and pushes. The thesis's test (3.4.2) is the first:
+# walking on the spot, the torso rocked by pushes.
 SCENARIOS = {
-    "walk_on_spot_pushes": (0.001, 0.0, 0.0),
-    "walk_forward": (0.2, 0.0, 0.0),
-    "turn_in_circle": (0.12, 0.0, 0.7),
+    "walk_on_spot_pushes": ((0.001, 0.0, 0.0), True),
+    "standing": (None, False),
+    "walk_forward": ((0.2, 0.0, 0.0), False),
+    "turn_in_circle": ((0.12, 0.0, 0.7), False),
+}
+# The derivation's walks (kalman_noise_derivation): more gaits than the comparison's.
+DERIVATION_WALKS = {
+    "walk_on_spot_pushes": ((0.001, 0.0, 0.0), True),
+    "walk_forward": ((0.2, 0.0, 0.0), False),
+    "turn_in_circle": ((0.12, 0.0, 0.7), False),
+    "walk_sideways": ((0.0, 0.1, 0.0), False),
+    "walk_forward_turning": ((0.15, 0.0, 0.3), False),
 }
 
 
@@ -63,87 +123,299 @@ def _rmse(e) -> float:
     return float(np.sqrt(np.mean(e ** 2))) if e.size else float("nan")
 
 
-def imu_run(velocity, seconds: float, rng: np.random.Generator, pushes: bool) -> dict:
+@dataclass(frozen=True)
+class PhysicsRun:
+    """One bench run in physics: the IMU recording (readings through the world's noise
+    model) and what else the estimators and the error windows need."""
+    imu: ImuRecording
+    fsr_left: np.ndarray        # (n, 4) N
+    fsr_right: np.ndarray
+    upright: np.ndarray         # (n,) bool
+    velocity_body: np.ndarray   # (n, 3) the walk's odometry velocity (the complementary filter's input)
+    gyro_bias: np.ndarray       # (n, 3) the simulated offset, truth
+    push_ticks: tuple[int, ...]
+    motion_start: int           # first tick of the walk (after the standing)
+
+
+def record_run(velocity, seconds: float, rng: np.random.Generator, pushes: bool,
+               stand_first: float = STAND_FIRST, push_phase: float = 0.0) -> PhysicsRun:
+    """stand_first s standing, then `seconds` walking at `velocity` (None: standing on);
+    pushes of PUSH_FORCE for PUSH_TIME every PUSH_EVERY s from SETTLE s into the walk
+    (+ push_phase), forward, left, back, right in turn. The walk is the robot's own
+    (MotionEngine on the noise-free frames, robots/motion/sim_harness.py); the readings are
+    the physics IMU through WorldImuNoise."""
     from robots.motion.sim_harness import stance_harness
     h, runner = stance_harness()
-    est = {
-        "raw": None,
-        "kalman_seed": PendulumKalman(KalmanImuParams(euler_rates=False, cop_highpass_time=None)),
-        "kalman_fixed": PendulumKalman(KalmanImuParams(euler_rates=True)),
-        "complementary_seed": ComplementaryFilter(ComplementaryParams(mode="seed")),
-        "complementary_fixed": ComplementaryFilter(ComplementaryParams(mode="fixed")),
-    }
-    cal = GyroCalibrator()
-    err = {k: ([], [], [], []) for k in est}
-    bias = np.array(GYRO_BIAS)
-    stand = int(STAND_FIRST / CONTROL_DT)         # calibrate the gyro while standing
-    settle = stand + int(2.0 / CONTROL_DT)        # errors count from 2 s into the walk
-    n = stand + int(seconds / CONTROL_DT)
-    fell = False
+    noise = WorldImuNoise(rng)
+    stand = int(round(stand_first / CONTROL_DT))
+    n = stand + int(round(seconds / CONTROL_DT))
+    first_push = stand + int(round((SETTLE + push_phase) / CONTROL_DT))
+    every = int(round(PUSH_EVERY / CONTROL_DT))
+    cols = {k: [] for k in ("roll", "pitch", "rr", "pr", "gt", "g", "a", "cop", "fl", "fr", "up", "v", "b")}
+    push_ticks = []
     odo = (0.0, 0.0, 0.0)
-    tilt = None
+    directions = [(PUSH_FORCE, 0, 0), (0, PUSH_FORCE, 0), (-PUSH_FORCE, 0, 0), (0, -PUSH_FORCE, 0)]
     for k in range(n):
-        t = k * CONTROL_DT
-        if pushes and k > settle and k % int(PUSH_EVERY / CONTROL_DT) == 0:
-            d = (k // int(PUSH_EVERY / CONTROL_DT)) % 4
-            f = [(PUSH_FORCE, 0, 0), (0, PUSH_FORCE, 0), (-PUSH_FORCE, 0, 0), (0, -PUSH_FORCE, 0)][d]
-            h.push(f, PUSH_TIME)
+        if pushes and k >= first_push and (k - first_push) % every == 0:
+            h.push(directions[len(push_ticks) % 4], PUSH_TIME)
+            push_ticks.append(k)
         sf = h.sensor_frame()
-        true_gyro = np.array(sf.gyro)
-        b = bias + np.array(GYRO_DRIFT) * t
-        gyro = true_gyro + b + rng.normal(0, GYRO_STD, 3)
-        acc = np.array(sf.accelerometer) + rng.normal(0, ACCEL_STD, 3)
-        c = cal.step(gyro, acc, sf.fsr_left, sf.fsr_right, CONTROL_DT, tilt)
-        g = np.array(c.calibrated_gyro)
-        roll_t, pitch_t, _ = h.torso_rpy()
-        rr_t, pr_t, _ = body_rates_to_euler_rates(roll_t, pitch_t, true_gyro)
-        v = (odo[0] / CONTROL_DT, odo[1] / CONTROL_DT, 0.0)
-        out = {}
-        out["raw"] = (math.atan2(acc[1], acc[2]), -math.atan2(acc[0], acc[2]), gyro[0], gyro[1])
-        f = support_cop_offset({"left": list(sf.fsr_left), "right": list(sf.fsr_right)})
-        for name in ("kalman_seed", "kalman_fixed"):
-            e = est[name].step(g, acc, CONTROL_DT, f)
-            out[name] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
-        tilt = out["kalman_fixed"][:2]          # as the body state feeds its calibration
-        e = est["complementary_seed"].step(g, acc, CONTROL_DT)
-        out["complementary_seed"] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
-        e = est["complementary_fixed"].step(g, acc, CONTROL_DT, v)
-        out["complementary_fixed"] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
-        if k > settle and h.upright():
-            for name, (r, p, rr, pr) in out.items():
-                er = err[name]
-                er[0].append(r - roll_t)
-                er[1].append(p - pitch_t)
-                er[2].append(rr - rr_t)
-                er[3].append(pr - pr_t)
-        fell = fell or not h.upright()
-        o = runner.step(MotionRequest("walk", velocity) if k >= stand else MotionRequest("stand"))
+        roll, pitch, _ = h.torso_rpy()
+        rr, pr, _ = body_rates_to_euler_rates(roll, pitch, sf.gyro)
+        g, a = noise.apply(sf.gyro, sf.accelerometer, CONTROL_DT)
+        c = cols
+        c["roll"].append(roll), c["pitch"].append(pitch), c["rr"].append(rr), c["pr"].append(pr)
+        c["gt"].append(sf.gyro), c["g"].append(g), c["a"].append(a)
+        c["cop"].append(support_cop_offset({"left": list(sf.fsr_left), "right": list(sf.fsr_right)}))
+        c["fl"].append(sf.fsr_left), c["fr"].append(sf.fsr_right), c["up"].append(h.upright())
+        c["v"].append((odo[0] / CONTROL_DT, odo[1] / CONTROL_DT, 0.0)), c["b"].append(noise.gyro_bias.copy())
+        walking = velocity is not None and k >= stand
+        o = runner.step(MotionRequest("walk", velocity) if walking else MotionRequest("stand"))
         odo = o.odometry_delta
-    b_end = bias + np.array(GYRO_DRIFT) * n * CONTROL_DT
-    result = {name: {"roll_rmse": _rmse(e[0]), "pitch_rmse": _rmse(e[1]),
-                     "roll_rate_rmse": _rmse(e[2]), "pitch_rate_rmse": _rmse(e[3])}
-              for name, e in err.items()}
-    result["gyro_offset_error_end"] = [float(v) for v in np.array(c.offset) - b_end]
-    result["gyro_drift_while_walking"] = [float(v) for v in np.array(GYRO_DRIFT) * seconds]
-    result["fell"] = fell
-    result["samples"] = len(err["raw"][0])
-    return result
+    arr = {k: np.array(v, dtype=float) for k, v in cols.items()}
+    imu = ImuRecording(CONTROL_DT, arr["roll"], arr["pitch"], arr["rr"], arr["pr"], arr["gt"], arr["g"],
+                       arr["a"], arr["cop"])
+    return PhysicsRun(imu, arr["fl"], arr["fr"], arr["up"].astype(bool), arr["v"], arr["b"],
+                      tuple(push_ticks), stand)
 
 
-def gyro_standing(seconds: float, rng: np.random.Generator) -> dict:
-    from robots.motion.sim_harness import stance_harness
-    h, runner = stance_harness()
-    cal = GyroCalibrator()
-    n = int(seconds / CONTROL_DT)
-    for k in range(n):
-        sf = h.sensor_frame()
-        b = np.array(GYRO_BIAS) + np.array(GYRO_DRIFT) * k * CONTROL_DT
-        c = cal.step(np.array(sf.gyro) + b + rng.normal(0, GYRO_STD, 3),
-                     np.array(sf.accelerometer) + rng.normal(0, ACCEL_STD, 3), sf.fsr_left, sf.fsr_right, CONTROL_DT)
-        runner.step(MotionRequest("stand"))
-    b = np.array(GYRO_BIAS) + np.array(GYRO_DRIFT) * n * CONTROL_DT
-    return {"seconds": seconds, "offset_error": [float(v) for v in np.array(c.offset) - b],
-            "drift_over_run": [float(v) for v in np.array(GYRO_DRIFT) * seconds]}
+def _estimators() -> dict:
+    """name -> a fresh estimator: (roll, pitch, roll rate, pitch rate) per tick from the
+    calibrated gyro, the accelerometer, the CoP and the walk's velocity."""
+    return {
+        "kalman": PendulumKalman(KalmanImuParams()),
+        "kalman_unmeasured": PendulumKalman(KalmanImuParams(**UNMEASURED_PARAMS)),
+        "kalman_seed": PendulumKalman(KalmanImuParams(euler_rates=False, cop_highpass_time=None)),
+        "complementary_fixed": ComplementaryFilter(ComplementaryParams(mode="fixed")),
+        "complementary_seed": ComplementaryFilter(ComplementaryParams(mode="seed")),
+    }
+
+
+def estimate_run(run: PhysicsRun, calibration: GyroCalibrationParams = GyroCalibrationParams()) -> dict:
+    """Every estimator along a recorded run: name -> (n, 4) array of roll, pitch, roll
+    rate, pitch rate ("raw": the accelerometer tilt of eq. 3.2 and the calibrated gyro's
+    x/y, as the seed read them; "raw_gyro_euler": the same gyro as Euler rates), and the
+    calibration's offsets (n, 3)."""
+    imu = run.imu
+    cal = GyroCalibrator(calibration)
+    est = _estimators()
+    out = {name: np.empty((len(imu.roll), 4)) for name in ("raw", "raw_gyro_euler", *est)}
+    offsets = np.empty((len(imu.roll), 3))
+    tilt = None
+    dt = imu.dt
+    roll_a, pitch_a = accelerometer_tilt(imu.accel)
+    for k in range(len(imu.roll)):
+        acc = imu.accel[k]
+        c = cal.step(imu.gyro[k], acc, run.fsr_left[k], run.fsr_right[k], dt, tilt)
+        offsets[k] = c.offset
+        g = c.calibrated_gyro
+        cop = (float(imu.cop[k, 0]), float(imu.cop[k, 1]))
+        out["raw"][k] = (roll_a[k], pitch_a[k], g[0], g[1])
+        for name, f in est.items():
+            if name.startswith("kalman"):
+                e = f.step(g, acc, dt, cop)
+            elif name == "complementary_fixed":
+                e = f.step(g, acc, dt, tuple(run.velocity_body[k]))
+            else:
+                e = f.step(g, acc, dt)
+            out[name][k] = (e.roll, e.pitch, e.roll_rate, e.pitch_rate)
+        tilt = (out["kalman"][k, 0], out["kalman"][k, 1])      # as the body state feeds its calibration
+        # the calibrated gyro as Euler rates (with the Kalman filter's angles): the raw rate
+        # without the seed's missing transform (3.4.4), to tell noise filtering from it
+        out["raw_gyro_euler"][k] = (roll_a[k], pitch_a[k], *body_rates_to_euler_rates(*tilt, g)[:2])
+    return out, offsets
+
+
+def _errors(run: PhysicsRun, est: dict, mask: np.ndarray) -> dict:
+    imu = run.imu
+    truth = np.stack([imu.roll, imu.pitch, imu.roll_rate, imu.pitch_rate], 1)
+    m = mask & run.upright
+    return {name: dict(zip(("roll_rmse", "pitch_rmse", "roll_rate_rmse", "pitch_rate_rmse"),
+                           (_rmse((e - truth)[m, i]) for i in range(4))))
+            for name, e in est.items()}
+
+
+def _spread(trials: list[dict]) -> dict:
+    """Per estimator and metric: mean, std (over trials) and the trials' values."""
+    out = {}
+    for name in trials[0]:
+        out[name] = {}
+        for metric in trials[0][name]:
+            v = np.array([t[name][metric] for t in trials])
+            out[name][metric] = {"mean": float(np.mean(v)), "std": float(np.std(v)),
+                                 "trials": [round(float(x), 5) for x in v]}
+    return out
+
+
+def imu_comparison(seconds: float, seed: int, trials: int) -> dict:
+    """The filters against the truth, raw readings and each other: per scenario (standing,
+    walking on the spot with pushes, forward, turning) and in the AFTER_PUSH s after each
+    push; `trials` runs each (noise seed seed + trial, push phase shifted 0.37 s a trial)."""
+    res = {}
+    push_trials = []
+    for name, (velocity, pushes) in SCENARIOS.items():
+        per = []
+        fell = []
+        for trial in range(trials):
+            run = record_run(velocity, seconds, np.random.default_rng([seed, trial]), pushes,
+                             push_phase=0.37 * trial)
+            est, _ = estimate_run(run)
+            n = len(run.imu.roll)
+            mask = np.arange(n) >= run.motion_start + int(round(SETTLE / CONTROL_DT))
+            per.append(_errors(run, est, mask))
+            fell.append(not run.upright[run.motion_start:].all())
+            if run.push_ticks:
+                after = np.zeros(n, dtype=bool)
+                for k in run.push_ticks:
+                    after[k:k + int(round(AFTER_PUSH / CONTROL_DT))] = True
+                push_trials.append(_errors(run, est, after))
+        res[name] = {**_spread(per), "fell": fell}
+    res["after_push"] = _spread(push_trials)
+    return res
+
+
+def kalman_noise_derivation(seed: int, trials: int, standing_seconds: float = 120.0,
+                            walk_seconds: float = 20.0) -> dict:
+    """The Kalman filter's noise values measured from the simulated IMU (imu_noise.derive_noise)
+    per trial, their spread, the parameters in use, and the steady-state gains with the
+    derived values and with the unmeasured ones."""
+    per = []
+    for trial in range(trials):
+        rng = np.random.default_rng([seed, 100 + trial])
+        standing = record_run(None, standing_seconds, rng, False, stand_first=0.0).imu
+        walks = [record_run(v, walk_seconds, rng, p, push_phase=0.37 * trial).imu
+                 for v, p in DERIVATION_WALKS.values()]
+        d = derive_noise(standing, walks)
+        per.append({f.name: getattr(d, f.name) for f in fields(d)})
+    spread = {k: {"mean": float(np.mean([p[k] for p in per])), "std": float(np.std([p[k] for p in per])),
+                  "trials": [round(p[k], 6) for p in per]} for k in per[0]}
+    p = KalmanImuParams()
+    unmeasured = KalmanImuParams(**UNMEASURED_PARAMS)
+    gains = {}
+    for label, params in (("in_use", p), ("unmeasured", unmeasured)):
+        for axis in ("roll", "pitch"):
+            k = steady_state_gain(*params.axis_noise(axis), CONTROL_DT, params.torso_height)
+            gains[f"{label}_{axis}"] = {"angle_from_accelerometer": float(k[0, 0]),
+                                       "rate_from_gyro": float(k[1, 1])}
+    return {"derived": spread,
+            "params_in_use": {f.name: getattr(p, f.name) for f in fields(p)
+                              if f.name in ("gyro_std", "accel_roll_std", "accel_pitch_std",
+                                            "roll_disturbance_std", "pitch_disturbance_std")},
+            "params_unmeasured": UNMEASURED_PARAMS, "steady_state_gain": gains,
+            "world_noise_model": {f.name: getattr(WorldImuNoiseConfig(), f.name) for f in fields(WorldImuNoiseConfig)},
+            "how": "robots/sensing/imu_noise.py"}
+
+
+def gyro_calibration_bench(seconds: float, seed: int, trials: int) -> dict:
+    """The calibration's offset error (calibrated - simulated offset, rad/s, x y z) at the
+    end of standing `seconds` and after STAND_FIRST s standing and `seconds` walking,
+    with and without the walking estimate, against the simulated offset's change over the
+    run; and the still detector's inputs measured standing and walking (the thresholds'
+    check)."""
+    cases = {"standing": (None, False), "walk_on_spot_pushes": SCENARIOS["walk_on_spot_pushes"][0:2],
+             "walk_forward": SCENARIOS["walk_forward"][0:2], "turn_in_circle": SCENARIOS["turn_in_circle"][0:2]}
+    res = {}
+    lean_rate = {"standing": [], "walking": []}
+    for name, (velocity, pushes) in cases.items():
+        rows = {"with_walking_estimate": [], "without_walking_estimate": [], "drift_over_run": []}
+        for trial in range(trials):
+            run = record_run(velocity, seconds, np.random.default_rng([seed, 200 + trial]), pushes,
+                             push_phase=0.37 * trial)
+            for label, params in (("with_walking_estimate", GyroCalibrationParams()),
+                                  ("without_walking_estimate", GyroCalibrationParams(walk=False))):
+                off = _calibrate(run, params)
+                rows[label].append((off[-1] - run.gyro_bias[-1]).tolist())
+            rows["drift_over_run"].append((run.gyro_bias[-1] - run.gyro_bias[0]).tolist())
+            lr = _lean_rate(run.imu, GyroCalibrationParams())    # lr[i]: tick i + difference_ticks
+            lag = GyroCalibrationParams().difference_ticks
+            settle, s = int(SETTLE / CONTROL_DT), run.motion_start
+            lean_rate["standing"].append(lr[settle - lag:(s if velocity is not None else len(lr) + lag) - lag])
+            if velocity is not None:
+                lean_rate["walking"].append(lr[s + settle - lag:])
+        res[name] = {k: {"abs_mean": np.abs(np.array(v)).mean(axis=0).round(5).tolist(),
+                         "abs_max": np.abs(np.array(v)).max(axis=0).round(5).tolist(),
+                         "trials": np.array(v).round(5).tolist()} for k, v in rows.items()}
+        if velocity is None:
+            del res[name]["without_walking_estimate"]     # the same calibration while standing
+    st, wk = np.concatenate(lean_rate["standing"]), np.concatenate(lean_rate["walking"])
+    res["still_detector"] = {
+        "still_rate_threshold": GyroCalibrationParams().still_rate,
+        "lean_rate_standing_p50": float(np.percentile(st, 50)), "lean_rate_standing_p99": float(np.percentile(st, 99)),
+        "lean_rate_standing_max": float(np.max(st)),
+        "lean_rate_standing_share_below_threshold": float(np.mean(st < GyroCalibrationParams().still_rate)),
+        "lean_rate_walking_p50": float(np.percentile(wk, 50)),
+        "lean_rate_walking_share_below_threshold": float(np.mean(np.abs(wk) < GyroCalibrationParams().still_rate))}
+    return res
+
+
+def _calibrate(run: PhysicsRun, params: GyroCalibrationParams) -> np.ndarray:
+    cal = GyroCalibrator(params)
+    imu = run.imu
+    out = np.empty((len(imu.roll), 3))
+    for k in range(len(imu.roll)):
+        out[k] = cal.step(imu.gyro[k], imu.accel[k], run.fsr_left[k], run.fsr_right[k], imu.dt,
+                          (imu.roll[k], imu.pitch[k])).offset
+    return out
+
+
+def _lean_rate(imu: ImuRecording, p: GyroCalibrationParams) -> np.ndarray:
+    """The still detector's lean rate (gyro_calibration: the low-passed accelerometer lean's
+    backward difference over difference_ticks), the larger of roll and pitch, per tick."""
+    roll, pitch = accelerometer_tilt(imu.accel)
+    k = 1.0 - math.exp(-imu.dt / p.lean_filter_time)
+    lean = np.empty((len(roll), 2))
+    cur = np.array([roll[0], pitch[0]])
+    for i in range(len(roll)):
+        cur = cur + k * (np.array([roll[i], pitch[i]]) - cur)
+        lean[i] = cur
+    lag = p.difference_ticks
+    rate = np.full(len(roll), np.inf)
+    rate[lag:] = np.abs((lean[lag:] - lean[:-lag]) / (lag * imu.dt)).max(axis=1)
+    return rate[lag:]
+
+
+def filter_cost(ticks: int = 3000, robot_tick_ms: float = 0.42, robots: int = 10,
+                cpu_per_tick_ms: float = 7.6) -> dict:
+    """Per-tick cost of the scalar filters against filterpy (the same filter on filterpy's
+    KalmanFilter): the tilt Kalman filter (both axes) and the gyro calibration (its three
+    1-D filters); the share of a robot's tick and the 5v5 RTF effect estimated from it (5v5:
+    robots x robot_tick_ms of a cpu_per_tick_ms tick, docs/performance.md; the 2 cores are
+    CPU-bound, so RTF falls by the added CPU's share). Indicative: this machine is shared."""
+    tr = circle_walk(duration=ticks * 0.01, rng=np.random.default_rng(0))
+    cop = np.random.default_rng(1).normal(0.0, 0.02, (len(tr.roll), 2))
+    res = {}
+
+    def kalman(backend):
+        kf = PendulumKalman(KalmanImuParams(backend=backend))
+        t0 = time.perf_counter()
+        for i in range(len(tr.roll)):
+            kf.step(tr.gyro[i], tr.accel[i], tr.dt, (cop[i, 0], cop[i, 1]))
+        return (time.perf_counter() - t0) / len(tr.roll)
+
+    def calibration(backend, standing):
+        # standing: every tick updates all three filters; walking: predictions, and an
+        # update per gait cycle
+        cal = GyroCalibrator(GyroCalibrationParams(backend=backend))
+        still = (12.5,) * 4
+        t0 = time.perf_counter()
+        for i in range(len(tr.roll)):
+            if standing:
+                cal.step(tr.gyro[i] * 0.0, (0.0, 0.0, 9.81), still, still, tr.dt, (0.0, 0.0))
+            else:
+                cal.step(tr.gyro[i], tr.accel[i], tr.fsr_left[i], tr.fsr_right[i], tr.dt, (tr.roll[i], tr.pitch[i]))
+        return (time.perf_counter() - t0) / len(tr.roll)
+
+    for name, fn in (("kalman", kalman), ("gyro_calibration_standing", lambda b: calibration(b, True)),
+                     ("gyro_calibration_walking", lambda b: calibration(b, False))):
+        fn("filterpy")    # warm up (imports)
+        times = {b: min(fn(b) for _ in range(3)) * 1e6 for b in ("scalar", "filterpy")}
+        extra = times["filterpy"] - times["scalar"]
+        res[name] = {"scalar_us_per_tick": times["scalar"], "filterpy_us_per_tick": times["filterpy"],
+                     "filterpy_extra_us_per_tick": extra,
+                     "filterpy_extra_share_of_robot_tick": extra / (robot_tick_ms * 1e3),
+                     "estimated_5v5_rtf_loss": robots * extra / (cpu_per_tick_ms * 1e3)}
+    res["assumed"] = {"robot_tick_ms": robot_tick_ms, "robots": robots, "cpu_per_tick_ms_5v5": cpu_per_tick_ms}
+    return res
 
 
 def team_ball_run(loss: float, seconds: float, rng: np.random.Generator) -> dict:
@@ -271,19 +543,30 @@ def localisation_blind_spells(seconds: float, seed: int) -> dict:
             "position_error_p95_outside_spells": float(np.percentile(good, 95))}
 
 
-def run(seconds: float, seed: int, loc_seconds: float, team_seconds: float) -> dict:
+def run(seconds: float, seed: int, loc_seconds: float, team_seconds: float, trials: int = 3,
+        parts: tuple[str, ...] = ("imu", "derivation", "gyro", "cost", "team_ball", "localisation")) -> dict:
     rng = np.random.default_rng(seed)
-    out: dict = {"seed": seed, "imu": {}, "noise": {"gyro_std": GYRO_STD, "gyro_bias": GYRO_BIAS,
-                                                   "gyro_drift_per_s": GYRO_DRIFT, "accel_std": ACCEL_STD}}
+    out: dict = {"seed": seed, "trials": trials,
+                 "noise": {f.name: getattr(WorldImuNoiseConfig(), f.name) for f in fields(WorldImuNoiseConfig)}}
     t0 = time.time()
-    for name, vel in SCENARIOS.items():
-        out["imu"][name] = imu_run(vel, seconds, rng, pushes=name.endswith("pushes"))
-    out["gyro_calibration_standing"] = gyro_standing(seconds, rng)
-    out["team_ball"] = [team_ball_run(loss, team_seconds, rng) for loss in (0.0, 0.3, 0.6)]
-    out["localisation_synthetic"] = localisation_synthetic(loc_seconds, rng)
-    out["localisation_blind_spells"] = localisation_blind_spells(loc_seconds, seed)
+    if "imu" in parts:
+        out["imu"] = imu_comparison(seconds, seed, trials)
+    if "derivation" in parts:
+        out["kalman_noise_derivation"] = kalman_noise_derivation(seed, trials)
+    if "gyro" in parts:
+        out["gyro_calibration"] = gyro_calibration_bench(seconds, seed, trials)
+    if "cost" in parts:
+        out["filter_cost"] = filter_cost()
+    if "team_ball" in parts:
+        out["team_ball"] = [team_ball_run(loss, team_seconds, rng) for loss in (0.0, 0.3, 0.6)]
+    if "localisation" in parts:
+        out["localisation_synthetic"] = localisation_synthetic(loc_seconds, rng)
+        out["localisation_blind_spells"] = localisation_blind_spells(loc_seconds, seed)
     out["wall_seconds"] = time.time() - t0
     return out
+
+
+PARTS = ("imu", "derivation", "gyro", "cost", "team_ball", "localisation")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -293,11 +576,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--localisation-seconds", type=float, default=300.0)
     ap.add_argument("--team-ball-seconds", type=float, default=300.0)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--trials", type=int, default=3, help="repeated IMU runs per scenario")
+    ap.add_argument("--parts", default=",".join(PARTS), help=f"comma-separated, of {', '.join(PARTS)}")
     a = ap.parse_args(argv)
-    for name in ("seconds", "localisation_seconds", "team_ball_seconds"):
+    for name in ("seconds", "localisation_seconds", "team_ball_seconds", "trials"):
         if getattr(a, name) <= 0:
             ap.error(f"--{name.replace('_', '-')}: {getattr(a, name)}; allowed: > 0")
-    res = run(a.seconds, a.seed, a.localisation_seconds, a.team_ball_seconds)
+    parts = tuple(p for p in a.parts.split(",") if p)
+    bad = [p for p in parts if p not in PARTS]
+    if bad or not parts:
+        ap.error(f"--parts: {a.parts!r}; allowed: a comma-separated list of {', '.join(PARTS)}")
+    res = run(a.seconds, a.seed, a.localisation_seconds, a.team_ball_seconds, a.trials, parts)
     if a.json:
         print(json.dumps(res))
     else:
