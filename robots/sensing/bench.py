@@ -380,30 +380,31 @@ def filter_cost(ticks: int = 3000, robot_tick_ms: float = 0.42, robots: int = 10
     KalmanFilter): the tilt Kalman filter (both axes) and the gyro calibration (its three
     1-D filters); the share of a robot's tick and the 5v5 RTF effect estimated from it (5v5:
     robots x robot_tick_ms of a cpu_per_tick_ms tick, docs/performance.md; the 2 cores are
-    CPU-bound, so RTF falls by the added CPU's share). Indicative: this machine is shared."""
+    CPU-bound, so RTF falls by the added CPU's share). Thread CPU time, the least of three
+    runs; indicative: this machine is shared."""
     tr = circle_walk(duration=ticks * 0.01, rng=np.random.default_rng(0))
     cop = np.random.default_rng(1).normal(0.0, 0.02, (len(tr.roll), 2))
     res = {}
 
     def kalman(backend):
         kf = PendulumKalman(KalmanImuParams(backend=backend))
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         for i in range(len(tr.roll)):
             kf.step(tr.gyro[i], tr.accel[i], tr.dt, (cop[i, 0], cop[i, 1]))
-        return (time.perf_counter() - t0) / len(tr.roll)
+        return (time.thread_time() - t0) / len(tr.roll)
 
     def calibration(backend, standing):
         # standing: every tick updates all three filters; walking: predictions, and an
         # update per gait cycle
         cal = GyroCalibrator(GyroCalibrationParams(backend=backend))
         still = (12.5,) * 4
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         for i in range(len(tr.roll)):
             if standing:
                 cal.step(tr.gyro[i] * 0.0, (0.0, 0.0, 9.81), still, still, tr.dt, (0.0, 0.0))
             else:
                 cal.step(tr.gyro[i], tr.accel[i], tr.fsr_left[i], tr.fsr_right[i], tr.dt, (tr.roll[i], tr.pitch[i]))
-        return (time.perf_counter() - t0) / len(tr.roll)
+        return (time.thread_time() - t0) / len(tr.roll)
 
     for name, fn in (("kalman", kalman), ("gyro_calibration_standing", lambda b: calibration(b, True)),
                      ("gyro_calibration_walking", lambda b: calibration(b, False))):

@@ -37,9 +37,11 @@ class GyroCalibrationParams:
     physics + the world's sensor-noise model, match/world/sensor_noise.py), docs/sensing.md."""
     # FSR noise is 0.1 N (world); a standing foot carries ~25 N, a swing foot < 1 N.
     foot_contact_force: float = 5.0     # N, a foot with this total load is on the ground
-    # Measured standing: the lean rate below has std 0.002 rad/s, 99th percentile 0.005
-    # (the accelerometer's 0.05 m/s^2 noise through the low-pass and a 0.2 s difference);
-    # walking it stays below 0.05 rad/s only ~5 % of the ticks. 0.05 = 10x the standing p99.
+    # Measured (bench "still_detector"): standing, the lean rate below has median 0.012
+    # rad/s, 99th percentile 0.032, maximum 0.047 (the accelerometer's 0.05 m/s^2 noise
+    # through the 0.05 s low-pass and the 0.2 s difference); walking, its median is 2.2
+    # rad/s (the sway) and it is below 0.05 on 0.02 % of the ticks. 0.05 passes every
+    # standing tick and stops all but 1 in 5000 walking ones.
     still_rate: float = 0.05            # rad/s, |backward-difference lean rate| below this is still
     lean_filter_time: float = 0.05      # s, low-pass of the accelerometer lean before differencing
     difference_ticks: int = 20          # backward difference over this many ticks (eq. 3.1 at lag n)
