@@ -1,5 +1,6 @@
 """Sensing measurements against ground truth that need no world: `python -m
-robots.sensing.bench [--json] [--seconds S] [--seed N]`.
+robots.sensing.bench [--json] [--seconds S] [--seed N] [--trials N] [--parts A,B]
+[--trace CSV]`.
 
 - IMU (issue 18, `--parts imu,derivation,gyro,cost`), in physics (robots/motion/sim_harness.py:
   one Nao, the MotionEngine walk) with the world's sensor-noise model (WorldImuNoise):
@@ -272,6 +273,29 @@ def imu_comparison(seconds: float, seed: int, trials: int) -> dict:
         res[name] = {**_spread(per), "fell": fell}
     res["after_push"] = _spread(push_trials)
     return res
+
+
+def write_trace(path: str, seconds: float, seed: int) -> int:
+    """The seed's Figures 3.2 and 3.3 as data: one walk-on-the-spot run with pushes, per
+    tick the true, raw, Kalman and complementary roll/pitch and rates, as CSV; returns the
+    rows written."""
+    velocity, pushes = SCENARIOS["walk_on_spot_pushes"]
+    run = record_run(velocity, seconds, np.random.default_rng([seed, 0]), pushes)
+    est, _ = estimate_run(run)
+    imu = run.imu
+    names = ("raw", "raw_gyro_euler", "kalman", "kalman_unmeasured", "complementary_fixed")
+    cols = ["t", "pushed", "true_roll", "true_pitch", "true_roll_rate", "true_pitch_rate"]
+    cols += [f"{n}_{q}" for n in names for q in ("roll", "pitch", "roll_rate", "pitch_rate")]
+    pushed = np.zeros(len(imu.roll), dtype=int)
+    for k in run.push_ticks:
+        pushed[k:k + int(round(PUSH_TIME / CONTROL_DT))] = 1
+    with open(path, "w") as f:
+        f.write(",".join(cols) + "\n")
+        for k in range(len(imu.roll)):
+            row = [k * imu.dt, pushed[k], imu.roll[k], imu.pitch[k], imu.roll_rate[k], imu.pitch_rate[k]]
+            row += [v for n in names for v in est[n][k]]
+            f.write(",".join(f"{v:.6g}" for v in row) + "\n")
+    return len(imu.roll)
 
 
 def kalman_noise_derivation(seed: int, trials: int, standing_seconds: float = 120.0,
@@ -579,6 +603,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--trials", type=int, default=3, help="repeated IMU runs per scenario")
     ap.add_argument("--parts", default=",".join(PARTS), help=f"comma-separated, of {', '.join(PARTS)}")
+    ap.add_argument("--trace", metavar="CSV", help="also write one walk-on-the-spot run with pushes, per tick "
+                    "(truth, raw, Kalman, complementary: the seed's Figures 3.2 and 3.3 as data)")
     a = ap.parse_args(argv)
     for name in ("seconds", "localisation_seconds", "team_ball_seconds", "trials"):
         if getattr(a, name) <= 0:
@@ -588,6 +614,8 @@ def main(argv: list[str] | None = None) -> int:
     if bad or not parts:
         ap.error(f"--parts: {a.parts!r}; allowed: a comma-separated list of {', '.join(PARTS)}")
     res = run(a.seconds, a.seed, a.localisation_seconds, a.team_ball_seconds, a.trials, parts)
+    if a.trace:
+        res["trace"] = {"path": a.trace, "rows": write_trace(a.trace, a.seconds, a.seed)}
     if a.json:
         print(json.dumps(res))
     else:
