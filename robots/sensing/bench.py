@@ -347,7 +347,7 @@ def gyro_calibration_bench(seconds: float, seed: int, trials: int) -> dict:
                              push_phase=0.37 * trial)
             for label, params in (("with_walking_estimate", GyroCalibrationParams()),
                                   ("without_walking_estimate", GyroCalibrationParams(walk=False))):
-                off = _calibrate(run, params)
+                _, off = estimate_run(run, params)    # fed the Kalman tilt, as in the body state
                 rows[label].append((off[-1] - run.gyro_bias[-1]).tolist())
             rows["drift_over_run"].append((run.gyro_bias[-1] - run.gyro_bias[0]).tolist())
             lr = _lean_rate(run.imu, GyroCalibrationParams())    # lr[i]: tick i + difference_ticks
@@ -370,16 +370,6 @@ def gyro_calibration_bench(seconds: float, seed: int, trials: int) -> dict:
         "lean_rate_walking_p50": float(np.percentile(wk, 50)),
         "lean_rate_walking_share_below_threshold": float(np.mean(np.abs(wk) < GyroCalibrationParams().still_rate))}
     return res
-
-
-def _calibrate(run: PhysicsRun, params: GyroCalibrationParams) -> np.ndarray:
-    cal = GyroCalibrator(params)
-    imu = run.imu
-    out = np.empty((len(imu.roll), 3))
-    for k in range(len(imu.roll)):
-        out[k] = cal.step(imu.gyro[k], imu.accel[k], run.fsr_left[k], run.fsr_right[k], imu.dt,
-                          (imu.roll[k], imu.pitch[k])).offset
-    return out
 
 
 def _lean_rate(imu: ImuRecording, p: GyroCalibrationParams) -> np.ndarray:

@@ -71,12 +71,14 @@ def test_gyro_noise_of_the_worlds_sensor_model_is_the_filters():
 def test_kalman_params_are_what_a_short_physics_walk_measures():
     rng = np.random.default_rng(11)
     standing = record_run(None, 10.0, rng, False, stand_first=0.0).imu
-    walks = [record_run(v, 10.0, rng, p) for v, p in (((0.001, 0.0, 0.0), True), ((0.2, 0.0, 0.0), False),
-                                                       ((0.12, 0.0, 0.7), False))]
+    walks = [record_run(v, 8.0, rng, p) for v, p in (((0.001, 0.0, 0.0), True), ((0.2, 0.0, 0.0), False),
+                                                      ((0.12, 0.0, 0.7), False))]
     d = derive_noise(standing, [w.imu for w in walks])
     p = KalmanImuParams()
-    assert d.gyro_white_std == pytest.approx(p.gyro_std, rel=0.05)
-    # 10 s walks: the 2 s window's white equivalent is known to about 30 %
+    # 8 s of standing after the skip: the white noise's std is known to 2 % (3 sigma: 6 %)
+    assert d.gyro_white_std == pytest.approx(p.gyro_std, rel=0.06)
+    # 8 s walks (the bench's are 20 s, five gaits): measured 1.17 / 1.0 / 0.90 / 0.93 of the
+    # parameters; the 2 s window's white equivalent is known to about 30 % from 6 s
     assert d.accel_roll_std == pytest.approx(p.accel_roll_std, rel=0.35)
     assert d.accel_pitch_std == pytest.approx(p.accel_pitch_std, rel=0.35)
     assert d.roll_disturbance_std == pytest.approx(p.roll_disturbance_std, rel=0.25)
