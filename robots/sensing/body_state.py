@@ -38,7 +38,7 @@ class BodyStateParams:
     # complementary filter's state (after a fall its linearised model had diverged).
     primary: str = "kalman"
     kalman_max_tilt: float = math.radians(30.0)
-    kalman_max_disagreement: float = 0.2        # rad; walking, the two differ by < 0.1
+    kalman_max_disagreement: float = 0.2        # rad; walking and pushed they differ by <= 0.08 (bench --trace)
     complementary: ComplementaryParams = field(default_factory=ComplementaryParams)
     kalman: KalmanImuParams = field(default_factory=KalmanImuParams)
     gyro: GyroCalibrationParams = field(default_factory=GyroCalibrationParams)
