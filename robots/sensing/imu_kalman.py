@@ -40,7 +40,7 @@ class KalmanImuParams:
     - accel_roll_std / accel_pitch_std: the error of the accelerometer tilt (eq. 3.2)
       against the true tilt while walking (the sway and step accelerations; the sensor's own
       0.05 m/s^2 is 0.005 rad of it) as a white-equivalent noise at 2 s (four gait
-      cycles): 0.127 and 0.057 rad. The error's plain std is 0.25 and 0.10 rad, but it is
+      cycles): 0.128 and 0.059 rad. The error's plain std is 0.25 and 0.10 rad, but it is
       periodic and averages out over gait cycles, which is all a filter blending it over
       seconds sees;
     - roll/pitch_disturbance_std: the true angular acceleration per tick minus the
@@ -53,8 +53,8 @@ class KalmanImuParams:
     accelerometer, against 0.004 with the unmeasured values (UNMEASURED_PARAMS)."""
     torso_height: float = 0.33      # m, h: torso above the ground in the walk stance
     gyro_std: float = 0.010         # rad/s, R for the rate (measured, see above)
-    accel_roll_std: float = 0.127   # rad, R for the accelerometer roll (measured)
-    accel_pitch_std: float = 0.057  # rad, R for the accelerometer pitch (measured)
+    accel_roll_std: float = 0.128   # rad, R for the accelerometer roll (measured)
+    accel_pitch_std: float = 0.059  # rad, R for the accelerometer pitch (measured)
     roll_disturbance_std: float = 8.4    # rad/s^2, Q: unmodelled angular acceleration (measured)
     pitch_disturbance_std: float = 9.4   # rad/s^2
     initial_std: float = 0.2        # rad and rad/s
