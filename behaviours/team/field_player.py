@@ -17,8 +17,10 @@ Game states:
   set plays (kick-in, goal kick, corner, pushing free kick): ours, the striker (the
   fastest) takes it; theirs, the striker forms the wall (positions.set_play_wall_position)
   and everyone keeps the rules' distance plus a margin; a penalty kick in PLAYING: the
-  kicker strikes, everyone else holds the penalty-kick positions; fallen: stand (the
-  motion's safety skill gets up).
+  kicker strikes, everyone else holds the penalty-kick positions; the opponent's kick-off
+  before the ball is free (PLAYING, the secondary time running): everyone keeps out of the
+  centre circle, the striker walls at its edge; fallen: stand (the motion's safety skill
+  gets up).
 
 The skills and head angles come through behaviours/team/seam.py (Skills, HeadPolicy);
 without them the minimal local ones (local_skills.py) are used. Light: plain floats, one
@@ -140,6 +142,12 @@ class FieldPlayer:
             return "fallen", STAND, "none"
         set_play = game.set_play
         theirs = set_play != SetPlay.NONE and not game.our_kick_off
+        # their kick-off, the ball not free yet (the secondary time runs): out of the circle
+        keep_out = 0.0
+        if set_play == SetPlay.NONE and game.secondary_time > 0 and not game.our_kick_off:
+            keep_out = self.dims.centre_circle_diameter / 2.0 + p.set_play_extra_distance
+        elif theirs and set_play in FREE_KICKS:
+            keep_out = self.rules.game.set_play_defender_distance + p.set_play_extra_distance
         if set_play == SetPlay.PENALTY_KICK and not (role == R.STRIKER and game.our_kick_off):
             slot = self._ready_slot(mates)
             if game.our_kick_off:
@@ -153,8 +161,8 @@ class FieldPlayer:
                 spot = pos.legal_target(ball, dims, p)
                 goal = (spot[0], spot[1], pos.facing(spot, ball))
                 return "hold_goal_area", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
-            if theirs and set_play in FREE_KICKS:
-                goal = pos.set_play_wall_position(ball, dims, p, self.rules.game.set_play_defender_distance)
+            if keep_out > 0.0:
+                goal = pos.set_play_wall_position(ball, dims, p, keep_out - p.set_play_extra_distance)
                 return "set_play_wall", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
             return "strike", self.skills.strike(board, target), "kick"
         ball_or_centre = ball if ball is not None else (0.0, 0.0)
@@ -170,9 +178,8 @@ class FieldPlayer:
         others = [m.pose_xy for m in mates]
         spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
         goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
-        if theirs and set_play in FREE_KICKS and ball is not None:
-            kept = pos.keep_away_from_ball(goal[:2], ball, dims, p,
-                                           self.rules.game.set_play_defender_distance + p.set_play_extra_distance)
+        if keep_out > 0.0 and ball is not None:
+            kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)
             goal = (kept[0], kept[1], pos.facing(kept, ball))
             sub = "set_play_keep_away"
         return sub, self.skills.walk_to_point(board, goal, 0.8, True, True), intention

@@ -5,7 +5,7 @@ import random
 import pytest
 
 from behaviours.team import roles as R
-from behaviours.team.allocation import MateView, RoleAllocator, SelfView, mate_views
+from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.params import TeamParams
 from robots.comm.team_message import TeamMessage

@@ -155,3 +155,13 @@ def test_a_ball_in_the_own_goal_area_is_the_goalies():
     out = FieldPlayer(2, rules=RULES).decide(board(2, (-3.0, 0.5, 3.0), ball))
     assert out.decision.sub_state == "hold_goal_area"
     assert decode_claim(out.intent.extra).ball_in_own_goal_area
+
+
+def test_their_kick_off_keeps_out_of_the_centre_circle_until_the_ball_is_free():
+    b = board(2, (-1.0, 0.3, 0.0), (0.0, 0.0), our_kick_off=False, secondary_time=8)
+    out = FieldPlayer(2, rules=RULES).decide(b)
+    assert out.decision.sub_state == "set_play_wall"
+    wall = pos.set_play_wall_position((0.0, 0.0), RULES.field, TeamParams(), RULES.field.centre_circle_diameter / 2)
+    assert math.hypot(*wall[:2]) > RULES.field.centre_circle_diameter / 2
+    free = FieldPlayer(2, rules=RULES).decide(board(2, (-1.0, 0.3, 0.0), (0.0, 0.0), our_kick_off=False))
+    assert free.decision.sub_state == "strike"
