@@ -167,7 +167,11 @@ class RoleAllocator:
     def step(self, now: float, me: SelfView, mates: list[MateView]) -> Allocation:
         p = self.params
         eligible_self = not (me.penalized or me.fallen or me.time_to_ball == math.inf)
-        claims = [_Claim(m.number, m.time_to_ball, m.held, m.age) for m in mates if m.claims]
+        # a claimant has walked towards the ball since its message: credit it with up to
+        # `claim_aging_cap` s of that, so its stale pose does not make it look slower (both
+        # claimants of a conflict would otherwise each think itself the faster)
+        claims = [_Claim(m.number, max(0.0, m.time_to_ball - min(m.age, p.claim_aging_cap)), m.held, m.age)
+                  for m in mates if m.claims]
         yielded_to, reason = None, ""
         winner = None
         for c in claims:
@@ -198,10 +202,7 @@ class RoleAllocator:
             else:
                 reason = "holding"
         elif winner is not None:
-            # the striker has walked towards the ball since its message: credit it with up to
-            # `claim_aging_cap` s of that, so a stale pose does not make it look slower
-            incumbent = max(0.0, winner.strength - min(winner.age, p.claim_aging_cap))
-            if me.time_to_ball + p.handoff_margin < incumbent and winner.held >= p.min_hold_time:
+            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:

@@ -62,6 +62,7 @@ class FieldPlayer:
         self.head_action = FieldHeadAction(head_params)
         self.allocator = RoleAllocator(number, params)
         self._sent_claim = False
+        self._conflict_sent = -math.inf
         self.extra_errors: list[str] = []
 
     # ------------------------------------------------------------------ events
@@ -101,6 +102,9 @@ class FieldPlayer:
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
         self._sent_claim = claims
+        if claims and any(m.claims for m in mates) and now - self._conflict_sent >= p.conflict_resend:
+            urgent = True                            # another claims too and loses to this one:
+            self._conflict_sent = now                # tell it again, so it yields
         finite_ttb = min(ttb, p.time_to_ball_cap)
         in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
         extra = encode_claim(TeamClaim(claims_striker=claims, strength=finite_ttb,

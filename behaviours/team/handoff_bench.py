@@ -5,7 +5,11 @@ link; no physics), over seeds and loss rates. Prints JSON:
 - rolling ball (two players, the ball rolls from one toward the other): the delay from
   the other becoming the best robot (true time to ball) to it claiming, to it being the
   only claimant, the time with two claimants, and the handoffs (1 is right);
-- fallen striker (three players): the delay from the fall to another robot claiming.
+- fallen striker (three players): the delay from the fall to another robot claiming;
+- a team of four field players for `--team-seconds` s of PLAYING with the ball sent to a
+  random spot every 6-12 s by the test director's hand (the harness has no opponents):
+  behaviours.team.metrics over the roles sampled at 10 Hz (no / two strikers, handoffs,
+  best-to-striker delay) and the messages sent.
 
     python -m behaviours.team.handoff_bench [--seeds 10] [--losses 0,0.3,0.5]
 """
@@ -15,7 +19,10 @@ import argparse
 import json
 import statistics
 
+import random
+
 from behaviours.team.kinematic_sim import KinematicTeam
+from behaviours.team.metrics import team_play_metrics
 
 
 def _stats(values: list[float | None]) -> dict:
@@ -52,8 +59,35 @@ def fallen(loss: float, seed: int) -> float | None:
     return None if t is None else t - 8.0
 
 
-def run(seeds: int, losses: list[float]) -> dict:
-    out = {"seeds": seeds, "losses": {}}
+def team(loss: float, seed: int, seconds: float) -> dict:
+    poses = {2: (-1.0, 0.5, 0.0), 3: (-2.0, -1.5, 0.0), 4: (-3.0, 1.0, 0.0), 5: (-0.5, -2.0, 0.0)}
+    sim = KinematicTeam(poses, (0.0, 0.0), loss=loss, seed=seed)
+    rng = random.Random(seed * 7919)
+    samples = []
+    start = sim.set_time
+    next_move = start + rng.uniform(6.0, 12.0)
+    while sim.now < start + seconds:
+        sim.run(0.1)
+        if sim.now >= next_move:      # a hand sends the ball somewhere else
+            target = (rng.uniform(-3.5, 3.5), rng.uniform(-2.5, 2.5))
+            dx, dy = target[0] - sim.ball[0], target[1] - sim.ball[1]
+            d = max(1e-6, (dx * dx + dy * dy) ** 0.5)
+            v = (2.0 * 0.4 * d) ** 0.5   # rolls to a stop at the target (deceleration 0.4 m/s^2)
+            sim.kick_ball((v * dx / d, v * dy / d))
+            next_move = sim.now + rng.uniform(6.0, 12.0)
+        if sim.now >= start:
+            for n, r in sim.robots.items():
+                out = sim.outputs[n]
+                samples.append((sim.now, 0, n, "striker" if r.claims else out.decision.role,
+                                out.decision.sub_state, sim.true_time_to_ball(n)))
+    m = team_play_metrics(samples, [(start, sim.now)])[0]
+    return {"no_striker_share": m.no_striker_share, "multi_striker_share": m.multi_striker_share,
+            "handoffs": m.handoffs, "best_changes": m.best_changes, "best_missed": m.best_missed,
+            "best_to_striker_median_s": m.best_to_striker_median_s, "messages": sim.result.messages_sent}
+
+
+def run(seeds: int, losses: list[float], team_seconds: float = 120.0) -> dict:
+    out = {"seeds": seeds, "team_seconds": team_seconds, "losses": {}}
     for loss in losses:
         rows = [rolling(loss, s) for s in range(1, seeds + 1)]
         out["losses"][f"{loss:g}"] = {
@@ -63,6 +97,14 @@ def run(seeds: int, losses: list[float]) -> dict:
             "rolling_handoffs": sorted({r[3] for r in rows}),
             "fallen_striker_replaced_after": _stats([fallen(loss, s) for s in range(1, seeds + 1)]),
         }
+        teams = [team(loss, s, team_seconds) for s in range(1, min(seeds, 4) + 1)]
+        out["losses"][f"{loss:g}"]["team_of_four"] = {
+            key: round(statistics.mean(t[key] for t in teams), 4)
+            for key in ("no_striker_share", "multi_striker_share", "handoffs", "best_changes", "best_missed",
+                        "messages")} | {
+            "best_to_striker_median_s": round(statistics.median(
+                t["best_to_striker_median_s"] for t in teams if t["best_to_striker_median_s"] is not None), 3),
+            "matches": len(teams)}
     return out
 
 
@@ -70,8 +112,9 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--losses", default="0,0.3,0.5")
+    ap.add_argument("--team-seconds", type=float, default=120.0)
     a = ap.parse_args(argv)
-    print(json.dumps(run(a.seeds, [float(x) for x in a.losses.split(",")]), indent=2))
+    print(json.dumps(run(a.seeds, [float(x) for x in a.losses.split(",")], a.team_seconds), indent=2))
 
 
 if __name__ == "__main__":

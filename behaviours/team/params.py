@@ -34,10 +34,11 @@ class TeamParams:
     anticipate_time: float = field(default=1.2, metadata=_r(0.0, 30.0))   # s a claimant sees a clearly faster teammate before giving way
     claim_aging_cap: float = field(default=1.5, metadata=_r(0.0, 10.0))   # s of walking credited to a striker since its message
     min_hold_time: float = field(default=2.0, metadata=_r(0.0, 30.0))     # s a fresh claim is not challenged
-    claim_timeout: float = field(default=7.0, metadata=_r(0.5, 60.0))     # s: an unrefreshed claim lapses
+    claim_timeout: float = field(default=11.0, metadata=_r(0.5, 60.0))     # s: an unrefreshed claim lapses (the send policy refreshes it every 3.5 s)
+    conflict_resend: float = field(default=1.0, metadata=_r(0.1, 30.0))   # s: a claimant hearing another claim repeats its own this often
     hold_tie: float = field(default=1.0, metadata=_r(0.0, 10.0))          # s: claims this close in age are a tie (jersey decides)
-    candidate_timeout: float = field(default=12.0, metadata=_r(0.5, 120.0))  # s: a quiet non-claimant still counts for "best"
-    teammate_timeout: float = field(default=20.0, metadata=_r(0.5, 120.0))  # s: a teammate not heard from is absent
+    candidate_timeout: float = field(default=20.0, metadata=_r(0.5, 120.0))  # s: a quiet non-claimant still counts for "best"
+    teammate_timeout: float = field(default=25.0, metadata=_r(0.5, 120.0))  # s: a teammate not heard from is absent
     no_striker_grace: float = field(default=1.5, metadata=_r(0.0, 30.0))  # s without any claim: the near-best claim too
     role_x_margin: float = field(default=0.6, metadata=_r(0.0, 5.0))      # m: a defender stays defender unless this much further back
 

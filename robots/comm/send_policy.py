@@ -12,7 +12,8 @@ step this robot's share of it is
   1 + `stoppage_allowance` (READY and SET after goals and at the halves are counted too,
   with the clock stopped); never less than `min_time_left`;
 - reserve: `reserve_fraction` of the game's budget, kept for the end (extra counted time,
-  changes in the last minutes); only changes may spend it, heartbeats never do;
+  changes in the last minutes); only urgent changes may spend it (paced over the time left
+  like the rest), heartbeats and other changes never do;
 - lag floor: `lag_floor_per_player` messages per player are never spent: the packet's count
   lags the team's sends by up to a packet interval, so a team that sends down to 0 by the
   packet would go over;
@@ -24,11 +25,16 @@ The rate fills a credit (at most `max_credit` messages beyond `urgent_credit`). 
 penalized, or the behaviour's TeamIntent.urgent) is sent at once when `min_gap` has passed
 and a message's credit is there beyond `urgent_credit`. The urgent ones (striker claim,
 fallen, penalized, intent.urgent) may spend the kept credit and go `urgent_borrow` messages
-below zero, and are repeated `urgent_repeats` times, `urgent_repeat_after` s apart (under
+below zero (`intent_urgent_borrow` when the behaviour flagged it: a striker repeating its
+claim to a teammate that claims too; the behaviour limits how often it flags), and are repeated `urgent_repeats` times, `urgent_repeat_after` s apart (under
 loss one copy misses a teammate too often); a fall or a penalty `fall_repeats` times,
 `fall_repeat_after` s apart, outside the credit (that robot is out of play and its claim
 must not linger; falls are rare, and the pace takes the copies out of the budget left).
-Without a change the robot sends a heartbeat every `heartbeat_factor` / rate seconds.
+Without a change the robot sends a heartbeat every `heartbeat_factor` / rate seconds, and
+outside the credit (while any budget above the reserve is left) a claimant at least every
+`claim_refresh` s and every robot at least every `max_silence` s: the teammates' claim and
+candidate timeouts must not run out between two messages (at most 1/3.5 + 4/15 messages a
+second for a team of five, 800 in a 2 x 10 min game: inside the budget on their own).
 Outside the counted states (INITIAL, FINISHED) nothing is counted: a message every
 `uncounted_interval`. Without a budget (no GameController, a preset without one): changes
 at `min_gap`, heartbeats every `unbudgeted_interval`.
@@ -62,6 +68,7 @@ class SendPolicyParams:
     max_credit: float = 3.0             # messages a robot may save up for a burst of changes
     urgent_credit: float = 1.0          # of it kept for urgent changes (others leave it)
     urgent_borrow: float = 1.0          # messages an urgent change may go below zero credit
+    intent_urgent_borrow: float = 4.0   # ... when the behaviour flags it (it limits its own flags)
     striker_weight: float = 2.0         # the claiming striker's share against a field player's
     penalized_weight: float = 0.25
     heartbeat_factor: float = 1.2       # heartbeat interval in units of 1 / rate
@@ -70,6 +77,11 @@ class SendPolicyParams:
     urgent_repeat_after: float = 1.0    # s after the previous copy
     fall_repeats: int = 2               # a fall or a penalty is repeated more, whatever the credit
     fall_repeat_after: float = 0.6      # s
+    claim_refresh: float = 3.5          # s: a striker claim is sent at least this often (it lapses
+                                        # at the teammates after behaviours' claim_timeout, 8 s:
+                                        # two copies lost in a row)
+    max_silence: float = 15.0           # s: every robot at least this often (a quiet teammate
+                                        # drops out of the others' candidates after 20 s)
     uncounted_interval: float = 2.0     # s, INITIAL and FINISHED
     unbudgeted_interval: float = 1.0    # s, no budget known
 
@@ -81,6 +93,7 @@ class SendPolicyParams:
                   ("min_gap", self.min_gap, 0.0, 60.0), ("max_credit", self.max_credit, 1.0, 100.0),
                   ("urgent_credit", self.urgent_credit, 0.0, 100.0),
                   ("urgent_borrow", self.urgent_borrow, 0.0, 100.0),
+                  ("intent_urgent_borrow", self.intent_urgent_borrow, 0.0, 100.0),
                   ("striker_weight", self.striker_weight, 0.1, 20.0),
                   ("penalized_weight", self.penalized_weight, 0.0, 20.0),
                   ("heartbeat_factor", self.heartbeat_factor, 1.0, 10.0),
@@ -89,6 +102,8 @@ class SendPolicyParams:
                   ("urgent_repeat_after", self.urgent_repeat_after, 0.0, 60.0),
                   ("fall_repeats", self.fall_repeats, 0, 10),
                   ("fall_repeat_after", self.fall_repeat_after, 0.0, 60.0),
+                  ("claim_refresh", self.claim_refresh, 0.1, 600.0),
+                  ("max_silence", self.max_silence, 0.1, 600.0),
                   ("uncounted_interval", self.uncounted_interval, 0.01, 600.0),
                   ("unbudgeted_interval", self.unbudgeted_interval, 0.01, 600.0),
                   ("half_duration", self.half_duration, 1.0, 1e5))
@@ -173,11 +188,14 @@ class TeamSendPolicy:
         weight = (p.striker_weight if snapshot.claims_striker else
                   p.penalized_weight if snapshot.penalized else 1.0)
         team_weight = p.players - 1 + p.striker_weight
-        self.rate = rate = max(0.0, soft) / time_left * weight / team_weight
+        # in the reserve (soft <= 0) the credit still fills, from what is left above the
+        # floor, but only urgent changes may spend it
+        self.rate = rate = (soft if soft > 0.0 else hard) / time_left * weight / team_weight
         self.credit = min(p.max_credit + p.urgent_credit, self.credit + rate * dt)
         if since < p.min_gap:
             return False
-        if urgent_change and self.credit >= -p.urgent_borrow:
+        borrow = p.intent_urgent_borrow if urgent else p.urgent_borrow
+        if urgent_change and self.credit >= -borrow:
             last = self.sent_snapshot
             out_of_play = (snapshot.fallen or snapshot.penalized) and \
                 (last is None or not (last.fallen or last.penalized))
@@ -193,10 +211,14 @@ class TeamSendPolicy:
                 self.repeats_left -= 1
                 return self._send(now, snapshot, "urgent repeat")
         spare = self.credit - p.urgent_credit
+        if soft <= 0.0:
+            return False
         if change and spare >= 1.0:
             return self._send(now, snapshot, "change")
         if rate > 0.0 and spare >= 1.0 and since * rate >= p.heartbeat_factor:
             return self._send(now, snapshot, "heartbeat")
+        if since >= p.max_silence or (snapshot.claims_striker and since >= p.claim_refresh):
+            return self._send(now, snapshot, "refresh", 0.0)   # outside the credit: the teammates' timeouts
         return False
 
     def _change(self, snap: SendSnapshot) -> tuple[bool, bool]:

@@ -90,7 +90,7 @@ def test_a_fall_is_repeated_outside_the_credit():
 
 def test_heartbeat_interval_follows_the_budget_left_over_the_time_left():
     def interval(budget, secs):
-        policy = TeamSendPolicy(SendPolicyParams())
+        policy = TeamSendPolicy(SendPolicyParams(max_silence=600.0))   # the pace alone
         sends, t = [], 0.0
         for _ in range(12000):            # 120 s
             t += 0.01
@@ -99,7 +99,7 @@ def test_heartbeat_interval_follows_the_budget_left_over_the_time_left():
         return (sends[-1] - sends[2]) / (len(sends) - 3)
     rich, poor = interval(1000, 600), interval(250, 600)
     assert poor > 3.0 * rich
-    p = SendPolicyParams()
+    p = SendPolicyParams(max_silence=600.0)
     # a field player's share of (left - reserve - floor) over the counted time left, heartbeat factor
     expected = p.heartbeat_factor / ((250 - 10 - 60) / (600 * 1.25) / (p.players - 1 + p.striker_weight))
     assert poor == pytest.approx(expected, rel=0.1)
@@ -149,3 +149,16 @@ def test_snapshot_from_the_behaviour_output_and_estimate():
     assert snap == SendSnapshot(role="striker", claims_striker=True, ball_valid=True, ball_team=(1.0, 2.0),
                                 fallen=True, penalized=False)
     assert snapshot(TeamIntent(role="defender"), Estimate(), GameInfo(penalized=True)).ball_team is None
+
+
+def test_a_claimant_refreshes_its_claim_and_everyone_breaks_a_long_silence_whatever_the_credit():
+    p = SendPolicyParams(claim_refresh=3.5, max_silence=10.0)
+    for snap, gap in ((SendSnapshot(role="striker", claims_striker=True), 3.5), (SendSnapshot(), 10.0)):
+        policy = TeamSendPolicy(p)
+        game = _playing(60, secs=600)             # a poor team: the pace alone is one a minute
+        sent = [t for t, _ in _reasons(policy, lambda t: snap, 60.0, game=game)]
+        gaps = [round(b - a, 2) for a, b in zip(sent, sent[1:])]
+        assert gaps and max(gaps) <= gap + 0.011
+    policy = TeamSendPolicy(p)                    # nothing above the reserve: no refresh either
+    assert len(_reasons(policy, lambda t: SendSnapshot(role="striker", claims_striker=True), 30.0,
+                        game=_playing(60 + 10, secs=600))) <= 2   # the first message and its repeat
