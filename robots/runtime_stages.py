@@ -20,10 +20,22 @@ from robots.interface import SensorFrame
 from robots.motion.request import MotionRequest
 from robots.nao.joints import NUM_JOINTS
 from robots.nao.poses import STAND
-from robots.runtime import Estimate, MotionOutput
+from robots.representations import Estimate
+from robots.motion.output import MotionOutput
 
 
-class BodySensing:
+class _NoSideInformation:
+    """Sensing stages that keep no team ball and no localisation ignore game events and
+    teammates' messages."""
+
+    def on_event(self, event) -> None:
+        pass
+
+    def on_teammate(self, message, sim_time: float) -> None:
+        pass
+
+
+class BodySensing(_NoSideInformation):
     def __init__(self) -> None:
         from robots.sensing.body_state import BodyStateEstimator  # pulls in the IMU filters
         self.body = BodyStateEstimator()
@@ -38,7 +50,7 @@ class GravityParams:
     fallen_tilt: float = 0.87   # rad (50 deg, as BodyStateParams.fallen_angle): gravity this far off the torso z axis
 
 
-class GravitySensing:
+class GravitySensing(_NoSideInformation):
     def __init__(self, params: GravityParams = GravityParams()) -> None:
         self.params = params
 
@@ -73,20 +85,16 @@ class StandMotion:
 
 
 class EngineMotion:
-    """A MotionEngine (CONTRACTS.md: step(request, sensor, body, dt) -> targets, stiffnesses;
-    odometry_delta and active_motion as attributes) as a MotionStage."""
+    """A motion engine as a MotionStage: robots/motion/engine.py's MotionEngine answers a
+    MotionOutput, passed on as it is; any other engine's (targets, stiffnesses) or
+    frame-like answer, with odometry_delta and active_motion as attributes, is converted."""
 
     def __init__(self, engine: Any):
-        from robots.motion.engine import MotionOutput as EngineOutput
         self.engine = engine
-        # robots/motion/engine.py's output already holds fresh lists of Python floats, a
-        # tuple of floats and a str: taken over as they are (no conversion per tick)
-        self._engine_output = EngineOutput
 
     def step(self, request: MotionRequest, sensor: SensorFrame, body: Any, dt: float) -> MotionOutput:
         out = self.engine.step(request, sensor, body, dt)
-        if type(out) is self._engine_output:
-            # the same four fields (and `support`): passed on as it is, not copied into a new one
+        if type(out) is MotionOutput:
             return out
         if isinstance(out, tuple):
             targets, stiffness = out[0], out[1]
