@@ -117,9 +117,9 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
-        if msg.player_number == own_number or msg.player_number == R.GOALIE_NUMBER \
-                or age > params.teammate_timeout:
-            continue
+        if msg.player_number == own_number or age > params.teammate_timeout or msg.role == R.GOALIE \
+                or (msg.player_number == R.GOALIE_NUMBER and msg.role == R.NONE):
+            continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
         claim, why = read_claim(msg.extra)
         if why and errors is not None and msg.extra:
             errors.append(f"teammate {msg.player_number}: {why}")
@@ -149,8 +149,6 @@ class RoleAllocator:
     """One field player's allocation, stepped with explicit time."""
 
     def __init__(self, number: int, params: TeamParams = TeamParams()) -> None:
-        if number == R.GOALIE_NUMBER:
-            raise ValueError(f"player_number: {number}; allowed: a field player (not {R.GOALIE_NUMBER}, the goalie)")
         self.number = number
         self.params = params
         self.claiming = False

@@ -1,8 +1,9 @@
 """The roles of a team and the order in which they drop when fewer players are on the
 field (penalized, dead, or a smaller team).
 
-- The goalie is jersey 1, always, and never part of the field players' allocation (its
-  own behaviour, behaviours/goalie/, decides when it plays the ball).
+- The goalie is jersey 1 (or a robot announcing the role goalie, when a scenario fixes
+  it), never part of the field players' allocation (its own behaviour, behaviours/goalie/,
+  decides when it plays the ball).
 - The field players take the first n roles of FIELD_ROLE_ORDER, n being how many field
   players are active (not penalized, heard from recently):
 

@@ -190,10 +190,12 @@ def test_a_malformed_extra_is_ignored_and_reported():
 
 
 def test_goalie_and_own_messages_are_not_field_players():
-    views = mate_views([mate(1, 0.5, 10.0), mate(2, 0.5, 10.0), mate(3, 1.0, 10.0)], 10.0, 2, P)
+    views = mate_views([mate(1, 0.5, 10.0), mate(2, 0.5, 10.0), mate(3, 1.0, 10.0),
+                        mate(4, 0.5, 10.0, role="goalie")], 10.0, 2, P)
     assert [v.number for v in views] == [3]
-    with pytest.raises(ValueError, match="goalie"):
-        RoleAllocator(1)
+    # jersey 1 playing a field role (a scenario) counts as a field player
+    views = mate_views([mate(1, 0.5, 10.0, role="striker")], 10.0, 2, P)
+    assert [v.number for v in views] == [1]
 
 
 @pytest.mark.parametrize("n, expected", [
