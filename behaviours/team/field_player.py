@@ -125,7 +125,10 @@ class FieldPlayer:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(
             motion=motion, head=self.head.head(board, head_name),
-            intent=TeamIntent(role=role, intention=intention, time_to_ball=finite_ttb, extra=extra,
+            # outside PLAYING the READY slot's role is for the debug stream only: the message
+            # says "none", so the send policy does not pace it as a claiming striker
+            intent=TeamIntent(role=role if playing else R.NONE, intention=intention,
+                              time_to_ball=finite_ttb, extra=extra,
                               urgent=urgent),
             decision=Decision(role=role, state=_STATE_NAMES.get(state, str(state)), sub_state=sub,
                               head_action=head_name, values=values))

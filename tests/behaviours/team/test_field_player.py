@@ -98,6 +98,7 @@ def test_ready_walks_to_its_kick_off_slot():
     target = pos.ready_pose(0, False, RULES.field)
     assert target[0] < -RULES.field.centre_circle_diameter / 2
     assert not decode_claim(out.intent.extra).claims_striker
+    assert out.decision.role == "striker" and out.intent.role == "none"   # the slot, not a claim
 
 
 @pytest.mark.parametrize("state", [GameState.INITIAL, GameState.SET, GameState.FINISHED, GameState.STANDBY])
