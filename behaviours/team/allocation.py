@@ -117,9 +117,9 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
-        if msg.player_number == own_number or msg.player_number == R.GOALIE_NUMBER \
-                or age > params.teammate_timeout:
-            continue
+        if msg.player_number == own_number or age > params.teammate_timeout or msg.role == R.GOALIE \
+                or (msg.player_number == R.GOALIE_NUMBER and msg.role == R.NONE):
+            continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
         claim, why = read_claim(msg.extra)
         if why and errors is not None and msg.extra:
             errors.append(f"teammate {msg.player_number}: {why}")
@@ -149,8 +149,6 @@ class RoleAllocator:
     """One field player's allocation, stepped with explicit time."""
 
     def __init__(self, number: int, params: TeamParams = TeamParams()) -> None:
-        if number == R.GOALIE_NUMBER:
-            raise ValueError(f"player_number: {number}; allowed: a field player (not {R.GOALIE_NUMBER}, the goalie)")
         self.number = number
         self.params = params
         self.claiming = False
@@ -167,7 +165,11 @@ class RoleAllocator:
     def step(self, now: float, me: SelfView, mates: list[MateView]) -> Allocation:
         p = self.params
         eligible_self = not (me.penalized or me.fallen or me.time_to_ball == math.inf)
-        claims = [_Claim(m.number, m.time_to_ball, m.held, m.age) for m in mates if m.claims]
+        # a claimant has walked towards the ball since its message: credit it with up to
+        # `claim_aging_cap` s of that, so its stale pose does not make it look slower (both
+        # claimants of a conflict would otherwise each think itself the faster)
+        claims = [_Claim(m.number, max(0.0, m.time_to_ball - min(m.age, p.claim_aging_cap)), m.held, m.age)
+                  for m in mates if m.claims]
         yielded_to, reason = None, ""
         winner = None
         for c in claims:
@@ -198,10 +200,7 @@ class RoleAllocator:
             else:
                 reason = "holding"
         elif winner is not None:
-            # the striker has walked towards the ball since its message: credit it with up to
-            # `claim_aging_cap` s of that, so a stale pose does not make it look slower
-            incumbent = max(0.0, winner.strength - min(winner.age, p.claim_aging_cap))
-            if me.time_to_ball + p.handoff_margin < incumbent and winner.held >= p.min_hold_time:
+            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:

@@ -5,7 +5,7 @@ import random
 import pytest
 
 from behaviours.team import roles as R
-from behaviours.team.allocation import MateView, RoleAllocator, SelfView, mate_views
+from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.params import TeamParams
 from robots.comm.team_message import TeamMessage
@@ -190,10 +190,12 @@ def test_a_malformed_extra_is_ignored_and_reported():
 
 
 def test_goalie_and_own_messages_are_not_field_players():
-    views = mate_views([mate(1, 0.5, 10.0), mate(2, 0.5, 10.0), mate(3, 1.0, 10.0)], 10.0, 2, P)
+    views = mate_views([mate(1, 0.5, 10.0), mate(2, 0.5, 10.0), mate(3, 1.0, 10.0),
+                        mate(4, 0.5, 10.0, role="goalie")], 10.0, 2, P)
     assert [v.number for v in views] == [3]
-    with pytest.raises(ValueError, match="goalie"):
-        RoleAllocator(1)
+    # jersey 1 playing a field role (a scenario) counts as a field player
+    views = mate_views([mate(1, 0.5, 10.0, role="striker")], 10.0, 2, P)
+    assert [v.number for v in views] == [1]
 
 
 @pytest.mark.parametrize("n, expected", [
