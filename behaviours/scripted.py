@@ -1,5 +1,5 @@
 """Scripted behaviours for scenarios: robots that do one simple thing, run in their own
-process like any behaviour (DESIGN.md, Scenarios).
+process like any behaviour (docs/architecture.md).
 
 - `stand`: stands where it is (a wall, a bystander).
 - `limp`: no stiffness (a dead-looking robot that still talks to its team).

@@ -30,7 +30,7 @@ from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor
 from robots.comm.send_policy import FixedIntervalPolicy, SendPolicyParams, TeamSendPolicy
 from robots.runtime import RobotRuntime
 
-DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (DESIGN.md key space)
+DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (docs/architecture.md, key space)
 DEFAULT_IDLE_TIMEOUT = 60.0  # s without input after the first frame: the match is gone
 INPUT_KINDS = ("team", "gc", "sensors", "stop")   # robot/<team>/<n>/in/<kind>
 

@@ -4,7 +4,7 @@ head is external"): trackBall and localise.
 - `track_ball`: a HeadRequest that centres the ball: yaw at the ball's bearing; pitch so
   the ball sits at the centre of the top camera, or of the bottom camera once it is too
   close for the top one (the bottom camera looks 39.7 deg lower, robots/nao/kinematics,
-  shared/reference/nao.md), within the HeadYaw/HeadPitch limits (robots/nao/joints.py).
+  docs/reference.md), within the HeadYaw/HeadPitch limits (robots/nao/joints.py).
   Without the own ball it looks at the team ball; without any ball it sweeps for one.
 - `localise`: a yaw sweep at a pitch that keeps the horizon (goal posts) in the top
   camera's upper half and the lines 0.7-3 m ahead in its lower half.

@@ -30,7 +30,7 @@ def key(match_id: str, suffix: str) -> str:
 
 
 def peer_config(connect: list[str], listen: list[str] | None = None) -> zenoh.Config:
-    """Peer mode, multicast scouting off (DESIGN.md)."""
+    """Peer mode, multicast scouting off (docs/architecture.md)."""
     for endpoint in connect + (listen or []):
         if not isinstance(endpoint, str) or "/" not in endpoint:
             raise BusError(f"zenoh endpoint {endpoint!r}: not allowed; allowed: "

@@ -3,7 +3,7 @@ conversions both ways: from the world's MjData (the world process publishes it) 
 into an MjData (the spectator runs forward kinematics on it to pose every body).
 
 Robots are found by the name prefix the world attaches them with (`t{team}p{number}/`,
-CONTRACTS.md), the ball as the body `ball`.
+docs/architecture.md), the ball as the body `ball`.
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ import msgspec
 from match.recording.schemas import BusRobotState, WorldStateFrame
 
 ROBOT_PREFIX = re.compile(r"^t(\d+)p(\d+)/")
-ROOT_BODY = "torso"        # the Nao's root body (CONTRACTS.md)
+ROOT_BODY = "torso"        # the Nao's root body (robots/nao/model.py)
 BALL_BODY = "ball"
 DECIMALS = 5               # 10 µm / 1e-5 rad: far below anything visible; keeps the JSON short
 

@@ -1,6 +1,6 @@
 """The match log's messages: one msgspec Struct per channel, the single definition.
 
-The same Structs travel over zenoh as msgpack (DESIGN.md, key space) and land in the MCAP
+The same Structs travel over zenoh as msgpack (docs/architecture.md, key space) and land in the MCAP
 log as JSON with a JSON Schema per channel generated from them, so Foxglove and other
 tools can open the log. Units SI, world frame (origin at the centre spot, x towards the
 goal team 0 attacks in the first half, y left, z up), times in simulated seconds.

@@ -3,7 +3,7 @@ between ticks through the world's one teleport API (place_ball, place_robot, kic
 push_robot), the WiFi emulator and the GameController's operator interface
 (`gc/operator`, as `spl-match gc` sends it). Each action is logged as a "director" event
 with its reason, like a referee's decision. The robots still move only through their
-actuators; these hands are the one exception the design allows (DESIGN.md, Scenarios)."""
+actuators; these hands are the one exception the design allows (docs/architecture.md)."""
 from __future__ import annotations
 
 import time

@@ -3,7 +3,7 @@
 `python -m match.world.server --config FILE.json [--gc] [--event-log FILE.jsonl]`
 (FILE.json: a resolved match.config.MatchConfig, written by the conductor).
 
-Each tick k (DESIGN.md, Time):
+Each tick k (docs/architecture.md, the tick):
  1. robots that said hello since the last tick join (a restarted robot: stiff again);
  2. with a GameController: `referee/view` for tick k out (the referee thinks while the
     robots do);
@@ -55,7 +55,7 @@ from robots.interface import (CAMERA_EVERY_TICKS, CONTROL_DT, FrameError, decode
                               is_camera_tick, validate_actuator_frame)
 from robots.nao.joints import NUM_JOINTS
 
-STATE_RATE = 30.0             # Hz, world/state (DESIGN.md key space)
+STATE_RATE = 30.0             # Hz, world/state (docs/architecture.md, key space)
 PROGRESS_EVERY = 0.5          # s of wall time between progress lines
 MAX_REJECT_EVENTS = 10        # per robot; later rejections are only counted
 GC_COUNTED_STATES = ("STANDBY", "READY", "SET", "PLAYING")  # rulebook: budget counted in these
@@ -295,7 +295,7 @@ class WorldServer:
         last_progress = 0.0
         finished = False
         packet: bytes | None = None   # the referee's packet of the last tick, forwarded now
-        # Pipelined lockstep (DESIGN.md, Time): tick k is stepped with the robots' answers to
+        # Pipelined lockstep (docs/architecture.md, the tick): tick k is stepped with the robots' answers to
         # tick k-1's sensor frames, so the physics runs while the robots think about tick k.
         # One tick (10 ms) of actuation latency, as LoLA on a real Nao; still deterministic.
         answers: dict = {}

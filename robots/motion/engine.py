@@ -1,5 +1,5 @@
 """MotionEngine: walk, keyframe motions and the safety skill behind one `step`
-(CONTRACTS.md, Motion API).
+(robots/motion/request.py in, robots/motion/output.py out).
 
 Each tick: the safety skill looks first (a fall overrides everything: go limp, settle,
 get up); otherwise the request picks the walk engine (walk and stand), a keyframe motion
@@ -14,15 +14,14 @@ import math
 
 import numpy as np
 
+from field.units import DEG
 from robots.interface import SensorFrame
-from robots.motion.output import MotionOutput
 from robots.motion.keyframes import Frame, KeyframeMotion, KeyframePlayer, load_motion
+from robots.motion.output import MotionOutput
 from robots.motion.request import MotionRequest
 from robots.motion.safety import SafetyParameters, SafetySkill
 from robots.motion.walk_engine import WalkEngine, WalkParameters, WalkSensors
 from robots.nao.joints import NUM_JOINTS
-
-DEG = math.pi / 180.0
 
 # .pos file of each keyframe request
 MOTION_FILES = {

@@ -1,4 +1,4 @@
-"""BodyState: what the robot knows about its own body each tick (DESIGN.md pipeline step 1):
+"""BodyState: what the robot knows about its own body each tick (docs/architecture.md, the robot pipeline step 1):
 torso roll, pitch and rates (gyro calibrated, fixed complementary filter; the seed's
 Kalman filter alongside), fallen and to which side, support foot, centre of pressure
 from the FSRs (faulty ones excluded)."""

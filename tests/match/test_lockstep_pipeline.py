@@ -1,4 +1,4 @@
-"""The world's lockstep is pipelined (DESIGN.md, Time): tick k is stepped with the robots'
+"""The world's lockstep is pipelined (docs/architecture.md, the tick): tick k is stepped with the robots'
 answers to tick k-1's sensor frames, one tick of actuation latency. Real zenoh sessions:
 the world server in this process, two fake robots answering through a zenoh client."""
 from __future__ import annotations
