@@ -6,7 +6,10 @@ get up); otherwise the request picks the walk engine (walk and stand), a keyfram
 (squat, kick, dives, get-ups) or limp. Keyframe motions start from the measured joint
 angles; a motion that ends upright hands over to the walk through a short interpolation
 to the walk's stance, so transitions never jump. A kick asked for while walking waits
-until the walk has stopped stepping; dives start at once.
+until the walk has stopped stepping and the body has stopped swaying (the kick is an open
+loop on one leg: begun while the torso still rocks from the last step, its weight shift
+is fought or helped by that sway, and the robot can tip back onto the kicking foot);
+dives start at once.
 """
 from __future__ import annotations
 
@@ -41,6 +44,14 @@ DIVES = {"DiveLeft", "DiveRight"}
 # towards the dive side.
 DIVE_HEADING_CHANGE = {"DiveLeft": 15.0 * DEG, "DiveRight": -15.0 * DEG}
 TO_STANCE_TIME = 0.4   # s, interpolation from a motion's last frame to the walk stance
+KICKS = {"kick_left", "kick_right"}
+# a kick starts from a settled body: the torso's roll and pitch rate (gyro x, y) below
+# KICK_SETTLE_RATE for KICK_SETTLE_TIME; after KICK_MAX_WAIT of waiting it starts anyway.
+# After the walk's last step the torso still rocks at 0.6-0.8 rad/s (measured in the world,
+# one tick of actuation latency); settled it is below 0.1 rad/s.
+KICK_SETTLE_RATE = 0.3   # rad/s
+KICK_SETTLE_TIME = 0.25  # s
+KICK_MAX_WAIT = 1.0      # s
 GETTING_UP = {"getup_front", "getup_back"}   # the safety skill stands aside
 # a held motion that does not end on the feet is left through a motion that ends lying (on
 # the front), from where the get-up takes over
@@ -67,6 +78,8 @@ class MotionEngine:
         self._last_stiffness = np.ones(NUM_JOINTS)
         self._finished: str | None = None   # last motion that ended (holding it)
         self._completed_kind: str | None = None   # request kind whose motion has run: not repeated
+        self._kick_wait = 0.0      # s a kick has waited for the body to settle
+        self._kick_quiet = 0.0     # s of that the torso has been still
         self.dives = 0
 
     def motion(self, name: str) -> KeyframeMotion:
@@ -141,6 +154,7 @@ class MotionEngine:
         self._last_kind = kind
         if new_request:
             self._completed_kind = None
+            self._kick_wait = self._kick_quiet = 0.0
 
         if self.mode == "safety" or self.mode == "limp":
             # recovering from limp: get up if lying (safety decides), else back to stance
@@ -193,16 +207,29 @@ class MotionEngine:
         if wanted is not None:
             urgent = wanted in ("DiveLeft", "DiveRight", "DiveCentre")
             if urgent or self.walk.walking is False:
-                if self._completed_kind != kind:
+                if self._completed_kind != kind and (wanted not in KICKS or self._settled_for_kick(sensor, dt)):
                     self._start(self.motion(wanted), sensor)
                     targets, stiff = self.player.step(dt)
                     return self._out(targets, stiff, odo, wanted, support)
+            else:   # still stepping: the settling starts once the walk has stopped
+                self._kick_wait = self._kick_quiet = 0.0
         walk_cmd = request.walk if kind == "walk" else (0.0, 0.0, 0.0)
         ws = WalkSensors(sensor.gyro, sensor.accelerometer, _good(sensor.fsr_left, body, "L"),
                          _good(sensor.fsr_right, body, "R"), pitch, roll, sensor.joint_position)
         out = self.walk.step(walk_cmd, request.speed, ws, dt)
         active = "walk" if out.standing is False else "stand"
         return self._out(out.targets, out.stiffness, out.odometry, active, out.support)
+
+    def _settled_for_kick(self, sensor: SensorFrame, dt: float) -> bool:
+        """Whether a kick may start this tick: the torso still long enough, or waited
+        KICK_MAX_WAIT; the wait starts again after each kick."""
+        still = math.hypot(sensor.gyro[0], sensor.gyro[1]) < KICK_SETTLE_RATE
+        self._kick_quiet = self._kick_quiet + dt if still else 0.0
+        self._kick_wait += dt
+        if self._kick_quiet >= KICK_SETTLE_TIME - 1e-9 or self._kick_wait >= KICK_MAX_WAIT - 1e-9:
+            self._kick_wait = self._kick_quiet = 0.0
+            return True
+        return False
 
     def _out(self, targets, stiff, odo, active, support) -> MotionOutput:
         odo = (float(odo[0]), float(odo[1]), float(odo[2]))
