@@ -47,8 +47,9 @@ TO_STANCE_TIME = 0.4   # s, interpolation from a motion's last frame to the walk
 KICKS = {"kick_left", "kick_right"}
 # a kick starts from a settled body: the torso's roll and pitch rate (gyro x, y) below
 # KICK_SETTLE_RATE for KICK_SETTLE_TIME; after KICK_MAX_WAIT of waiting it starts anyway.
-# After the walk's last step the torso still rocks at 0.6-0.8 rad/s (measured in the world,
-# one tick of actuation latency); settled it is below 0.1 rad/s.
+# After the walk's last step the torso still rocks sideways at 0.6-0.9 rad/s, period about
+# 0.4 s (measured in the world): the settle time is longer than half of it, so the lull at
+# a turning point of the sway is no settled body (docs/motion.md, Starting a kick).
 KICK_SETTLE_RATE = 0.3   # rad/s
 KICK_SETTLE_TIME = 0.25  # s
 KICK_MAX_WAIT = 1.0      # s
