@@ -1,8 +1,8 @@
 """The scripted shooter of scenarios/machinery/shooter_scores_empty_goal.toml in one process,
-stepped as the world server's pipelined lockstep steps it (DESIGN.md, Time): tick k with the
-robot's answer to tick k-1's sensor frame, one tick of actuation latency. This reproduces the
-real process run tick for tick until the goal (the same world, sensor source and robot
-arguments; no GameController, which only stops play after the goal).
+stepped as the world server's pipelined lockstep steps it (docs/architecture.md, the tick):
+tick k with the robot's answer to tick k-1's sensor frame, one tick of actuation latency.
+This reproduces the real process run tick for tick until the goal (the same world, sensor
+source and robot arguments; no GameController, which only stops play after the goal).
 
 On seed 1 the robot stops walking with the torso still rocking sideways onto its kicking
 foot; a kick begun then did not touch the ball and the robot fell. The motion engine now
