@@ -51,6 +51,8 @@ def test_every_scenario_file_loads(path):
 @pytest.mark.long
 @pytest.mark.parametrize("path", _selected(), ids=_id)
 def test_scenario(path):
+    """Bounded by default: the fast files on their first seed; SPL_LONG=1: every file on
+    every seed, judged against its pass rate."""
     scenario = spec.load(path)
-    result, = run_all([scenario])
+    result, = run_all([scenario], seeds=None if LONG else scenario.seeds[:1])
     assert result.ok, scenario_line(result)
