@@ -154,13 +154,13 @@ class Conductor:
         it starts at (team frame)."""
         c = self.conf
         team_conf = c.team(team)
-        args = ["--behaviour", team_conf.behaviour, "--behaviour-params", json.dumps(team_conf.behaviour_params),
-                "--teammate-timeout", str(c.teammate_timeout)]
         spot = next((s for s in c.lineup if (s.team, s.number) == (team, number)), None)
+        name = spot.behaviour if spot is not None and spot.behaviour else team_conf.behaviour
+        args = ["--behaviour", name, "--behaviour-params", json.dumps(team_conf.behaviour_params),
+                "--teammate-timeout", str(c.teammate_timeout)]
         if spot is None:
             return args
-        args += [*(["--behaviour", spot.behaviour] if spot.behaviour else []),
-                 *(["--role", spot.role] if spot.role else []),
+        args += [*(["--role", spot.role] if spot.role else []),
                  *(["--script", spot.script] if spot.script else [])]
         if spot.belief_team is not None:
             # one token: a leading minus must not read as an option

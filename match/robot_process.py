@@ -24,7 +24,7 @@ from field import frames
 from field.presets import preset as rule_preset
 from match.keys import Keys
 from match.messages import RobotHello, encode as encode_message
-from match.recording.schemas import BehaviourChange, RobotDebug, encode_msgpack
+from match.recording.schemas import RobotDebug, encode_msgpack
 from match.zenoh_session import config as session_config
 from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame
 from robots.comm.send_policy import FixedIntervalPolicy, SendPolicyParams, TeamSendPolicy
@@ -289,7 +289,7 @@ def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:
     out = runtime.output
     decision = out.decision
     head = runtime.head.angles
-    changes = [BehaviourChange(c.tick, c.sim_time, c.what, c.old, c.new) for c in runtime.take_changes()]
+    changes = runtime.take_changes()
     return encode_msgpack(RobotDebug(
         sim_time=sim_time, team=team, number=board.player_number, role=decision.role or out.intent.role,
         behaviour_state=decision.state, sub_state=decision.sub_state, head_action=decision.head_action,

@@ -24,6 +24,7 @@ from typing import Any, Literal
 import msgspec
 
 from match.messages import Event, RobotState, WorldState
+from robots.representations import StateChange
 
 SCHEMA_VERSION = 1
 
@@ -79,14 +80,9 @@ class GcPacketRecord(msgspec.Struct, frozen=True):
 # --------------------------------------------------------------------------- robot debug
 
 
-class BehaviourChange(msgspec.Struct, frozen=True):
-    """One change of a robot's role, behaviour state, sub-state or head action, at the tick
-    (robot control tick, 10 ms) it happened."""
-    tick: int
-    sim_time: float
-    what: str            # "role" | "state" | "sub_state" | "head_action"
-    old: str
-    new: str
+# One change of a robot's role, behaviour state, sub-state or head action, at the robot's
+# control tick: the robot's own record (robots/representations.py), logged as it is.
+BehaviourChange = StateChange
 
 
 class RobotDebug(msgspec.Struct, frozen=True):

@@ -2,6 +2,7 @@
 its [[expect]] table (checked before any process starts) and judged from a Timeline."""
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -57,6 +58,14 @@ class Expectation:
     # ------------------------------------------------------------------ helpers
     def setup(self) -> None:
         """Check what the keys alone cannot (combinations); build what judging needs."""
+
+    def pattern(self, key: str) -> "re.Pattern":
+        """The table's regular expression under `key`, or one ScenarioError naming it."""
+        try:
+            return re.compile(self.table[key])
+        except re.error as exc:
+            raise ScenarioError(f"{self.ctx.file}: {self.ctx.where}.{key}: {self.table[key]!r}; "
+                                f"allowed: a regular expression ({exc})") from None
 
     def get(self, key: str, default: Any = None) -> Any:
         return self.table.get(key, default)

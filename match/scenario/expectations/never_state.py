@@ -3,9 +3,7 @@
     kind = "never_state"; robot = "home/1"; state = "Dive"; what, from, until"""
 from __future__ import annotations
 
-import re
-
-from match.scenario.checks import ROBOT, STRING, ScenarioError
+from match.scenario.checks import ROBOT, STRING
 from match.scenario.expectations.base import WHAT, WINDOW, Expectation, Verdict
 from match.scenario.timeline import Timeline
 
@@ -16,11 +14,7 @@ class NeverState(Expectation):
     required = ("robot", "state")
 
     def setup(self) -> None:
-        try:
-            self.regex = re.compile(self.table["state"])
-        except re.error as exc:
-            raise ScenarioError(f"{self.ctx.file}: {self.ctx.where}.state: {self.table['state']!r}; "
-                                f"allowed: a regular expression ({exc})") from None
+        self.regex = self.pattern("state")
 
     def judge(self, tl: Timeline) -> Verdict:
         start, stop = self.window()

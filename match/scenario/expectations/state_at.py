@@ -3,9 +3,7 @@
     kind = "state_at"; robot = "home/1"; at = 3.0; state = "CoverGoal|Anticipate"; what"""
 from __future__ import annotations
 
-import re
-
-from match.scenario.checks import ROBOT, STRING, ScenarioError, number
+from match.scenario.checks import ROBOT, STRING, number
 from match.scenario.expectations.base import WHAT, Expectation, Verdict
 from match.scenario.timeline import Timeline
 
@@ -16,11 +14,7 @@ class StateAt(Expectation):
     required = ("robot", "at", "state")
 
     def setup(self) -> None:
-        try:
-            self.regex = re.compile(self.table["state"])
-        except re.error as exc:
-            raise ScenarioError(f"{self.ctx.file}: {self.ctx.where}.state: {self.table['state']!r}; "
-                                f"allowed: a regular expression ({exc})") from None
+        self.regex = self.pattern("state")
 
     def judge(self, tl: Timeline) -> Verdict:
         at = float(self.table["at"])

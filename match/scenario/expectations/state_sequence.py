@@ -7,9 +7,7 @@ The sequence is the names joined by single spaces (the value at `from`, then eac
 one); the pattern is searched in it (anchor it with ^ and $ for the whole sequence)."""
 from __future__ import annotations
 
-import re
-
-from match.scenario.checks import ROBOT, STRING, ScenarioError
+from match.scenario.checks import ROBOT, STRING
 from match.scenario.expectations.base import WHAT, WINDOW, Expectation, Verdict
 from match.scenario.timeline import Timeline
 
@@ -20,11 +18,7 @@ class StateSequence(Expectation):
     required = ("robot", "pattern")
 
     def setup(self) -> None:
-        try:
-            self.regex = re.compile(self.table["pattern"])
-        except re.error as exc:
-            raise ScenarioError(f"{self.ctx.file}: {self.ctx.where}.pattern: {self.table['pattern']!r}; "
-                                f"allowed: a regular expression ({exc})") from None
+        self.regex = self.pattern("pattern")
 
     def judge(self, tl: Timeline) -> Verdict:
         start, stop = self.window()

@@ -55,7 +55,9 @@ def test_the_conductor_starts_the_line_up_with_its_arguments(tmp_path):
     assert "--role" not in shooter
     plain = Conductor(MatchConfig(players=2), workdir=str(tmp_path))
     assert plain.robots() == [(0, 1), (0, 2), (1, 1), (1, 2)]
-    assert "--behaviour" not in plain.robot_argv(0, 1)
+    argv = plain.robot_argv(0, 1)
+    assert argv.count("--behaviour") == 1 and argv[argv.index("--behaviour") + 1] == "runswift2012"
+    assert "--role" not in argv and "--script" not in argv
 
 
 def test_the_world_and_the_log_info_hold_exactly_the_line_up():
