@@ -1,5 +1,7 @@
 """Rulebook, Motion in Standby: a robot that walks before the ready signal gets its whole
-team penalized (in place) until the ready phase is over."""
+team penalized (in place) until the ready phase is over. A fallen robot getting up is not
+walking: while it is down its reference pose follows it, and what counts is how far it
+moves once it stands."""
 from __future__ import annotations
 
 import math
@@ -14,6 +16,9 @@ if TYPE_CHECKING:
 
 def judge(ref: Referee, robots: dict[str, RobotView]) -> None:
     for key, robot in robots.items():
+        if robot.fallen:
+            ref.standby_poses[key] = robot.pose_field
+            continue
         start = ref.standby_poses.setdefault(key, robot.pose_field)
         moved = math.hypot(robot.pose_field[0] - start[0], robot.pose_field[1] - start[1])
         if moved <= ref.params.motion_in_set_translation or ref.penalized(key):

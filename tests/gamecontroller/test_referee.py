@@ -232,6 +232,21 @@ def test_motion_in_standby_penalizes_the_whole_team_until_set():
     assert m.game.teams[1].player(2).penalty == Penalty.NONE
 
 
+def test_a_robot_getting_up_in_standby_is_not_walking():
+    m = two_teams(ScriptedMatch())
+    m.run_until(lambda: m.game.state == State.STANDBY)
+    m.tick()
+    m.robots["1/3"].fallen = True                    # lying: the get-up shifts the torso
+    m.robots["1/3"].pose = (1.2, 1.5, 0.0)
+    m.tick()
+    m.robots["1/3"].fallen = False                   # up where the get-up left it
+    m.tick()
+    assert m.game.teams[1].player(3).penalty == Penalty.NONE
+    m.robots["1/3"].pose = (1.5, 1.5, 0.0)           # and then walks
+    m.tick()
+    assert m.game.teams[1].player(3).penalty == Penalty.ILLEGAL_MOTION_IN_STANDBY
+
+
 def test_motion_in_set_is_penalized_in_place_and_moved_back():
     m = two_teams(ScriptedMatch())
     m.run_until(lambda: m.game.state == State.SET)
