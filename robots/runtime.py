@@ -133,9 +133,12 @@ class RobotRuntime:
         board.active_motion = out.active_motion
         # copies: the head angles go in, and a stage may hand over the same lists every tick
         targets, stiffness = list(out.joint_target), list(out.joint_stiffness)
-        head = self.head.step(output.head, sensor.joint_position[HEAD_YAW:HEAD_PITCH + 1], CONTROL_DT)
-        if head is not None:
-            targets[HEAD_YAW], targets[HEAD_PITCH] = head
+        if out.head_free:
+            head = self.head.step(output.head, sensor.joint_position[HEAD_YAW:HEAD_PITCH + 1], CONTROL_DT)
+            if head is not None:
+                targets[HEAD_YAW], targets[HEAD_PITCH] = head
+        else:   # a get-up, dive or fall owns the head; the request resumes from the measured angles
+            self.head.reset()
         frame = ActuatorFrame(tick=tick, joint_target=targets, joint_stiffness=stiffness)
         gc_return = None
         if tick % GC_RETURN_EVERY_TICKS == board.player_number % GC_RETURN_EVERY_TICKS:

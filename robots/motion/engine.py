@@ -54,10 +54,26 @@ KICK_SETTLE_RATE = 0.3   # rad/s
 KICK_SETTLE_TIME = 0.25  # s
 KICK_MAX_WAIT = 1.0      # s
 GETTING_UP = {"getup_front", "getup_back"}   # the safety skill stands aside
+# A get-up that has failed is given up at once instead of played to its end: from
+# GETUP_COMMITTED s into the motion (the back get-up has sat up by 2.5 s, the front one has
+# rolled onto its back and sat up by 3.5 s) a successful get-up never leans more than
+# about 64 deg (measured on robots/motion/sim_harness.py, docs/motion.md, Get-ups in
+# matches); a torso back beyond GETUP_ABORT_TILT for GETUP_ABORT_TIME has fallen back, and
+# the safety skill settles and starts the matching get-up again. Played to its end a failed
+# back get-up costs 5 s more, so the retry no longer fits the referee's 20 s.
+GETUP_COMMITTED = {"getup_back": 2.5, "getup_front": 3.5}   # s into the motion
+GETUP_ABORT_TILT = 70.0 * DEG
+GETUP_ABORT_TIME = 0.2   # s
 # a held motion that does not end on the feet is left through a motion that ends lying (on
 # the front), from where the get-up takes over
 EXIT = {"DiveCentre": "DiveCentre_exit"}
 ENDS_LYING = DIVES | set(EXIT.values())
+# active motions that leave the head to a behaviour's head request: the walk, the stance and
+# the kicks (which track the ball). Every other motion (get-ups, dives, falling, fallen, limp)
+# owns the head joints: the get-ups are balanced with the head at their own angles, and a
+# behaviour's 12 deg head pitch or +-70 deg scan makes both of them fall back (measured on
+# robots/motion/sim_harness.py, docs/motion.md, Get-ups in matches).
+HEAD_FREE = frozenset({"walk", "stand", "to_stance", "squat"}) | KICKS
 
 
 class BodyLike:
@@ -81,6 +97,8 @@ class MotionEngine:
         self._completed_kind: str | None = None   # request kind whose motion has run: not repeated
         self._kick_wait = 0.0      # s a kick has waited for the body to settle
         self._kick_quiet = 0.0     # s of that the torso has been still
+        self._getup_lying = 0.0    # s a committed get-up has lain beyond GETUP_ABORT_TILT
+        self.getups_aborted = 0
         self.dives = 0
 
     def motion(self, name: str) -> KeyframeMotion:
@@ -167,6 +185,12 @@ class MotionEngine:
         if self.mode in ("keyframe", "to_stance"):
             name = self.player.motion.name
             busy = not self.player.done
+            if busy and name in GETTING_UP and self._getup_failed(name, roll, pitch, dt):
+                self.getups_aborted += 1
+                self.mode = "safety"    # fallen back: settle and start again
+                self.player = None
+                self.safety.state = "fallen"
+                return self._out(np.asarray(sensor.joint_position, float), np.zeros(NUM_JOINTS), odo, "fallen", support)
             # a dive or get-up is never interrupted; a held pose ends when something else is asked
             if busy or (name in HOLDING_NAMES and wanted == name):
                 targets, stiff = self.player.step(dt)
@@ -221,6 +245,17 @@ class MotionEngine:
         active = "walk" if out.standing is False else "stand"
         return self._out(out.targets, out.stiffness, out.odometry, active, out.support)
 
+    def _getup_failed(self, name: str, roll: float, pitch: float, dt: float) -> bool:
+        """Whether the get-up being played has fallen back (see GETUP_COMMITTED)."""
+        if self.player.elapsed < GETUP_COMMITTED[name] or self.safety.tilt(roll, pitch) <= GETUP_ABORT_TILT:
+            self._getup_lying = 0.0
+            return False
+        self._getup_lying += dt
+        if self._getup_lying >= GETUP_ABORT_TIME - 1e-9:
+            self._getup_lying = 0.0
+            return True
+        return False
+
     def _settled_for_kick(self, sensor: SensorFrame, dt: float) -> bool:
         """Whether a kick may start this tick: the torso still long enough, or waited
         KICK_MAX_WAIT; the wait starts again after each kick."""
@@ -238,13 +273,13 @@ class MotionEngine:
             # the walk's Python floats (its own fresh lists): no numpy round trip
             self._last_targets = targets.copy()
             self._last_stiffness = stiff.copy()
-            return MotionOutput(targets, _unit_clipped(stiff), odo, active, support)
+            return MotionOutput(targets, _unit_clipped(stiff), odo, active, support, active in HEAD_FREE)
         targets = np.asarray(targets, float)
         stiff = np.asarray(stiff, float)
         self._last_targets = targets.copy()
         self._last_stiffness = stiff.copy()
         return MotionOutput(targets.tolist(), np.clip(stiff, 0.0, 1.0).tolist(),   # Python floats
-                            odo, active, support)
+                            odo, active, support, active in HEAD_FREE)
 
 
 def _unit_clipped(values: list[float]) -> list[float]:

@@ -194,6 +194,33 @@ def test_head_targets_never_change_a_motion_stages_own_lists():
     assert frames[1].joint_target is not frames[2].joint_target
 
 
+def test_a_motion_that_owns_the_head_keeps_it_against_the_behaviours_head_request():
+    """While a get-up, dive or fall runs (MotionOutput.head_free False) the frame carries the
+    motion's own head angles; once it is over the request drives the head again, starting
+    from the measured angles (a behaviour's 12 deg head pitch alone tips the get-ups over)."""
+    from robots.representations import BehaviourOutput, HeadRequest
+    from robots.motion.output import MotionOutput
+
+    class GettingUp:
+        def __init__(self):
+            self.free = False
+
+        def step(self, request, sensor, body, dt):
+            return MotionOutput([0.0] * 25, [1.0] * 25, active_motion="getup_back" if not self.free else "stand",
+                                head_free=self.free)
+
+    class Scan(SimpleBehaviour):
+        def decide(self, board):
+            return BehaviourOutput(head=HeadRequest(0.7, 0.2, speed=1000.0))
+    motion = GettingUp()
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=Scan(players=3), motion=motion)
+    frames = [rt.step(_sensor(k), [], None)[0] for k in range(3)]
+    assert all(f.joint_target[0:2] == [0.0, 0.0] for f in frames)
+    motion.free = True
+    frame, _, _ = rt.step(_sensor(3), [], None)
+    assert frame.joint_target[0:2] == [0.7, 0.2]
+
+
 class _Scripted:
     """A behaviour answering a list of outputs in turn, recording the events it sees."""
 

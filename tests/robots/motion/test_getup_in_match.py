@@ -1,0 +1,90 @@
+"""Get-ups under match conditions (robots/motion/engine.py, robots/runtime.py; docs/motion.md,
+Get-ups in matches): a get-up owns the head (the behaviour's head request is ignored while it
+runs), and a get-up that has fallen back is given up and started again at once instead of
+being played to its end. Synthetic sensor frames and a body-state stub: the engine is
+stepped by hand, tick by tick."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from robots.interface import CONTROL_DT, SensorFrame
+from robots.motion import engine as motion_engine
+from robots.motion.engine import MotionEngine
+from robots.motion.request import MotionRequest
+
+STAND = MotionRequest("stand")
+
+
+@dataclass
+class _Body:
+    roll: float = 0.0
+    pitch: float = 0.0
+
+
+def _frame(tick: int, joints) -> SensorFrame:
+    return SensorFrame(tick=tick, sim_time=tick * CONTROL_DT, joint_position=list(joints),
+                       joint_stiffness=[1.0] * 25, gyro=(0.0, 0.0, 0.0), accelerometer=(0.0, 0.0, 9.81),
+                       fsr_left=(0.0,) * 4, fsr_right=(0.0,) * 4)
+
+
+class _LyingRobot:
+    """An engine whose body lies on its back (pitch -90 deg) until told otherwise."""
+
+    def __init__(self) -> None:
+        self.engine = MotionEngine()
+        self.joints = list(self.engine.stance())
+        self.body = _Body(pitch=-math.pi / 2)
+        self.tick = 0
+
+    def step(self, request: MotionRequest = STAND):
+        out = self.engine.step(request, _frame(self.tick, self.joints), self.body, CONTROL_DT)
+        self.tick += 1
+        return out
+
+    def until(self, motion: str, limit_s: float = 3.0):
+        for _ in range(int(limit_s / CONTROL_DT)):
+            out = self.step()
+            if out.active_motion == motion:
+                return out
+        raise AssertionError(f"{motion} not reached within {limit_s} s")
+
+
+def test_a_getup_owns_the_head_and_the_walk_leaves_it_to_the_behaviour():
+    robot = _LyingRobot()
+    assert robot.step().head_free is False            # fallen: motion owns the head
+    out = robot.until("getup_back")
+    assert out.head_free is False
+    walking = MotionEngine()
+    stance = walking.stance()
+    outs = [walking.step(MotionRequest("walk", walk=(0.1, 0.0, 0.0)), _frame(k, stance), _Body(), CONTROL_DT)
+            for k in range(200)]
+    assert outs[-1].active_motion == "walk" and outs[-1].head_free is True
+
+
+def test_a_getup_that_falls_back_is_given_up_and_started_again():
+    robot = _LyingRobot()
+    robot.until("getup_back")
+    robot.body.pitch = 0.0                        # it sits up
+    committed = motion_engine.GETUP_COMMITTED["getup_back"]
+    for _ in range(int(committed / CONTROL_DT) + 5):
+        assert robot.step().active_motion == "getup_back"
+    robot.body.pitch = -math.radians(85)          # and falls back onto its back
+    ticks = 0
+    while robot.step().active_motion == "getup_back":
+        ticks += 1
+        assert ticks < 100
+    assert ticks == round(motion_engine.GETUP_ABORT_TIME / CONTROL_DT) - 1
+    assert robot.engine.getups_aborted == 1
+    # settles lying and starts the back get-up again, long before the failed one would have ended
+    robot.until("getup_back", limit_s=2.0)
+    assert robot.engine.player.elapsed < 0.05
+
+
+def test_a_getup_leaning_far_early_in_the_motion_is_not_given_up():
+    robot = _LyingRobot()
+    robot.until("getup_back")
+    # still lying during the first seconds (legs curled, arms under the back): that is the motion
+    for _ in range(int((motion_engine.GETUP_COMMITTED["getup_back"] - 0.1) / CONTROL_DT)):
+        assert robot.step().active_motion == "getup_back"
+    assert robot.engine.getups_aborted == 0
