@@ -28,7 +28,7 @@ Numbers the seed does not print are chosen here and say why:
   before the ball passes the goalie as the dive takes to put the body in the ball's way,
   plus the behaviour's latency:
   * dive motion, measured in physics from the squat (`python -m
-    behaviours.goalie.dive_timing`, the motion bench's harness and reach measure):
+    match.bench dive_timing`, the motion bench's harness and reach measure):
     DiveLeft/DiveRight put a ball-stopping part of the body 0.28 m to the side after
     0.20 s, 0.35 m after 0.33 s and 0.40 m (of 0.42 m at most) after 0.53-0.55 s;
     DiveCentre covers +-0.20 m after 0.25 s and reaches its full block after 0.37 s

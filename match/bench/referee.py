@@ -14,7 +14,7 @@ def main(argv: list[str]) -> int:
     from gamecontroller.referee import Referee
     from gamecontroller.referee_view import VIEW_DECODER, VIEW_ENCODER, RefereeView, RobotView
 
-    p = argparse.ArgumentParser(prog="match.bench referee")
+    p = argparse.ArgumentParser(prog="python -m match.bench referee")
     p.add_argument("--json", action="store_true")
     p.add_argument("--robots-per-team", type=int, default=7)
     p.add_argument("--ticks", type=int, default=3000)

@@ -10,7 +10,7 @@ own pipeline (robots/sensing/pipeline.py).
 - localisation: a scripted walk around the pitch (commands from the true pose towards
   waypoints, MotionEngine walk, head sweeping) for --walk-seconds (300: five
   minutes); position and heading error median and 95th percentile, fraction of time lost.
-`--robot-side` adds robots/sensing/bench.py's measurements (IMU, gyro offset, team ball).
+`--robot-side` adds match/bench/robot_sensing.py's measurements (IMU, gyro offset, team ball).
 """
 from __future__ import annotations
 
@@ -202,7 +202,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--placements", type=int, default=40)
     ap.add_argument("--rolls", type=int, default=15)
     ap.add_argument("--walk-seconds", type=float, default=300.0)
-    ap.add_argument("--robot-side", action="store_true", help="also run robots/sensing/bench.py")
+    ap.add_argument("--robot-side", action="store_true", help="also run match/bench/robot_sensing.py")
     a = ap.parse_args(argv)
     for name in ("placements", "rolls", "walk_seconds"):
         if getattr(a, name) <= 0:
@@ -211,8 +211,8 @@ def main(argv: list[str]) -> int:
     res = {"seed": a.seed, **ball_and_rolling(a.seed, a.placements, a.rolls),
            "localisation_walk": walk_localisation(a.seed, a.walk_seconds)}
     if a.robot_side:
-        from robots.sensing import bench
-        res["robot_side"] = bench.run(20.0, a.seed, 300.0, 300.0)
+        from match.bench import robot_sensing
+        res["robot_side"] = robot_sensing.run(20.0, a.seed, 300.0, 300.0)
     res["wall_seconds"] = time.time() - t0
     print(json.dumps(res) if a.json else json.dumps(res, indent=2))
     return 0

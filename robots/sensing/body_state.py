@@ -28,7 +28,7 @@ class BodyStateParams:
     upright_angle: float = math.radians(30.0)   # and back below this is upright again (hysteresis)
     foot_contact_force: float = 5.0             # N total on a foot: it is on the ground
     single_support_ratio: float = 0.75          # one foot carries this share: it is the support foot
-    # Which filter gives roll/pitch: measured (robots/sensing/bench.py, docs/sensing.md) the
+    # Which filter gives roll/pitch: measured (match/bench/robot_sensing.py, docs/sensing.md) the
     # fixed pendulum Kalman filter beats the complementary one while walking (the gait's
     # sideways sway acceleration leaks through alpha = 0.02); beyond kalman_max_tilt
     # (falls) the linearised pendulum is wrong and the complementary filter takes over.

@@ -33,7 +33,7 @@ from robots.sensing.orientation import body_rates_to_euler_rates, tilt_from_grav
 @dataclass(frozen=True)
 class GyroCalibrationParams:
     """The seed (3.3) gives the method, no numbers. Where each value comes from: "measured"
-    = `python -m robots.sensing.bench --json --parts gyro,derivation` (the simulated IMU:
+    = `python -m match.bench robot_sensing --json --parts gyro,derivation` (the simulated IMU:
     physics + the world's sensor-noise model, match/world/sensor_noise.py), docs/sensing.md."""
     # FSR noise is 0.1 N (world); a standing foot carries ~25 N, a swing foot < 1 N.
     foot_contact_force: float = 5.0     # N, a foot with this total load is on the ground

@@ -10,7 +10,7 @@ calibrated gyro rate. One two-state Kalman filter per axis (pitch: f = CoP x, ro
 with the sign that makes a positive roll move the torso towards -y), written out in
 scalars: filterpy's KalmanFilter runs the same equations (predict x = Fx + Bu,
 P = FPF' + Q; update with H = I and the Joseph form) at about 8 times the cost (measured
-by `python -m robots.sensing.bench --json --parts cost`: +55-60 us a tick, 14 % of a
+by `python -m match.bench robot_sensing --json --parts cost`: +55-60 us a tick, 14 % of a
 robot's tick, an estimated 7 % of 5v5 RTF; docs/sensing.md). `backend="filterpy"` runs
 the filter on filterpy itself: the reference the scalar version is tested against, step
 for step. The noise values are measured from the simulated IMU (KalmanImuParams).
@@ -28,7 +28,7 @@ from robots.sensing.orientation import GRAVITY, body_rates_to_euler_rates, tilt_
 
 @dataclass(frozen=True)
 class KalmanImuParams:
-    """The noise values are measured, not tuned: `python -m robots.sensing.bench --json
+    """The noise values are measured, not tuned: `python -m match.bench robot_sensing --json
     --parts derivation`, entry "kalman_noise_derivation" (robots/sensing/imu_noise.py says
     how), from the simulated IMU of one Nao in physics (robots/motion/sim_harness.py, the
     robot's own walk) through the world's sensor-noise model (match/world/sensor_noise.py,

@@ -13,7 +13,7 @@
 - process noise: the torso's true angular acceleration (per tick, as the filter's
   piecewise-constant model) minus the pendulum model's (imu_kalman: theta'' = k (theta -
   alpha) from the CoP), while walking and pushed; its standard deviation per axis.
-Pure functions: the bench (robots/sensing/bench.py) records and prints them, the tests
+Pure functions: the bench (match/bench/robot_sensing.py) records and prints them, the tests
 check the filter's defaults against them.
 """
 from __future__ import annotations

@@ -3,11 +3,11 @@ the ball filter keeps the ball 30 cycles = 1 s; 5.4.1 step 6: a teammate that ca
 the ball has a NaN distance)."""
 import json
 
-from behaviours import bench
 from behaviours.goalie import GoalieParams
 from behaviours.goalie.intercept import should_clear
 from behaviours.goalie.situation import situation
 from boards import DIMS, GOAL_X, board, teammate
+from match.bench import goalie as bench
 
 P = GoalieParams()
 NEAR = (GOAL_X + 0.8, 0.0)

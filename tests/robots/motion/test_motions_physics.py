@@ -40,7 +40,7 @@ def test_side_dive_lands_on_the_back_towards_its_side(kind, side):
 def test_dive_centre_blocks_wide_within_half_a_second_and_stays_sitting():
     """seed 5.7.2: from the squat to the block in about 0.4 s, at least 48 cm wide; it
     does not make the robot fall."""
-    from robots.motion.bench import _lateral_extent
+    from match.bench.motion import _lateral_extent
     h, r = stance_harness()
     r.run(MotionRequest("squat"), 1.5)
     x, y, th = h.pose2d()

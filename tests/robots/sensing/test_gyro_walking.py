@@ -12,7 +12,7 @@ from robots.sensing.gyro_calibration import GyroCalibrationParams, GyroCalibrato
 from robots.sensing.imu_synthetic import circle_walk
 
 BIAS = np.array([0.02, -0.015, 0.01])      # rad/s at t = 0
-DRIFT = np.array([3e-4, 2e-4, -2e-4])      # rad/s per s (robots/sensing/bench.py's drift)
+DRIFT = np.array([3e-4, 2e-4, -2e-4])      # rad/s per s (match/bench/robot_sensing.py's drift)
 SWAY = 2.0                                 # m/s^2 sideways, the gait's (about 0.2 rad of tilt)
 STAND = 5.0                                # s standing first (INITIAL / SET)
 

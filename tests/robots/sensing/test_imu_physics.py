@@ -1,5 +1,5 @@
 """The IMU filters on a simulated Nao (robots/motion/sim_harness.py) with the world's
-sensor-noise model (robots/sensing/bench.py): turning in a circle, the seed's failure case
+sensor-noise model (match/bench/robot_sensing.py): turning in a circle, the seed's failure case
 (3.4.4), before and after the fix; walking on the spot with pushes, the seed's test of its
 Kalman filter (3.4.2): the filter beats the raw readings."""
 from __future__ import annotations
@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from robots.interface import CONTROL_DT
-from robots.sensing.bench import SCENARIOS, SETTLE, _errors, estimate_run, record_run
+from match.bench.robot_sensing import SCENARIOS, SETTLE, _errors, estimate_run, record_run
 
 
 def _run(name: str, seconds: float, seed: int):

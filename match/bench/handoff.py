@@ -11,7 +11,7 @@ link; no physics), over seeds and loss rates. Prints JSON:
   behaviours.team.metrics over the roles sampled at 10 Hz (no / two strikers, handoffs,
   best-to-striker delay) and the messages sent.
 
-    python -m behaviours.team.handoff_bench [--seeds 10] [--losses 0,0.3,0.5]
+    python -m match.bench handoff [--seeds 10] [--losses 0,0.3,0.5]
 """
 from __future__ import annotations
 
@@ -109,7 +109,7 @@ def run(seeds: int, losses: list[float], team_seconds: float = 120.0) -> dict:
 
 
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench handoff", description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--losses", default="0,0.3,0.5")
     ap.add_argument("--team-seconds", type=float, default=120.0)

@@ -1,6 +1,6 @@
 """Time one goalie decide() call on typical blackboards (no processes), printed as JSON.
 
-    python -m behaviours.bench [--calls N]
+    python -m match.bench goalie [--calls N]
 
 Boards: the ball in the opponent half (CoverGoal/Anticipate), near the goal box with a
 striker and an opponent about (shouldClear's later steps), in the goal box (Intercept with
@@ -71,7 +71,7 @@ def time_board(board: Blackboard, calls: int) -> list[float]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench goalie", description=__doc__.split("\n")[0])
     ap.add_argument("--calls", type=int, default=2000, help="decide() calls per board (default 2000)")
     args = ap.parse_args(argv)
     if args.calls < 1:

@@ -1,5 +1,5 @@
 """Sensing measurements against ground truth that need no world: `python -m
-robots.sensing.bench [--json] [--seconds S] [--seed N] [--trials N] [--parts A,B]
+match.bench robot_sensing [--json] [--seconds S] [--seed N] [--trials N] [--parts A,B]
 [--trace CSV]`.
 
 - IMU (issue 18, `--parts imu,derivation,gyro,cost`), in physics (robots/motion/sim_harness.py:
@@ -585,7 +585,7 @@ PARTS = ("imu", "derivation", "gyro", "cost", "team_ball", "localisation")
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m robots.sensing.bench", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench robot_sensing", description=__doc__.split("\n")[0])
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--seconds", type=float, default=20.0, help="s of each IMU run")
     ap.add_argument("--localisation-seconds", type=float, default=300.0)

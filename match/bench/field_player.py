@@ -2,7 +2,7 @@
 messages (claims in their extra), the local skills and head. Prints JSON (microseconds).
 Indicative only: wall time on whatever machine runs it.
 
-    python -m behaviours.team.bench [--calls 5000]
+    python -m match.bench field_player [--calls 5000]
 """
 from __future__ import annotations
 
@@ -58,7 +58,7 @@ def run(calls: int) -> dict:
 
 
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench field_player", description=__doc__.splitlines()[0])
     ap.add_argument("--calls", type=int, default=5000)
     print(json.dumps(run(ap.parse_args(argv).calls), indent=2))
 

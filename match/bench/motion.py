@@ -1,7 +1,7 @@
 """Motion benchmark: the walk's, keyframes' and safety skill's figures measured in physics,
 printed as JSON (docs/motion.md).
 
-python -m robots.motion.bench --json [--quick]
+python -m match.bench motion --json [--quick]
 
 Single robot on a plane (robots/motion/sim_harness.py), 2 ms implicitfast physics, 10 ms
 control ticks, the robot's own body-state estimate in the loop. Truth (torso pose and
@@ -338,7 +338,7 @@ def _plain(v):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m robots.motion.bench", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench motion", description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     ap.add_argument("--quick", action="store_true", help="short trials (smoke run)")
     args = ap.parse_args(argv)

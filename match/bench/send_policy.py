@@ -6,7 +6,7 @@ fewest left, and the delay (s) from a change in one robot to a teammate knowing 
 teammate) and to the whole team knowing it, for urgent changes (striker claims handing
 over) and for all changes.
 
-    python -m robots.comm.send_policy_bench [--seeds 4] [--losses 0,0.3]
+    python -m match.bench send_policy [--seeds 4] [--losses 0,0.3]
 """
 from __future__ import annotations
 
@@ -51,7 +51,7 @@ def run(seeds: int, losses: list[float], players: int = 5) -> dict:
 
 
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m match.bench send_policy", description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--losses", default="0,0.3")
     ap.add_argument("--players", type=int, default=5)

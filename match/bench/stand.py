@@ -1,6 +1,6 @@
 """Measure the Nao model alone: mass, standing stability and physics speed on a plane.
 
-    python -m robots.nao.bench_stand --json [--seconds 10]
+    python -m match.bench stand --json [--seconds 10]
 
 One robot in STAND with full stiffness on a flat floor, 2 ms implicitfast (the model's own
 option defaults), the motor torque-speed line applied each step as the world does; then the
@@ -75,7 +75,7 @@ def measure(seconds: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m robots.nao.bench_stand", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m match.bench stand", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print JSON (the only output format)")
     parser.add_argument("--seconds", type=float, default=10.0, help="simulated seconds (default 10)")
     args = parser.parse_args(argv)

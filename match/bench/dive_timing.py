@@ -2,20 +2,21 @@
 physics from the goalie's squat: the figures DIVE_THRESHOLD is derived from
 (behaviours/goalie/params.py).
 
-    python -m behaviours.goalie.dive_timing
+    python -m match.bench dive_timing
 
 Prints JSON: per dive, the seconds from the command until a collision geom lower than a
 ball's diameter reaches 0.15 ... 0.40 m to the dive's side (DiveCentre: to both sides),
 and the largest reach. Uses the motion bench's single-robot harness and reach measure
-(robots/motion/bench.py); deterministic.
+(match/bench/motion.py); deterministic.
 """
 from __future__ import annotations
 
+import argparse
 import json
 
 import numpy as np
 
-from robots.motion.bench import DT, _lateral_extent, _runner
+from match.bench.motion import DT, _lateral_extent, _runner
 from robots.motion.request import MotionRequest
 
 MARKS = (0.15, 0.20, 0.28, 0.35, 0.40)
@@ -39,7 +40,8 @@ def measure(kind: str, ticks: int = 120) -> dict:
     return {"time_to_reach_s": {f"{m:.2f}": t for m, t in times.items()}, "max_reach_m": round(best, 3)}
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    argparse.ArgumentParser(prog="python -m match.bench dive_timing", description=__doc__.splitlines()[0]).parse_args(argv)
     print(json.dumps({kind: measure(kind) for kind in ("dive_left", "dive_right", "dive_centre")}))
     return 0
 

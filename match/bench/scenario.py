@@ -1,4 +1,4 @@
-"""What a scenario costs beyond a match of its size: `python -m match.scenario.bench
+"""What a scenario costs beyond a match of its size: `python -m match.bench scenario
 [--repeats 3] [--json] [FILE]` runs the scenario (default: the machinery stand scenario)
 and a plain match with the same robots and simulated time, interleaved, through the
 same conductor, and prints the wall time of each and its start-up share (wall minus the
@@ -40,7 +40,7 @@ def plain_match(scenario: spec.Scenario, seed: int) -> tuple[float, float]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m match.scenario.bench", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="python -m match.bench scenario", description=__doc__.split("\n")[0])
     p.add_argument("file", nargs="?", default=str(DEFAULT))
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--json", action="store_true")
