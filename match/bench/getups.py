@@ -1,0 +1,147 @@
+"""Get-ups from the starting conditions that failed in matches, printed as JSON
+(docs/motion.md, Get-ups in matches).
+
+python -m match.bench getups --json [--trials N] [--cases a,b]
+
+Single robot on a plane (robots/motion/sim_harness.py, the world's 2.5 ms physics step), the
+MotionEngine through the robot's own body-state estimate. Each trial starts lying (placed on
+the front or back with a random heading, limp for 1 s) and counts as a
+success when the robot stands in the walk's stance within the referee's 20 s fallen-robot
+rule (gamecontroller/referee.py fallen_timeout) and is still standing 1 s later. Cases:
+
+- `still`: the head held by the get-up (the motion bench's own case);
+- `head_scan_runtime`: a behaviour's head request during the whole episode (the localise
+  scan the recordings show: pitch 12 deg, yaw +-70 deg over 2.7 s), applied as the robot
+  runtime applies it, only while the motion leaves the head free (MotionOutput.head_free);
+- `head_scan_always`: the same request applied on every tick, as the runtime did before the
+  get-ups owned the head (the matches' failure);
+- `robot_beside`, `robot_at_feet`: a lying robot (a 0.45 x 0.30 x 0.12 m box) beside the
+  robot's side or beyond its feet, `gap` m from it (robots lying on each other after a
+  collision: 30 of the 47 removed robots of six matches had another within 0.3 m).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+
+import mujoco
+import numpy as np
+
+from robots.interface import CONTROL_DT
+from robots.motion.engine import MotionEngine
+from robots.motion.request import MotionRequest
+from robots.motion.sim_harness import EngineRunner, SimHarness
+
+DT = CONTROL_DT
+WORLD_TIMESTEP = 0.0025        # s, the world's physics step (docs/architecture.md, Time)
+FALLEN_TIMEOUT = 20.0          # s, the referee's fallen-robot rule
+SCAN_PITCH = math.radians(12.0)    # the localise scan's head pitch and yaw (match recordings)
+SCAN_YAW = math.radians(70.0)
+SCAN_PERIOD = 2.7              # s
+LYING_ROBOT = (0.45, 0.30, 0.12)   # m, a lying Nao's footprint and height
+GAP = 0.05                     # m between the lying robot and the obstacle robot
+CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robot_at_feet")
+
+
+def _obstacle(case: str, side: str, yaw: float):
+    """extra_bodies for SimHarness: the box of a lying robot next to the robot lying at the
+    origin with heading `yaw` (at yaw 0 on the back its feet point to +x, on the front to
+    -x; its body is about 0.15 m to each side of the x axis)."""
+    if case not in ("robot_beside", "robot_at_feet"):
+        return None
+    length, width, height = LYING_ROBOT
+    if case == "robot_beside":
+        pos, half = (0.0, 0.15 + GAP + width / 2), (length / 2, width / 2, height / 2)
+    else:
+        feet = 1.0 if side == "back" else -1.0
+        pos, half = (feet * (0.30 + GAP + width / 2), 0.0), (width / 2, length / 2, height / 2)
+
+    c, s = math.cos(yaw), math.sin(yaw)
+    pos = (c * pos[0] - s * pos[1], s * pos[0] + c * pos[1])
+
+    def add(world: mujoco.MjSpec) -> None:
+        b = world.worldbody.add_body(name="lying_robot", pos=(pos[0], pos[1], half[2]),
+                                     quat=(math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)))
+        b.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=half)
+    return add
+
+
+def trial(case: str, side: str, rng: np.random.Generator) -> dict:
+    stance = MotionEngine().stance()
+    # the heading matters: the carpet's pyramidal friction cone is not round
+    yaw = float(rng.uniform(-math.pi, math.pi))
+    h = SimHarness(pose=stance, lying=side, yaw=yaw, timestep=WORLD_TIMESTEP,
+                   extra_bodies=_obstacle(case, side, yaw))
+    pose = stance + rng.normal(0.0, 0.05, len(stance))
+    for _ in range(100):
+        h.step_tick(pose, np.zeros(len(pose)))     # limp: settle as it fell
+    r = EngineRunner(h)
+    phase = float(rng.uniform(0.0, SCAN_PERIOD))
+    getups, t_up, prev = 0, None, None
+    for i in range(int((FALLEN_TIMEOUT + 1.0) / DT)):
+        sf = h.sensor_frame()
+        body = r.estimator.step(sf, DT)
+        out = r.engine.step(MotionRequest("stand"), sf, body, DT)
+        targets = list(out.joint_target)
+        if case == "head_scan_always" or (case == "head_scan_runtime" and out.head_free):
+            targets[0] = SCAN_YAW * math.sin(2.0 * math.pi * (i * DT + phase) / SCAN_PERIOD)
+            targets[1] = SCAN_PITCH
+        h.step_tick(targets, out.joint_stiffness)
+        if out.active_motion.startswith("getup") and out.active_motion != prev:
+            getups += 1
+        prev = out.active_motion
+        if h.upright() and out.active_motion == "stand" and getups:
+            t_up = (i + 1) * DT
+            break
+    ok = t_up is not None and t_up <= FALLEN_TIMEOUT
+    if ok:
+        r.run(MotionRequest("stand"), 1.0)
+        ok = h.upright()
+    return {"ok": ok, "t_up": t_up, "getups": getups, "aborted": r.engine.getups_aborted}
+
+
+def run(cases: tuple[str, ...], trials: int, seed: int = 1) -> dict:
+    rng = np.random.default_rng(seed)
+    out: dict = {"getup_trials": trials}
+    for case in cases:
+        for side in ("front", "back"):
+            rows = [trial(case, side, rng) for _ in range(trials)]
+            times = [r["t_up"] for r in rows if r["ok"]]
+            key = f"getup_{case}_{side}"
+            out[f"{key}_success_20s"] = sum(r["ok"] for r in rows) / trials
+            out[f"{key}_time_s_mean"] = float(np.mean(times)) if times else None
+            out[f"{key}_time_s_sd"] = float(np.std(times)) if len(times) > 1 else None
+            out[f"{key}_attempts_mean"] = float(np.mean([r["getups"] for r in rows]))
+            out[f"{key}_aborted_mean"] = float(np.mean([r["aborted"] for r in rows]))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m match.bench getups", description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    ap.add_argument("--trials", type=int, default=5, help="trials per case and side (default 5)")
+    ap.add_argument("--cases", default=",".join(CASES), help=f"comma-separated, of {', '.join(CASES)}")
+    args = ap.parse_args(argv)
+    cases = tuple(c for c in args.cases.split(",") if c)
+    bad = [c for c in cases if c not in CASES]
+    if bad:
+        ap.error(f"--cases: {bad[0]!r}; allowed: {', '.join(CASES)}")
+    if args.trials < 1:
+        ap.error(f"--trials: {args.trials}; allowed: an integer >= 1")
+    t0 = time.time()
+    res = run(cases, args.trials)
+    res["bench_wall_s"] = round(time.time() - t0, 1)
+    res = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in res.items()}
+    if args.json:
+        print(json.dumps(res, indent=1))
+    else:
+        for k, v in res.items():
+            print(f"{k:45s} {v}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
