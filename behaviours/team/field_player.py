@@ -34,6 +34,7 @@ from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
+from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
@@ -101,6 +102,10 @@ class FieldPlayer:
             alloc = None
             role = R.NONE if penalized else self._ready_role(mates)
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        if motion.kind == "walk" and state in (GameState.READY, GameState.PLAYING):
+            # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
+            motion = guard_walk(motion, known_robots_rel(board, p), p,
+                                ball_rel=est.ball.rel if ball_seen else None)
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon

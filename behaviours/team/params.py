@@ -56,6 +56,17 @@ class TeamParams:
     obstacle_clearance: float = field(default=0.45, metadata=_r(0.1, 2.0))  # m between robot centres on a path
     teammate_spacing: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m a position target keeps from teammates
 
+    # --- collision guard (behaviours/team/collision_guard.py) ---------------------------
+    # the referee's pushing contacts were at 0.11-0.46 m between robot centres (six 5v5
+    # matches, median 0.27 m): the guard stops short of contact and slows from 0.8 m
+    guard_stop_distance: float = field(default=0.42, metadata=_r(0.0, 2.0))   # m: no walking towards a robot this near
+    guard_slow_distance: float = field(default=0.80, metadata=_r(0.1, 3.0))   # m: walking towards a robot slows from here
+    guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
+    guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
+    guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from
+    guard_track_age: float = field(default=1.0, metadata=_r(0.0, 10.0))       # s: robot-filter tracks this young count
+    guard_mate_age: float = field(default=2.0, metadata=_r(0.0, 30.0))        # s: a teammate's reported position this young counts
+
     # --- field-player decisions (behaviours/team/field_player.py) -------------------------
     position_tolerance: float = field(default=0.15, metadata=_r(0.01, 1.0))  # m: arrived
     wing_clear_pressure: float = field(default=0.9, metadata=_r(0.0, 5.0))   # m: opponent this near the ball in the own half: clear to a wing

@@ -1,0 +1,96 @@
+"""The collision guard: a field player does not walk into a robot it knows of.
+
+    known_robots_rel(board, params) -> [(x, y)]       robot frame
+    guard_walk(motion, robots_rel, params, ball_rel) -> MotionRequest
+
+Walking into a robot is both the team's main cause of falls (in six 5v5 matches of 2 x 3
+min, 70 of the falls that did not happen during a get-up were within 0.4 m of another
+robot, a third of them of a teammate) and PLAYER_PUSHING (13 penalties: the referee calls
+the robot moving into the other at 0.1 m/s or more after 0.5 s of contact,
+gamecontroller/judges/pushing.py). The walk's own avoidance (behaviours/skills/walk.py)
+only pushes sideways and keeps the forward speed, so it still closes on a robot ahead.
+
+The guard works on the walk command (robot frame, m/s): for every known robot nearer than
+`guard_slow_distance`, the part of the command towards it is capped at the walk's top
+speed scaled from 1 at `guard_slow_distance` down to 0 at `guard_stop_distance`, and a
+robot held back steps sideways round it (`guard_sidestep`, to the side the command already
+leans to). Motion away from or across a robot is left alone, so a robot can always back
+off. A striker at the ball may come closer to a robot beyond the ball
+(`guard_ball_stop_distance`): the ball lies between them, so it can still reach it.
+
+Known robots: the robot filter's tracks younger than `guard_track_age`, and teammates'
+reported positions younger than `guard_mate_age` that no track already explains (the
+filter sees only what the camera sees; a teammate beside or behind is known from its
+messages). Plain floats, no numpy.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from behaviours.team.params import TeamParams
+from robots.motion.request import MotionRequest
+from robots.representations import Blackboard
+
+Point = tuple[float, float]
+_TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
+_SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
+
+
+def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
+    """The robots this one knows of, robot frame (m)."""
+    p = params
+    est = board.estimate
+    out = [t.rel for t in est.robots if t.age <= p.guard_track_age]
+    pose = est.pose.pose_team
+    if pose is None:
+        return out
+    x, y, th = pose
+    c, s = math.cos(th), math.sin(th)
+    tracks = list(out)
+    for mate in board.teammates.values():
+        if board.sim_time - mate.received_time > p.guard_mate_age or mate.message.penalized:
+            continue
+        mx, my = mate.message.pose_team[0] - x, mate.message.pose_team[1] - y
+        rel = (c * mx + s * my, -s * mx + c * my)
+        if all(math.dist(rel, t) > _SAME_ROBOT for t in tracks):
+            out.append(rel)
+    return out
+
+
+def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamParams,
+               ball_rel: Point | None = None) -> MotionRequest:
+    """`motion` with its walk towards nearby robots capped (see the module docstring);
+    any other motion kind unchanged."""
+    if motion.kind != "walk" or motion.walk is None or not robots_rel:
+        return motion
+    p = params
+    forward, left, turn = motion.walk
+    want_f, want_l = forward, left
+    ball_d = math.hypot(*ball_rel) if ball_rel is not None else math.inf
+    held = False
+    for ox, oy in robots_rel:
+        d = math.hypot(ox, oy)
+        if d >= p.guard_slow_distance or d < 1e-6:
+            continue
+        ux, uy = ox / d, oy / d
+        stop = p.guard_stop_distance
+        if ball_d < p.guard_ball_reach and d > ball_d and \
+                ux * ball_rel[0] + uy * ball_rel[1] > 0.7 * ball_d:   # the ball lies towards it
+            stop = p.guard_ball_stop_distance
+        scale = max(0.0, min(1.0, (d - stop) / max(1e-6, p.guard_slow_distance - stop)))
+        closing = forward * ux + left * uy
+        allowed = _TOP_SPEED * scale
+        if closing > allowed:
+            forward -= (closing - allowed) * ux
+            left -= (closing - allowed) * uy
+            if d < p.guard_slow_distance and abs(math.atan2(oy, ox)) < math.radians(75.0):
+                # round it, on the side the wanted walk leans to
+                nx, ny = -uy, ux
+                side = 1.0 if want_f * nx + want_l * ny >= 0.0 else -1.0
+                forward += side * nx * p.guard_sidestep
+                left += side * ny * p.guard_sidestep
+                held = True
+    if not held and (forward, left) == (want_f, want_l):
+        return motion
+    return MotionRequest(kind="walk", walk=(forward, left, turn), speed=motion.speed)

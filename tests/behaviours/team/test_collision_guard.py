@@ -1,0 +1,104 @@
+"""The collision guard: no walking into a robot the field player knows of (robot filter,
+teammates' messages); backing off, passing beside and reaching a ball stay possible."""
+import math
+
+import pytest
+
+from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.field_player import FieldPlayer
+from behaviours.team.params import TeamParams
+from field.presets import preset
+from gamecontroller.wire import GameState
+from robots.comm.team_message import TeamMessage
+from robots.motion.request import MotionRequest
+from robots.representations import (BallModel, Blackboard, Estimate, PoseModel, RobotObstacle,
+                                    TeamBallModel, Teammate, GameInfo)
+
+P = TeamParams()
+
+
+def walk(f, l=0.0, t=0.0):
+    return MotionRequest(kind="walk", walk=(f, l, t), speed=1.0)
+
+
+def closing(motion, rel):
+    d = math.hypot(*rel)
+    return (motion.walk[0] * rel[0] + motion.walk[1] * rel[1]) / d
+
+
+def test_no_walking_into_a_robot_at_the_stop_distance():
+    out = guard_walk(walk(0.35), [(P.guard_stop_distance - 0.02, 0.0)], P)
+    assert closing(out, (1.0, 0.0)) <= 1e-9
+    assert abs(out.walk[1]) > 0.05                 # steps round it
+
+
+def test_slows_in_between_and_leaves_far_robots_alone():
+    mid = (P.guard_stop_distance + P.guard_slow_distance) / 2.0
+    slowed = guard_walk(walk(0.35), [(mid, 0.0)], P)
+    assert 0.0 < closing(slowed, (1.0, 0.0)) < 0.35 * 0.6
+    far = walk(0.35)
+    assert guard_walk(far, [(P.guard_slow_distance + 0.1, 0.0)], P) is far
+
+
+def test_backing_off_and_passing_beside_are_left_alone():
+    back = walk(-0.2)
+    assert guard_walk(back, [(0.3, 0.0)], P) is back
+    beside = walk(0.3)
+    out = guard_walk(beside, [(0.0, 0.35)], P)       # a robot level with it, to the left
+    assert out.walk[0] == pytest.approx(0.3) and out.walk[1] <= 1e-9
+
+
+def test_steps_round_on_the_side_the_walk_leans_to():
+    out = guard_walk(walk(0.3, -0.1), [(0.4, 0.02)], P)
+    assert out.walk[1] < 0.0
+
+
+def test_other_motions_pass_through():
+    kick = MotionRequest(kind="kick", kick_foot="left")
+    assert guard_walk(kick, [(0.2, 0.0)], P) is kick
+
+
+def test_a_striker_at_the_ball_may_close_in_on_a_robot_beyond_it():
+    robot, ball = (0.40, 0.0), (0.18, 0.0)
+    at_ball = guard_walk(walk(0.2), [robot], P, ball_rel=ball)
+    assert closing(at_ball, robot) > 0.0
+    no_ball = guard_walk(walk(0.2), [robot], P)
+    assert closing(no_ball, robot) <= 1e-9
+
+
+def _board(pose, tracks=(), mates=(), now=10.0):
+    b = Blackboard(2, 7)
+    b.sim_time = now
+    b.estimate = Estimate(pose=PoseModel(pose_team=pose, std=(0.1, 0.1, 0.1), is_lost=False),
+                          robots=tuple(tracks), ball=BallModel(), team_ball=TeamBallModel())
+    b.game = GameInfo(state=GameState.PLAYING)
+    for number, xy, received in mates:
+        msg = TeamMessage(player_number=number, team_number=7, pose_team=(xy[0], xy[1], 0.0),
+                          ball_team=(0.0, 0.0), sim_time=received)
+        b.teammates[number] = Teammate(msg, received)
+    return b
+
+
+def test_known_robots_are_tracks_and_fresh_teammates_no_track_explains():
+    b = _board((1.0, 0.0, math.pi / 2),
+               tracks=[RobotObstacle(rel=(0.5, 0.0), side="team", age=0.1),
+                       RobotObstacle(rel=(2.0, 0.0), side="opponent", age=3.0)],      # too old
+               mates=[(3, (1.0, 0.55), 9.5),      # the track at 0.5 m ahead: the same robot
+                      (4, (0.0, 0.0), 9.8),       # 1 m to its left, not seen
+                      (5, (3.0, 3.0), 5.0)])      # message too old
+    rel = known_robots_rel(b, P)
+    assert len(rel) == 2
+    assert rel[0] == (0.5, 0.0)
+    assert rel[1] == pytest.approx((0.0, 1.0), abs=1e-9)
+
+
+def test_field_player_does_not_walk_into_a_teammate_on_its_way():
+    fp = FieldPlayer(2, rules=preset("current"))
+    # the striker walks to the ball at (1, 0); a teammate (heard 0.2 s ago) stands 0.35 m ahead
+    b = _board((0.0, 0.0, 0.0), mates=[(3, (0.35, 0.0), 9.8)])
+    b.estimate = Estimate(pose=b.estimate.pose, robots=(),
+                          ball=BallModel(valid=True, seen=True, rel=(1.0, 0.0), team=(1.0, 0.0), age=0.0),
+                          team_ball=TeamBallModel(team=(1.0, 0.0), balls_visible_to_team=1))
+    out = fp.decide(b)
+    assert out.motion.kind == "walk"
+    assert out.motion.walk[0] <= 1e-9
