@@ -126,6 +126,8 @@ class FieldPlayer:
                           yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
                           reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
                           claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
+        if sub == "strike":
+            values["skill"] = getattr(self.skills, "last_strike_sub", "")
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(

@@ -70,4 +70,11 @@ class TeamParams:
     # --- field-player decisions (behaviours/team/field_player.py) -------------------------
     position_tolerance: float = field(default=0.15, metadata=_r(0.01, 1.0))  # m: arrived
     wing_clear_pressure: float = field(default=0.9, metadata=_r(0.0, 5.0))   # m: opponent this near the ball in the own half: clear to a wing
+    # striker (behaviours/team/striker_play.py): the dribble
+    dribble_patience: float = field(default=1.5, metadata=_r(0.0, 30.0))   # s aligning without a kick: dribble instead
+    dribble_pressure: float = field(default=0.7, metadata=_r(0.0, 5.0))    # m: an opponent this near the ball: dribble
+    dribble_reach: float = field(default=0.40, metadata=_r(0.1, 1.0))      # m: the ball at most this far ahead
+    dribble_width: float = field(default=0.10, metadata=_r(0.01, 0.5))     # m: ... and this far to the side
+    dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
+    dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

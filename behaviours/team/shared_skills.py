@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from behaviours.skills import head as head_skills
 from behaviours.skills.search import search_for_ball
-from behaviours.skills.striker import striker
 from behaviours.skills.walk import walk_to_point
 from behaviours.team.params import TeamParams
+from behaviours.team.striker_play import TeamStriker
 from robots.motion.request import MotionRequest
 from robots.representations import Blackboard, HeadRequest
 
@@ -15,6 +15,8 @@ from robots.representations import Blackboard, HeadRequest
 class SharedSkills:
     def __init__(self, params: TeamParams = TeamParams()) -> None:
         self.params = params
+        self.striker = TeamStriker(params)
+        self.last_strike_sub = ""        # the striker's sub-state, for the debug stream
 
     def walk_to_point(self, board: Blackboard, target_team, urgency: float = 1.0,
                       keep_facing: bool = False, use_avoidance: bool = True) -> MotionRequest:
@@ -28,7 +30,8 @@ class SharedSkills:
                              keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
 
     def strike(self, board: Blackboard, target_team) -> MotionRequest:
-        return striker(board, tuple(target_team)).motion
+        motion, self.last_strike_sub = self.striker.strike(board, target_team)
+        return motion
 
     def search(self, board: Blackboard) -> MotionRequest:
         return search_for_ball(board, board.estimate.team_ball.team)

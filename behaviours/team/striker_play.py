@@ -1,0 +1,82 @@
+"""The field player's striker: the shared Striker skill (behaviours/skills/striker.py:
+approach from behind on the line to the target, align, kick with the foot on the ball's
+side) with the field player's kick window, plus a dribble.
+
+    TeamStriker(params).strike(board, target_team) -> (MotionRequest, sub_state)
+
+Why a dribble: in six 5v5 matches of 2 x 3 min the strikers spent 28 % of their striking
+time within 0.35 m of the ball, mostly stepping to line the ball up in the kick window
+(about 19 kicks a match for ten robots), half of that with no opponent within 0.5 m. A
+robot behind the ball and facing the target walks it forward instead of waiting for the
+window when an opponent is near the ball (a kick would come too late) or when it has been
+aligning for `dribble_patience` s: the issue's "dribble when an opponent is close or no
+kick is lined up". It steers the ball with small sidesteps and turns towards the target.
+
+The kick window is the shared skill's, widened a little (`kick_x_tolerance`,
+`kick_y_tolerance`: a noisy ball estimate otherwise hops in and out of it) with a
+stronger aligning gain (small commands barely move the walk).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from behaviours.skills.geometry import clamp, wrap_angle
+from behaviours.skills.striker import STRIKER, StrikerParams, striker
+from behaviours.team.params import TeamParams
+from robots.motion.request import MotionRequest
+from robots.representations import Blackboard
+
+FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x_tolerance=0.06, kick_y_tolerance=0.05, align_gain=2.0)
+
+
+class TeamStriker:
+    def __init__(self, params: TeamParams = TeamParams(), striker_params: StrikerParams = FIELD_STRIKER) -> None:
+        self.params = params
+        self.striker_params = striker_params
+        self._align_since: float | None = None
+
+    def strike(self, board: Blackboard, target_team) -> tuple[MotionRequest, str]:
+        p = self.params
+        now = board.sim_time
+        action = striker(board, tuple(target_team), self.striker_params)
+        if action.sub_state != "align":
+            self._align_since = None
+        elif self._align_since is None:
+            self._align_since = now
+        if action.sub_state not in ("align", "approach"):
+            return action.motion, action.sub_state
+        dribble = self._dribble(board, target_team)
+        if dribble is None:
+            return action.motion, action.sub_state
+        pressed = self._opponent_near_ball(board)
+        waited = self._align_since is not None and now - self._align_since >= p.dribble_patience
+        if pressed or waited:
+            return dribble, "dribble"
+        return action.motion, action.sub_state
+
+    def _dribble(self, board: Blackboard, target_team) -> MotionRequest | None:
+        """The walk that pushes the ball towards the target, or None when the robot is not
+        behind the ball facing the target with the ball in front of its feet."""
+        p = self.params
+        est = board.estimate
+        pose, ball = est.pose.pose_team, est.ball
+        if pose is None or not ball.valid or ball.rel is None or ball.team is None or ball.age > 0.5:
+            return None
+        bx, by = ball.rel
+        kick_heading = math.atan2(target_team[1] - ball.team[1], target_team[0] - ball.team[0])
+        heading_error = wrap_angle(kick_heading - pose[2])
+        if not (0.05 < bx < p.dribble_reach and abs(by) < p.dribble_width
+                and abs(heading_error) < p.dribble_heading):
+            return None
+        forward = p.dribble_speed if abs(heading_error) < 0.5 * p.dribble_heading else 0.5 * p.dribble_speed
+        return MotionRequest(kind="walk", walk=(forward, clamp(1.5 * by, 0.12), clamp(1.5 * heading_error, 1.0)),
+                             speed=1.0)
+
+    def _opponent_near_ball(self, board: Blackboard) -> bool:
+        ball = board.estimate.ball
+        if ball.rel is None:
+            return False
+        return any(t.side == "opponent" and t.age <= 1.0
+                   and math.dist(t.rel, ball.rel) < self.params.dribble_pressure
+                   for t in board.estimate.robots)

@@ -1,0 +1,53 @@
+"""The field player's striker: the shared skill's kick, and the dribble when pressed or
+when lining up takes too long."""
+import math
+
+from behaviours.team.params import TeamParams
+from behaviours.team.striker_play import TeamStriker
+from robots.representations import BallModel, Blackboard, Estimate, PoseModel, RobotObstacle, TeamBallModel
+
+GOAL = (4.5, 0.0)
+
+
+def board(pose, ball_rel, now=10.0, robots=()):
+    b = Blackboard(2, 7)
+    b.sim_time = now
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    team = (pose[0] + c * ball_rel[0] - s * ball_rel[1], pose[1] + s * ball_rel[0] + c * ball_rel[1])
+    b.estimate = Estimate(pose=PoseModel(pose_team=pose, std=(0.1, 0.1, 0.1), is_lost=False),
+                          ball=BallModel(valid=True, seen=True, rel=ball_rel, team=team, age=0.0),
+                          team_ball=TeamBallModel(team=team, balls_visible_to_team=1), robots=tuple(robots))
+    return b
+
+
+def test_kicks_with_the_foot_on_the_balls_side_when_lined_up():
+    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.17, 0.05)), GOAL)
+    assert (motion.kind, motion.kick_foot, sub) == ("kick", "left", "kick")
+    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.17, -0.05)), GOAL)
+    assert (motion.kind, motion.kick_foot) == ("kick", "right")
+
+
+def test_dribbles_at_once_when_an_opponent_is_near_the_ball():
+    opp = RobotObstacle(rel=(0.75, 0.1), side="opponent", age=0.1)
+    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.30, 0.02), robots=[opp]), GOAL)
+    assert sub == "dribble" and motion.kind == "walk"
+    assert motion.walk[0] >= 0.2                      # walks the ball forward
+
+
+def test_dribbles_after_aligning_for_the_patience():
+    s = TeamStriker()
+    p = TeamParams()
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.30, 0.02), now=10.0), GOAL)
+    assert sub == "align"
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.30, 0.02), now=10.0 + p.dribble_patience / 2), GOAL)
+    assert sub == "align"
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.30, 0.02), now=10.0 + p.dribble_patience + 0.05), GOAL)
+    assert sub == "dribble" and motion.walk[0] > 0.1
+
+
+def test_no_dribble_facing_away_from_the_target_or_with_the_ball_beside():
+    opp = RobotObstacle(rel=(0.6, 0.0), side="opponent", age=0.1)
+    _, sub = TeamStriker().strike(board((0.0, 0.0, math.pi), (0.30, 0.0), robots=[opp]), GOAL)
+    assert sub != "dribble"                            # it would push the ball to its own goal
+    _, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.20, 0.25), robots=[opp]), GOAL)
+    assert sub != "dribble"
