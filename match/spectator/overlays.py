@@ -221,9 +221,24 @@ class Overlays:
 
 
 def role_label(number: int, debug) -> str:
-    """"3 goalie · Dive/DiveLeft · track_ball": jersey, role, state (sub-state), head action."""
+    """"3 goalie · Dive/DiveLeft · track_ball": jersey, role, state (sub-state), head action;
+    a field player's striker claim (the team behaviour's `claims` decision value) follows the
+    role: "2 striker [claims] · ...", and one that does not claim names the striker it
+    believes in: "4 supporter [striker 2] · ..." (two claims at once show as two [claims])."""
     state = debug.behaviour_state or "?"
     if debug.sub_state:
         state = f"{state}/{debug.sub_state}"
-    text = f"{number} {debug.role or '?'} · {state}"
+    text = f"{number} {debug.role or '?'}{claim_tag(number, debug.decision)} · {state}"
     return f"{text} · {debug.head_action}" if debug.head_action else text
+
+
+def claim_tag(number: int, decision: dict) -> str:
+    """" [claims]", " [striker N]" or "" (no claim values: the goalie, other behaviours)."""
+    if not decision or "claims" not in decision:
+        return ""
+    if decision.get("claims"):
+        return " [claims]"
+    striker = decision.get("striker")
+    if isinstance(striker, int) and striker > 0 and striker != number:
+        return f" [striker {striker}]"
+    return ""
