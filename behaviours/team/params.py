@@ -43,7 +43,7 @@ class TeamParams:
     role_x_margin: float = field(default=0.6, metadata=_r(0.0, 5.0))      # m: a defender stays defender unless this much further back
 
     # --- positions (behaviours/team/positions.py) ----------------------------------------
-    pitch_margin: float = field(default=0.25, metadata=_r(0.0, 1.0))      # m inside the field lines
+    pitch_margin: float = field(default=0.35, metadata=_r(0.0, 1.0))      # m inside the field lines: a robot falling (0.5 m tall) near a line gets up inside it
     goal_area_margin: float = field(default=0.30, metadata=_r(0.0, 1.0))  # m outside the own goal area (the referee counts a foot 0.08 m out)
     supporter_back: float = field(default=1.2, metadata=_r(0.0, 4.0))     # m behind the striker (toward the own goal)
     supporter_side: float = field(default=1.0, metadata=_r(0.0, 4.0))     # m beside it
