@@ -21,6 +21,13 @@ def place_for_second_half(ref: Referee) -> None:
         x, y, theta = ref.start_poses[key]
         ref.place_robot(key, (-x, -y, math.remainder(theta + math.pi, 2 * math.pi)),
                         "half-time: placed by its team in its new half")
+    # a robot removed in the first half re-enters on the touch line of its new half: its
+    # removal spot, taken in the old own half, goes through the centre spot too
+    for key in sorted(ref.robots):
+        track = ref.track(key)
+        if track.removal_spot is not None:
+            x, y, theta = track.removal_spot
+            track.removal_spot = (-x, -y, math.remainder(theta + math.pi, 2 * math.pi))
 
 
 def set_up_penalty_shot(ref: Referee, kicking: int) -> None:

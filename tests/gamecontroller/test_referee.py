@@ -414,3 +414,18 @@ def test_penalty_shootout_set_up_goal_and_shot_over():
     assert m.game.state == State.FINISHED and m.game.teams[1].score == 0
     p = last_packet(m)
     assert p.game_phase.name == "PENALTYSHOOT" and p.team(1).penalty_shot == 1
+
+
+def test_a_robot_penalized_over_half_time_returns_on_its_new_halfs_touch_line():
+    m = two_teams(ScriptedMatch(overrides={"half_duration": 15.0}))
+    m.to_playing()
+    m.run(10.0)
+    m.robots["1/3"].pose = (1.5, 3.65, 1.57)       # away leaves the field in its own (+x) half
+    m.tick()
+    assert m.game.teams[1].player(3).penalty == Penalty.LEAVING_THE_FIELD
+    m.run_until(lambda: m.game.phase == Phase.SECOND_HALF and m.game.state == State.READY)
+    assert m.game.teams[1].player(3).penalty == Penalty.NONE
+    last = m.placements_of("1/3")[-1]
+    # the away team defends -x now: on the touch line of that half (not of its first one)
+    assert last.pose_field[0] == pytest.approx(-(4.5 - 1.3))
+    assert abs(last.pose_field[1]) == pytest.approx(3.0)
