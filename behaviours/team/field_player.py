@@ -194,6 +194,8 @@ class FieldPlayer:
             sub, intention = "support", "walk"
         others = [m.pose_xy for m in mates]
         spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
+        if ball is not None and keep_out == 0.0:
+            spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
         goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
         if keep_out > 0.0 and ball is not None:
             kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)

@@ -54,6 +54,7 @@ class TeamParams:
     set_play_extra_distance: float = field(default=0.35, metadata=_r(0.0, 2.0))  # m beyond set_play_defender_distance
     penalty_kick_clearance: float = field(default=1.0, metadata=_r(0.3, 4.0))  # m behind the mark for the others
     obstacle_clearance: float = field(default=0.45, metadata=_r(0.1, 2.0))  # m between robot centres on a path
+    ball_clearance: float = field(default=0.8, metadata=_r(0.0, 3.0))     # m a defender's or supporter's open-play target keeps from the ball
     teammate_spacing: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m a position target keeps from teammates
 
     # --- collision guard (behaviours/team/collision_guard.py) ---------------------------

@@ -172,6 +172,24 @@ def keep_away_from_ball(target: Point, ball: Point, dims: FieldDims, params: Tea
     return best
 
 
+def off_the_ball(target: Point, ball: Point, dims: FieldDims, params: TeamParams) -> Point:
+    """A defender's or supporter's `target` in open play, kept `ball_clearance` from the
+    ball so it is not in the striker's way: pushed out along the line from the ball, but a
+    target in front of the ball (towards the opponent goal, where the striker kicks) goes
+    beside the ball instead. Near the own goal the defender's post (at least
+    `defender_min_distance` from the goal) would otherwise be at the ball: in a 5v5 match
+    two defenders stood in front of it for 40 s and the striker could not kick."""
+    clearance = params.ball_clearance
+    dx, dy = target[0] - ball[0], target[1] - ball[1]
+    d = math.hypot(dx, dy)
+    if d >= clearance:
+        return legal_target(target, dims, params)
+    if d < 1e-6 or dx > 0.3 * d:
+        side = math.copysign(1.0, dy) if abs(dy) > 1e-6 else -math.copysign(1.0, ball[1] or 1.0)
+        target = (ball[0] - 0.2 * clearance, ball[1] + side * clearance)
+    return keep_away_from_ball(target, ball, dims, params, clearance)
+
+
 def set_play_wall_position(ball: Point, dims: FieldDims, params: TeamParams,
                            distance: float) -> Pose:
     """The defending team's nearest player in an opponent's set play: between the ball and

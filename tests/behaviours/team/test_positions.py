@@ -146,3 +146,16 @@ def test_spread_from_teammates():
     p = pos.spread_from((1.0, 0.0), [(1.2, 0.0)], 0.8)
     assert p == pytest.approx((0.4, 0.0))
     assert pos.spread_from((3.0, 0.0), [(1.2, 0.0)], 0.8) == (3.0, 0.0)
+
+
+def test_off_the_ball_keeps_defenders_and_supporters_out_of_the_strikers_way():
+    dims = preset("current").field
+    ball = (-3.4, 0.6)                                   # near the own goal
+    post = pos.defender_position(ball, dims, P, 0, 2)
+    spot = pos.off_the_ball(post[:2], ball, dims, P)
+    assert math.dist(spot, ball) >= P.ball_clearance - 1e-9
+    assert spot[0] <= ball[0] + 1e-9 or abs(spot[1] - ball[1]) >= 0.5 * P.ball_clearance  # not in front of it
+    in_front = pos.off_the_ball((ball[0] + 0.3, ball[1]), ball, dims, P)
+    assert in_front[0] < ball[0] + 0.1 and math.dist(in_front, ball) >= P.ball_clearance - 1e-9
+    far = (0.0, 0.0)
+    assert pos.off_the_ball(far, ball, dims, P) == pos.legal_target(far, dims, P)
