@@ -34,6 +34,7 @@ from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
+from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
@@ -101,6 +102,10 @@ class FieldPlayer:
             alloc = None
             role = R.NONE if penalized else self._ready_role(mates)
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        if motion.kind == "walk" and state in (GameState.READY, GameState.PLAYING):
+            # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
+            motion = guard_walk(motion, known_robots_rel(board, p), p,
+                                ball_rel=est.ball.rel if ball_seen else None)
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
@@ -121,6 +126,8 @@ class FieldPlayer:
                           yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
                           reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
                           claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
+        if sub == "strike":
+            values["skill"] = getattr(self.skills, "last_strike_sub", "")
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(
@@ -187,6 +194,8 @@ class FieldPlayer:
             sub, intention = "support", "walk"
         others = [m.pose_xy for m in mates]
         spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
+        if ball is not None and keep_out == 0.0:
+            spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
         goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
         if keep_out > 0.0 and ball is not None:
             kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)

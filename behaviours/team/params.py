@@ -43,7 +43,7 @@ class TeamParams:
     role_x_margin: float = field(default=0.6, metadata=_r(0.0, 5.0))      # m: a defender stays defender unless this much further back
 
     # --- positions (behaviours/team/positions.py) ----------------------------------------
-    pitch_margin: float = field(default=0.25, metadata=_r(0.0, 1.0))      # m inside the field lines
+    pitch_margin: float = field(default=0.35, metadata=_r(0.0, 1.0))      # m inside the field lines: a robot falling (0.5 m tall) near a line gets up inside it
     goal_area_margin: float = field(default=0.30, metadata=_r(0.0, 1.0))  # m outside the own goal area (the referee counts a foot 0.08 m out)
     supporter_back: float = field(default=1.2, metadata=_r(0.0, 4.0))     # m behind the striker (toward the own goal)
     supporter_side: float = field(default=1.0, metadata=_r(0.0, 4.0))     # m beside it
@@ -54,9 +54,28 @@ class TeamParams:
     set_play_extra_distance: float = field(default=0.35, metadata=_r(0.0, 2.0))  # m beyond set_play_defender_distance
     penalty_kick_clearance: float = field(default=1.0, metadata=_r(0.3, 4.0))  # m behind the mark for the others
     obstacle_clearance: float = field(default=0.45, metadata=_r(0.1, 2.0))  # m between robot centres on a path
+    ball_clearance: float = field(default=0.8, metadata=_r(0.0, 3.0))     # m a defender's or supporter's open-play target keeps from the ball
     teammate_spacing: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m a position target keeps from teammates
+
+    # --- collision guard (behaviours/team/collision_guard.py) ---------------------------
+    # the referee's pushing contacts were at 0.11-0.46 m between robot centres (six 5v5
+    # matches, median 0.27 m): the guard stops short of contact and slows from 0.8 m
+    guard_stop_distance: float = field(default=0.42, metadata=_r(0.0, 2.0))   # m: no walking towards a robot this near
+    guard_slow_distance: float = field(default=0.80, metadata=_r(0.1, 3.0))   # m: walking towards a robot slows from here
+    guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
+    guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
+    guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from
+    guard_track_age: float = field(default=1.0, metadata=_r(0.0, 10.0))       # s: robot-filter tracks this young count
+    guard_mate_age: float = field(default=2.0, metadata=_r(0.0, 30.0))        # s: a teammate's reported position this young counts
 
     # --- field-player decisions (behaviours/team/field_player.py) -------------------------
     position_tolerance: float = field(default=0.15, metadata=_r(0.01, 1.0))  # m: arrived
     wing_clear_pressure: float = field(default=0.9, metadata=_r(0.0, 5.0))   # m: opponent this near the ball in the own half: clear to a wing
+    # striker (behaviours/team/striker_play.py): the dribble
+    dribble_patience: float = field(default=1.5, metadata=_r(0.0, 30.0))   # s aligning without a kick: dribble instead
+    dribble_pressure: float = field(default=0.7, metadata=_r(0.0, 5.0))    # m: an opponent this near the ball: dribble
+    dribble_reach: float = field(default=0.40, metadata=_r(0.1, 1.0))      # m: the ball at most this far ahead
+    dribble_width: float = field(default=0.10, metadata=_r(0.01, 0.5))     # m: ... and this far to the side
+    dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
+    dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it
