@@ -29,6 +29,7 @@ from match.zenoh_session import config as session_config
 from robots.interface import CONTROL_DT, FrameError, camera_phase, decode_sensor_frame
 from robots.comm.send_policy import FixedIntervalPolicy, SendPolicyParams, TeamSendPolicy
 from robots.runtime import RobotRuntime
+from robots.stage_timer import StageTimer
 
 DEBUG_EVERY_TICKS = 10       # robot/<team>/<n>/debug at 10 Hz (docs/architecture.md, key space)
 DEFAULT_IDLE_TIMEOUT = 60.0  # s without input after the first frame: the match is gone
@@ -54,20 +55,20 @@ def build_behaviour(args: argparse.Namespace):
     return registry.build(args.behaviour, context)
 
 
-def build_runtime(args: argparse.Namespace) -> RobotRuntime:
+def build_runtime(args: argparse.Namespace, timer: StageTimer | None = None) -> RobotRuntime:
     """The robot's stages: the sensing pipeline, the behaviour, the motion engine
-    (`--stack stand`: a fall flag and standing only, to measure the machinery)."""
+    (`--stack stand`: a fall flag and standing only, to measure the machinery); `timer`
+    times them (robots/stage_timer.py), None: not timed."""
     policy = team_send_policy(args.number, args.players, args.team_message_interval,
                               None if args.budget < 0 else args.budget, args.game_time)
     behaviour = build_behaviour(args)
     if args.stack == "stand":
-        from robots.runtime_stages import GravitySensing, StandMotion
+        from robots.stand_stack import GravitySensing, StandMotion
         return RobotRuntime(player_number=args.number, team_number=args.team_number,
                             sensing=GravitySensing(), behaviour=behaviour, motion=StandMotion(),
-                            send_policy=policy, teammate_timeout=args.teammate_timeout)
+                            send_policy=policy, teammate_timeout=args.teammate_timeout, timer=timer)
     from field.formations import kickoff_position_team
     from robots.motion.engine import MotionEngine
-    from robots.runtime_stages import EngineMotion
     from robots.sensing.pipeline import SensingPipeline
     rules = rule_preset(args.preset)
     # the team knows where it put its robots: the kick-off formation (team frame)
@@ -75,11 +76,11 @@ def build_runtime(args: argparse.Namespace) -> RobotRuntime:
     if args.start_pose:
         start = tuple(float(v) for v in args.start_pose.split(","))
     sensing = SensingPipeline(rules.field, own_team=args.team, seed=robot_seed(args.seed, args.team, args.number),
-                              initial_poses=[start])
+                              initial_poses=[start], timer=timer)
     return RobotRuntime(player_number=args.number, team_number=args.team_number, sensing=sensing,
-                        behaviour=behaviour, motion=EngineMotion(MotionEngine()), send_policy=policy,
+                        behaviour=behaviour, motion=MotionEngine(), send_policy=policy,
                         camera_phase=camera_phase(args.team, args.number),
-                        teammate_timeout=args.teammate_timeout)
+                        teammate_timeout=args.teammate_timeout, timer=timer)
 
 
 def robot_seed(match_seed: int, team: int, number: int) -> int:
@@ -150,12 +151,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 
 def run(args: argparse.Namespace) -> int:
-    runtime = build_runtime(args)
-    clock = None
-    if args.stage_times:
-        from robots.stage_clock import StageClock
-        clock = StageClock()
-        clock.wrap_runtime(runtime)
+    timer = StageTimer() if args.stage_times else None
+    runtime = build_runtime(args, timer)
     keys = Keys(args.match_id)
     session = zenoh.open(session_config(connect=[args.connect]))
     prefix = keys.robot(args.team, args.number)
@@ -193,7 +190,7 @@ def run(args: argparse.Namespace) -> int:
         sub.undeclare()
         del input_keys
         session.close()
-        _summary(args, runtime.counters.ticks, loop.step_cpu, clock)
+        _summary(args, runtime.counters.ticks, loop.step_cpu, timer)
 
 
 class RobotLoop:
@@ -261,7 +258,7 @@ class RobotLoop:
             self.debug.put(debug_message(self.runtime, self.args.team, sensor.sim_time))
 
 
-def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) -> None:
+def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, timer: StageTimer | None = None) -> None:
     """One JSON line on how much CPU this robot used: the pipeline against the process."""
     import json
     import resource
@@ -270,7 +267,7 @@ def _summary(args: argparse.Namespace, ticks: int, step_cpu: float, clock=None) 
     print(json.dumps({"robot": f"{args.team}/{args.number}", "ticks": ticks,
                       "step_cpu_ms_per_tick": round(step_cpu * per_tick, 4),
                       "process_cpu_ms_per_tick": round((usage.ru_utime + usage.ru_stime) * per_tick, 4),
-                      **({"stages": clock.table(ticks)} if clock is not None else {})}),
+                      **({"stages": timer.table(ticks)} if timer is not None else {})}),
           flush=True)
 
 

@@ -45,6 +45,7 @@ from robots.representations import (
     StateChange,
     Teammate,
 )
+from robots.stage_timer import StageTimer
 
 GC_RETURN_EVERY_TICKS = 50      # 2 Hz (SPL: robots answer the GameController at 2 Hz)
 MAX_PENDING_CHANGES = 1000      # state changes kept until the debug stream takes them
@@ -89,10 +90,11 @@ class RobotRuntime:
     def __init__(self, player_number: int, team_number: int, sensing: SensingStage,
                  behaviour: Behaviour, motion: MotionStage,
                  send_policy: SendPolicy | None = None, camera_phase: int = 0,
-                 teammate_timeout: float = 5.0):
+                 teammate_timeout: float = 5.0, timer: StageTimer | None = None):
         """`camera_phase`: the tick phase of this robot's camera frames
         (robots.interface.camera_phase), on which the behaviour runs; `teammate_timeout`:
-        s after which a silent teammate counts as absent."""
+        s after which a silent teammate counts as absent; `timer`: times the stages
+        (sensing_total, behaviour, motion; robots/stage_timer.py), None: not timed."""
         self.sensing = sensing
         self.behaviour = behaviour
         self.motion = motion
@@ -107,6 +109,7 @@ class RobotRuntime:
         self._seq = 0
         self._fallen = False
         self.camera_phase = camera_phase
+        self.timer = timer
 
     def step(self, sensor: SensorFrame, team_in: list[bytes], gc_packet: bytes | None
              ) -> tuple[ActuatorFrame, list[bytes], bytes | None]:
@@ -117,7 +120,11 @@ class RobotRuntime:
             self._read_gc(gc_packet)
         for data in team_in:
             self._read_team(data)
+        timer = self.timer
+        t = timer.start() if timer is not None else 0.0
         board.estimate = estimate = self.sensing.step(sensor, self._odometry, CONTROL_DT)
+        if timer is not None:
+            timer.stop("sensing_total", t)
         if estimate.fallen != self._fallen:
             self._fallen = estimate.fallen
             self._event("fallen" if estimate.fallen else "got_up")
@@ -128,7 +135,10 @@ class RobotRuntime:
         game = board.game
         if self.send_policy.step(board.sim_time, game, snapshot(output.intent, estimate, game), output.intent.urgent):
             team_out.append(self._team_message(sensor))
+        t = timer.start() if timer is not None else 0.0
         out = self.motion.step(output.motion, sensor, estimate.body, CONTROL_DT)
+        if timer is not None:
+            timer.stop("motion", t)
         self._odometry = out.odometry_delta
         board.active_motion = out.active_motion
         # copies: the head angles go in, and a stage may hand over the same lists every tick
@@ -146,7 +156,11 @@ class RobotRuntime:
     # ---- the behaviour ------------------------------------------------------------
     def _decide(self) -> None:
         old = self.output.decision          # Decision() before the first call
+        timer = self.timer
+        t = timer.start() if timer is not None else 0.0
         self.output = self.behaviour.decide(self.board)
+        if timer is not None:
+            timer.stop("behaviour", t)
         self.counters.decisions += 1
         if self.output.decision is not old:
             self._record_changes(old, self.output.decision)

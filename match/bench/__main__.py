@@ -1,7 +1,8 @@
 """`python -m match.bench NAME [options]`: the project's benchmarks, each printing JSON.
 
 Each benchmark is a module match/bench/<NAME>.py with `main(argv) -> int`; `python -m
-match.bench NAME --help` gives its options. Modules whose name starts with `_` are helpers."""
+match.bench NAME --help` gives its options. Modules without a `main` are helpers of the
+benchmarks and tests (synthetic IMU trajectories and percepts)."""
 from __future__ import annotations
 
 import ast
@@ -20,8 +21,9 @@ def benchmarks() -> dict[str, str]:
     for m in sorted(pkgutil.iter_modules(bench.__path__), key=lambda m: m.name):
         if m.name.startswith("_"):
             continue
-        doc = ast.get_docstring(ast.parse(Path(bench.__path__[0], f"{m.name}.py").read_text())) or ""
-        out[m.name] = summary(doc)
+        tree = ast.parse(Path(bench.__path__[0], f"{m.name}.py").read_text())
+        if any(isinstance(node, ast.FunctionDef) and node.name == "main" for node in tree.body):
+            out[m.name] = summary(ast.get_docstring(tree) or "")
     return out
 
 

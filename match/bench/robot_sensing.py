@@ -16,7 +16,7 @@ match.bench robot_sensing [--json] [--seconds S] [--seed N] [--trials N] [--part
   tick against filterpy's, and the 5v5 RTF effect estimated from it.
 - Team ball: error of the fused team ball against the true ball with 0, 30 and 60 %
   packet loss (synthetic teammates and ball, team messages at 1 Hz).
-- Localisation on synthetic percepts from the field map (robots.sensing.percept_synthetic)
+- Localisation on synthetic percepts from the field map (match.bench.percept_synthetic)
   along a walk around the pitch with 10 % odometry error: position and heading error
   median / 95th percentile, fraction of time lost; and the same walk with blind spells
   (solo_walk_blind_spells, issue 7): how often the estimate is the mirror pose.
@@ -35,6 +35,8 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from field.presets import preset
+from match.bench.imu_synthetic import circle_walk
+from match.bench.percept_synthetic import visible_ground_percepts
 from robots.interface import CONTROL_DT
 from robots.motion.request import MotionRequest
 from robots.sensing.body_state import support_cop_offset
@@ -44,10 +46,8 @@ from robots.sensing.imu_complementary import ComplementaryFilter, ComplementaryP
 from robots.sensing.imu_kalman import UNMEASURED_PARAMS, KalmanImuParams, PendulumKalman
 from robots.sensing.imu_noise import (ImuRecording, accelerometer_tilt, derive_noise,
                                       steady_state_gain)
-from robots.sensing.imu_synthetic import circle_walk
 from robots.sensing.localisation import Localisation
 from robots.sensing.orientation import body_rates_to_euler_rates
-from robots.sensing.percept_synthetic import visible_ground_percepts
 from robots.sensing.projection import LineObservation
 from robots.sensing.team_ball import BallReport, TeamBall
 

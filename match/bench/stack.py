@@ -14,7 +14,7 @@ import argparse
 import json
 import time
 
-from robots.stage_clock import StageClock
+from robots.stage_timer import StageTimer
 
 def _playing_packet(players: int) -> bytes:
     """A GameController packet for PLAYING, as the robots get it in a match after kick-off."""
@@ -54,19 +54,14 @@ def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool 
     from robots.interface import decode_sensor_frame, encode
     conf = mc.resolve({"match": {"id": "stack", "players": players, "seed": seed}})
     world = build_world(conf)
-    senses = RobotSenses(world, conf.seed)   # as the world server's full senses
-    clock = StageClock()
+    timer = StageTimer()
+    senses = RobotSenses(world, conf.seed, timer=timer)   # as the world server's full senses
     runtimes = {}
     for rid in world.robot_ids:
         args = parse_args(["--match-id", "stack", "--team", str(rid.team), "--number", str(rid.number),
                            "--connect", "tcp/127.0.0.1:0", "--seed", str(seed), "--players", str(players),
                            "--behaviour", behaviour])
-        rt = build_runtime(args)
-        clock.wrap_runtime(rt)
-        runtimes[rid] = rt
-    clock.wrap(senses.cameras, "percepts", "world.cameras")
-    for noise in senses.noise.values():
-        clock.wrap(noise, "apply", "world.sensor_noise")
+        runtimes[rid] = build_runtime(args, timer)
     robot_total = world_senses = physics = 0.0
     packet = _playing_packet(players) if state == "playing" else None
     evict = CacheEvictor(seed) if cold else None
@@ -88,7 +83,7 @@ def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool 
         world.step(actuators)
         physics += time.thread_time() - t0
     robot_ticks = ticks * len(runtimes)
-    stages = clock.table(robot_ticks)
+    stages = timer.table(robot_ticks)
     return {"players_per_team": players, "ticks": ticks, "state": state, "cold": cold,
             "robot_ms_per_tick": round(1000.0 * robot_total / robot_ticks, 4),
             "world_senses_ms_per_robot_tick": round(1000.0 * world_senses / robot_ticks, 4),

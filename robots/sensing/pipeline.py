@@ -35,6 +35,7 @@ from robots.sensing.localisation import Localisation, LocalisationEstimate, Loca
 from robots.sensing.projection import Projector
 from robots.sensing.robot_filter import RobotFilter, RobotFilterParams, RobotTrack
 from robots.sensing.team_ball import BallReport, TeamBall, TeamBallEstimate, TeamBallParams
+from robots.stage_timer import StageTimer
 
 
 @dataclass(frozen=True)
@@ -54,8 +55,11 @@ class SensingParams:
 class SensingPipeline:
     def __init__(self, dims: FieldDims, own_team: int, seed: int,
                  params: SensingParams = SensingParams(),
-                 initial_poses: list[tuple[float, float, float]] | None = None) -> None:
+                 initial_poses: list[tuple[float, float, float]] | None = None,
+                 timer: StageTimer | None = None) -> None:
+        """`timer` times each step below (robots/stage_timer.py); None: not timed."""
         self.params = params
+        self.timer = timer
         self.body_estimator = BodyStateEstimator(params.body)
         self.projector = Projector()
         self.ball_filter = BallFilter(params.ball)
@@ -119,13 +123,20 @@ class SensingPipeline:
 
     def step(self, sensor: SensorFrame, odometry_delta: tuple[float, float, float], dt: float) -> Estimate:
         self._now = sensor.sim_time
+        timer = self.timer
         v = (odometry_delta[0] / dt, odometry_delta[1] / dt, 0.0) if dt > 0 else None
+        t = timer.start() if timer is not None else 0.0
         body = self.body_estimator.step(sensor, dt, velocity_body=v)
+        if timer is not None:
+            timer.stop("body_state", t)
         self.body = body
         if self._was_fallen and not body.fallen:
             self.localisation.on_fall()
         self._was_fallen = body.fallen
+        t = timer.start() if timer is not None else 0.0
         self.localisation.predict(odometry_delta, dt)
+        if timer is not None:
+            timer.stop("localisation.predict", t)
         ox, oy, oth = self._odometry
         self._odometry = (ox + odometry_delta[0], oy + odometry_delta[1], oth + odometry_delta[2])
         self._camera_dt += dt
@@ -134,9 +145,15 @@ class SensingPipeline:
         return self._estimate(body)
 
     def _camera_frame(self, sensor: SensorFrame, body: BodyState) -> None:
-        p = self.params
+        p, timer = self.params, self.timer
+        t = timer.start() if timer is not None else 0.0
         cams = self.projector.camera_poses(sensor.joint_position, sensor.head_angles, body.roll, body.pitch)
+        if timer is not None:
+            timer.stop("projection.camera_poses", t)
+            t = timer.start()
         ground = self.projector.project_with(sensor.percepts, cams)
+        if timer is not None:
+            timer.stop("projection.project", t)
         height = float(cams[0][2, 3])
         unstable = (max(abs(body.roll_rate), abs(body.pitch_rate)) > p.unstable_torso_rate
                     or body.fallen)
@@ -152,20 +169,32 @@ class SensingPipeline:
         blur = p.blur_std_per_rad_s * omega
         ox, oy, oth = self._odometry
         odo = (float(ox), float(oy), float(oth))
+        t = timer.start() if timer is not None else 0.0
         self.ball = self.ball_filter.step(ground.balls, odo, self._camera_dt, camera_unstable=unstable,
                                           extra_angle_std=blur)
+        if timer is not None:
+            timer.stop("ball_filter", t)
         own = self._own_report()
         if own is not None:
             self.team_ball_fusion.receive(own)
+        t = timer.start() if timer is not None else 0.0
         self.team_ball = self.team_ball_fusion.step(self._now)
+        if timer is not None:
+            timer.stop("team_ball", t)
         seen = self.ball.age < 1e-9
         team_ball = None
         if self.team_ball.valid and set(self.team_ball.contributors) - {0}:
             team_ball = (self.team_ball.ball_team, self.team_ball.std)
         if not body.fallen:
+            t = timer.start() if timer is not None else 0.0
             self.pose = self.localisation.update(ground, self.ball.ball_rel if seen else None, team_ball,
                                                  extra_angle_std=blur)
+            if timer is not None:
+                timer.stop("localisation.update", t)
+        t = timer.start() if timer is not None else 0.0
         self.robots = self.robot_filter.step(ground.robots, odo, self._camera_dt)
+        if timer is not None:
+            timer.stop("robot_filter", t)
         self._fields = self._frame_fields()
         self._odometry = (0.0, 0.0, 0.0)
         self._camera_dt = 0.0

@@ -100,3 +100,24 @@ def test_the_session_reuses_several_receive_buffers():
     assert int(conf.get_json("transport/link/rx/buffer_size")) == RX_BUFFER_BYTES
     assert int(conf.get_json("transport/link/tx/batch_size")) * 4 <= RX_BUFFER_BYTES
     assert conf.get_json("mode") == '"client"'
+
+
+def test_stage_times_time_every_stage_of_the_full_stack_and_the_summary_prints_them(capsys):
+    """`--stage-times`: the full stack's stages (sensing steps, behaviour, motion) in the
+    summary line the robot prints at the end of a match."""
+    import json
+
+    from match.robot_process import _summary
+    from robots.interface import decode_sensor_frame
+    from robots.stage_timer import StageTimer
+    args = parse_args(["--match-id", "t", "--team", "0", "--number", "2", "--connect", "tcp/127.0.0.1:1",
+                       "--seed", "1", "--players", "3", "--stage-times"])
+    timer = StageTimer()
+    runtime = build_runtime(args, timer)
+    for tick in range(6):
+        runtime.step(decode_sensor_frame(_sensor(tick)), [], None)
+    _summary(args, runtime.counters.ticks, 0.0, timer)
+    stages = json.loads(capsys.readouterr().out)["stages"]
+    for label in ("body_state", "localisation.predict", "sensing_total", "motion"):
+        assert stages[label]["calls"] == 6
+    assert stages["behaviour"]["calls"] >= 1

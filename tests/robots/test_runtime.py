@@ -11,7 +11,8 @@ from robots.motion.engine import MotionEngine
 from robots.nao.poses import STAND
 from robots.comm.send_policy import FixedIntervalPolicy
 from robots.runtime import RobotRuntime
-from robots.runtime_stages import BodySensing, EngineMotion, StandMotion
+from robots.stand_stack import StandMotion
+from tests.helpers.body_sensing import BodySensing
 
 TEAM = 5
 
@@ -33,7 +34,7 @@ def _packet(state=wire.GameState.PLAYING, penalty=wire.Penalty.NONE, budget=1200
 def _runtime(motion=None, policy=None) -> RobotRuntime:
     policy = policy or FixedIntervalPolicy(0.1)
     return RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(),
-                        behaviour=SimpleBehaviour(players=3), motion=motion or EngineMotion(MotionEngine()),
+                        behaviour=SimpleBehaviour(players=3), motion=motion or MotionEngine(),
                         send_policy=policy)
 
 
@@ -97,7 +98,7 @@ def test_a_bad_gamecontroller_packet_keeps_the_last_state():
 
 
 def test_gravity_sensing_tells_standing_from_lying():
-    from robots.runtime_stages import GravitySensing
+    from robots.stand_stack import GravitySensing
     g = GravitySensing()
     assert not g.step(_sensor(0), (0.0, 0.0, 0.0), 0.01).fallen
     lying = SensorFrame(**{**{f: getattr(_sensor(0), f) for f in _sensor(0).__struct_fields__},
@@ -127,24 +128,24 @@ def test_camera_phases_spread_robots_and_the_behaviour_runs_on_its_own_camera_ti
     assert seen == [0, 2, 5, 8]   # the first tick, then every camera frame of phase 2
 
 
-def test_stage_clock_times_the_stages_a_runtime_has():
-    from robots.stage_clock import StageClock
-    rt = _runtime()
-    clock = StageClock()
-    clock.wrap_runtime(rt)
+def test_stage_timer_times_the_stages_a_runtime_has():
+    from robots.stage_timer import StageTimer
+    timer = StageTimer()
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(),
+                      behaviour=SimpleBehaviour(players=3), motion=MotionEngine(),
+                      send_policy=FixedIntervalPolicy(0.1), timer=timer)
     for k in range(9):
         rt.step(_sensor(k), [], None)
-    table = clock.table(ticks=9)
-    assert table["motion"]["calls"] == 9 and table["behaviour"]["calls"] == 3
+    table = timer.table(ticks=9)
+    assert table["motion"]["calls"] == table["sensing_total"]["calls"] == 9 and table["behaviour"]["calls"] == 3
     assert "localisation.update" not in table            # body sensing has no localisation
     assert all(row["ms_per_tick"] >= 0.0 and row["ms_per_call"] >= row["ms_per_tick"] for row in table.values())
 
 
-def test_engine_motion_passes_the_engines_output_as_python_floats():
-    """EngineMotion takes robots/motion/engine.py's output over as it is (it already holds
-    Python floats); any other engine's output is converted."""
+def test_the_motion_engine_answers_python_floats():
+    """robots/motion/engine.py's output goes on the wire as it is: Python floats."""
     from robots.motion.request import MotionRequest
-    motion = EngineMotion(MotionEngine())
+    motion = MotionEngine()
     walk = MotionRequest(kind="walk", walk=(0.2, 0.0, 0.3))
     for tick in range(60):     # the start-up interpolation to the stance, then walking
         out = motion.step(walk, _sensor(tick), None, 0.01)
@@ -153,16 +154,6 @@ def test_engine_motion_passes_the_engines_output_as_python_floats():
         assert len(out.odometry_delta) == 3 and all(type(v) is float for v in out.odometry_delta)
         assert isinstance(out.active_motion, str)
     assert out.active_motion == "walk"
-
-    class TupleEngine:   # an engine answering (targets, stiffnesses) as numpy-like values
-        odometry_delta = (1, 0, 0)
-        active_motion = "custom"
-
-        def step(self, request, sensor, body, dt):
-            return [0, 1], (1, 1)
-    out = EngineMotion(TupleEngine()).step(walk, _sensor(0), None, 0.01)
-    assert out.joint_target == [0.0, 1.0] and type(out.joint_target[0]) is float
-    assert out.odometry_delta == (1.0, 0.0, 0.0) and out.active_motion == "custom"
 
 
 def test_head_targets_never_change_a_motion_stages_own_lists():
@@ -222,7 +213,7 @@ def test_game_events_reach_the_behaviour_once_each_with_their_tick():
         ("penalized", 2, "NONE", "PLAYER_PUSHING"), ("unpenalized", 3, "PLAYER_PUSHING", "NONE")]
     lying = SensorFrame(**{**{f: getattr(_sensor(4), f) for f in _sensor(4).__struct_fields__},
                            "accelerometer": (9.81, 0.0, 0.3)})
-    from robots.runtime_stages import GravitySensing
+    from robots.stand_stack import GravitySensing
     b2 = _Scripted([BehaviourOutput()])
     rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=GravitySensing(), behaviour=b2, motion=StandMotion())
     rt.step(_sensor(0), [], None)

@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
+from match.bench.imu_synthetic import circle_walk
 from robots.sensing.gyro_calibration import GyroCalibrationParams, GyroCalibrator
-from robots.sensing.imu_synthetic import circle_walk
 
 BIAS = np.array([0.02, -0.015, 0.01])      # rad/s at t = 0
 DRIFT = np.array([3e-4, 2e-4, -2e-4])      # rad/s per s (match/bench/robot_sensing.py's drift)

@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from match.bench.imu_synthetic import circle_walk
 from robots.sensing.gyro_calibration import GyroCalibrationParams, GyroCalibrator
 from robots.sensing.imu_complementary import ComplementaryFilter, ComplementaryParams
 from robots.sensing.imu_kalman import KalmanImuParams, PendulumKalman
-from robots.sensing.imu_synthetic import circle_walk
 
 SETTLE = 200  # ticks (2 s) before errors count
 

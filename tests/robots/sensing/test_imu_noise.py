@@ -9,12 +9,12 @@ from dataclasses import fields
 import numpy as np
 import pytest
 
+from match.bench.robot_sensing import WorldImuNoise, WorldImuNoiseConfig, record_run
 from match.world.ids import RobotId
 from match.world.sensor_noise import SensorNoise, SensorNoiseConfig
 from robots.interface import CONTROL_DT
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import stance_harness
-from match.bench.robot_sensing import WorldImuNoise, WorldImuNoiseConfig, record_run
 from robots.sensing.imu_kalman import UNMEASURED_PARAMS, KalmanImuParams
 from robots.sensing.imu_noise import (allan_variance, derive_noise, steady_state_gain,
                                       white_equivalent_std)

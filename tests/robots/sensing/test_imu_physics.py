@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from robots.interface import CONTROL_DT
 from match.bench.robot_sensing import SCENARIOS, SETTLE, _errors, estimate_run, record_run
+from robots.interface import CONTROL_DT
 
 
 def _run(name: str, seconds: float, seed: int):

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from field.presets import preset
+from match.bench.percept_synthetic import visible_ground_percepts
+from match.bench.robot_sensing import BLIND_SPELL, solo_walk_blind_spells
 from robots.sensing.feature_likelihood import frame_observations, observation_costs
 from robots.sensing.field_features import field_features
-from match.bench.robot_sensing import BLIND_SPELL, solo_walk_blind_spells
 from robots.sensing.localisation import Localisation, LocalisationParams
-from robots.sensing.percept_synthetic import visible_ground_percepts
 from robots.sensing.projection import GroundPercepts, LineObservation, PostObservation
 
 DIMS = preset("current").field

@@ -8,9 +8,9 @@ import math
 import numpy as np
 
 from field.presets import preset
+from match.bench.percept_synthetic import visible_ground_percepts
 from robots.sensing.field_features import field_features
 from robots.sensing.localisation import Localisation
-from robots.sensing.percept_synthetic import visible_ground_percepts
 
 DIMS = preset("current").field
 FEATURES = field_features(DIMS)
