@@ -6,7 +6,7 @@ from hypothesis import given, settings, strategies as st
 from match.keys import Keys
 from match.messages import RobotHello, encode as encode_msg
 from match.world.ids import RobotId
-from match.world.server import FrameRejected, RobotOutput, parse_robot_output
+from match.world.robot_link import FrameRejected, RobotOutput, parse_robot_output
 from robots.interface import ActuatorFrame, encode
 
 KEYS = Keys("mx")

@@ -7,7 +7,8 @@ import time
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from match.world.server import Interest, _check_actuator_frame
+from match.world.observer_link import Interest
+from match.world.robot_link import _check_actuator_frame
 from match.zenoh_session import free_port, open_session
 from robots.interface import ActuatorFrame, FrameError, validate_actuator_frame
 
