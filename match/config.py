@@ -33,6 +33,7 @@ import msgspec
 from behaviours import registry as behaviour_registry
 from field.presets import PRESETS, preset as rule_preset
 from match.keys import check_match_id
+from match.world.perception_config import PERCEPTION_LEVELS
 from match.world.wifi import LOSS_MODELS, LinkParams, WifiConfigError, WifiParams
 from match.zenoh_session import check_endpoint
 
@@ -40,7 +41,6 @@ COLORS = ("blue", "red", "yellow", "black", "white", "green", "orange", "purple"
 DEFAULT_BEHAVIOUR = "runswift2012"
 STACKS = ("full", "stand")    # robots: the whole pipeline, or stand only (benchmarks)
 SENSES = ("full", "truth")    # world: noise and cameras, or true readings only (benchmarks)
-PERCEPTION_LEVELS = ("simulated", "perfect")  # cameras: noisy percepts, or noise-free truth in view
 
 
 class MatchConfigError(ValueError):

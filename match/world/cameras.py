@@ -37,8 +37,7 @@ from field import markings
 from match.world.camera_geometry import ORIENTATION_ARM, feature_directions, line_samples
 from match.world.ids import RobotId
 from match.world.occlusion import Occlusion, OcclusionParams
-from match.world.perception_config import (PERCEPTION_LEVELS, TEAM_COLOUR_RANGE, DetectionNoise,  # noqa: F401
-                                           PerceptionConfig, PerceptionConfigError)
+from match.world.perception_config import DetectionNoise, PerceptionConfig
 from robots.interface import (BOTTOM_CAMERA, TOP_CAMERA, BallPercept, LinePercept, Percepts,
                               PostPercept, RobotPercept, camera_phase)
 from robots.nao.kinematics import CAMERA_FOV

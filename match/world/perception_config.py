@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-PERCEPTION_LEVELS = ("simulated", "perfect")
+PERCEPTION_LEVELS = ("simulated", "perfect")  # the cameras: noisy percepts, or the noise-free truth in view
 TEAM_COLOUR_RANGE = 2.0  # m; seed 5.4.1: the robot filter is accurate up to 2 meters
 
 

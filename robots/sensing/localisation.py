@@ -110,7 +110,7 @@ class LocalisationParams:
 
 @dataclass(frozen=True)
 class LocalisationEstimate:
-    pose_field: tuple[float, float, float]   # team frame (own goal at -x): x, y, theta
+    pose_team: tuple[float, float, float]    # team frame (own goal at -x): x, y, theta
     std_xy: float                            # m
     std_theta: float                         # rad
     is_lost: bool
@@ -351,7 +351,7 @@ class Localisation:
         rot = None          # exp(i theta) of the particles, while they stay as they are
         if obs.count:
             # The estimate rides along as row n: how much of the frame it explains.
-            self._poses[n] = self._estimate.pose_field
+            self._poses[n] = self._estimate.pose_team
             rot = self._rotations()
             if not with_ball:
                 self._reflect_to_anchor()
@@ -399,10 +399,10 @@ class Localisation:
             self.w = w
             if self._resample(obs):
                 rot = None
-        previous = self._estimate.pose_field
+        previous = self._estimate.pose_team
         self._estimate = self._compute_estimate(rot)
         if obs.count:
-            x, y, th = self._estimate.pose_field
+            x, y, th = self._estimate.pose_team
             jumped = (math.dist((x, y), previous[:2]) > prm.jump_distance
                       or abs(math.remainder(th - previous[2], 2 * math.pi)) > prm.jump_angle)
             good = (self.quality >= prm.confirm_quality
@@ -417,7 +417,7 @@ class Localisation:
                 self._own_half_prior = False   # surely localised: tracking keeps the side
         if self._confirmed < prm.confirm_frames and not self._estimate.is_lost:
             e = self._estimate
-            self._estimate = LocalisationEstimate(e.pose_field, e.std_xy, e.std_theta, True,
+            self._estimate = LocalisationEstimate(e.pose_team, e.std_xy, e.std_theta, True,
                                                   e.quality, e.cluster_weight)
         return self._estimate
 
@@ -429,7 +429,7 @@ class Localisation:
         release count of frames confirms it."""
         prm = self.params
         a = self._anchor
-        pose = e.pose_field
+        pose = e.pose_team
         if a is None:
             self._anchor = SideAnchor(pose, prm.anchor_std_xy, prm.anchor_std_theta)
             return
@@ -510,7 +510,7 @@ class Localisation:
         if prev is not None:
             # Hysteresis: stay with the cluster around the previous estimate unless another
             # clearly outweighs it (mirrored clusters weigh the same).
-            px, py, pt = prev.pose_field
+            px, py, pt = prev.pose_team
             # |(x, y) - prev| < r and cos(theta - pt) > cos_r
             keep = np.abs(xy - complex(px, py)) < prm.cluster_radius
             cos_d = rot * complex(math.cos(pt), -math.sin(pt))

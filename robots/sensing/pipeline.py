@@ -116,7 +116,7 @@ class SensingPipeline:
         b, pose = self.ball, self.pose
         if not b.valid:
             return None
-        bt = frames.point_rel_to_field(b.ball_rel, pose.pose_field)   # team frame
+        bt = frames.point_rel_to_field(b.ball_rel, pose.pose_team)   # team frame
         d = math.hypot(*b.ball_rel)
         std = math.hypot(b.uncertainty, pose.std_xy + d * pose.std_theta)
         return BallReport(0, bt, std, b.age, self._now)
@@ -203,13 +203,13 @@ class SensingPipeline:
         """The Estimate's parts that only a camera frame changes: made once a frame, not
         every tick."""
         loc = self.pose
-        x, y, th = loc.pose_field
+        x, y, th = loc.pose_team
         pose = PoseModel(pose_team=(x, y, th), std=(loc.std_xy, loc.std_xy, loc.std_theta),
                          is_lost=loc.is_lost)
         b = self.ball
         if b.valid:
             ball = BallModel(valid=True, seen=b.age < 1e-9, rel=b.ball_rel,
-                             team=frames.point_rel_to_field(b.ball_rel, loc.pose_field),
+                             team=frames.point_rel_to_field(b.ball_rel, loc.pose_team),
                              velocity_rel=b.velocity_rel,
                              velocity_team=frames.vector_rel_to_field(b.velocity_rel, th),
                              moving=b.ball_moving, age=b.age, uncertainty=b.uncertainty)

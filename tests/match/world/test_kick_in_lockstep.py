@@ -15,7 +15,7 @@ from field.presets import preset as rule_preset
 from match.conductor import Conductor
 from match.robot_process import build_runtime, parse_args
 from match.scenario.spec import load
-from match.world.cameras import PerceptionConfig
+from match.world.perception_config import PerceptionConfig
 from match.world.robot_senses import RobotSenses
 from match.world.server import build_world
 from match.zenoh_session import free_port

@@ -22,8 +22,8 @@ def _rel(p, pose):
 
 
 def _errors(est, pose):
-    return (math.dist(est.pose_field[:2], pose[:2]),
-            abs(math.remainder(est.pose_field[2] - pose[2], 2 * math.pi)))
+    return (math.dist(est.pose_team[:2], pose[:2]),
+            abs(math.remainder(est.pose_team[2] - pose[2], 2 * math.pi)))
 
 
 def _head_yaw(k):

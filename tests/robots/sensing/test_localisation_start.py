@@ -32,7 +32,7 @@ def test_start_pose_prior_keeps_the_side_after_unexplained_first_frames():
             loc.update(visible_ground_percepts(FEATURES, (0.5, 1.5, 2.0), _head_yaw(k), rng))
         for k in range(12, 150):
             est = loc.update(visible_ground_percepts(FEATURES, START, _head_yaw(k), rng))
-        x, y, _ = est.pose_field
+        x, y, _ = est.pose_team
         outcomes.append("start" if math.dist((x, y), START[:2]) < 0.5 else
                         "mirror" if math.dist((x, y), (-START[0], -START[1])) < 0.5 else "elsewhere")
     assert outcomes == ["start"] * 8, outcomes
