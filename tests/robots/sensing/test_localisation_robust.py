@@ -10,7 +10,7 @@ import pytest
 
 from field.presets import preset
 from match.bench.percept_synthetic import visible_ground_percepts
-from match.bench.robot_sensing import BLIND_SPELL, solo_walk_blind_spells
+from match.bench.sensing_synthetic import BLIND_SPELL, solo_walk_blind_spells
 from robots.sensing.feature_likelihood import frame_observations, observation_costs
 from robots.sensing.field_features import field_features
 from robots.sensing.localisation import Localisation, LocalisationParams
@@ -24,8 +24,8 @@ def test_solo_walk_with_blind_spells_never_takes_the_mirror(seed):
     mirrored, n, good = 0, 0, []
     for t, pose, est in solo_walk_blind_spells(130.0, seed):
         x, y, _ = pose
-        err = math.dist(est.pose_field[:2], (x, y))
-        mirrored += math.dist(est.pose_field[:2], (-x, -y)) < 1.0 < err
+        err = math.dist(est.pose_team[:2], (x, y))
+        mirrored += math.dist(est.pose_team[:2], (-x, -y)) < 1.0 < err
         n += 1
         since = (t % 60.0) - BLIND_SPELL[1]
         if t > 5.0 and not BLIND_SPELL[0] <= t % 60.0 < BLIND_SPELL[1] and not 0.0 <= since < 5.0:
@@ -55,12 +55,12 @@ def test_kidnapped_robot_without_team_ball_becomes_lost_and_recovers():
     for k in range(60, 360):
         est = loc.update(visible_ground_percepts(FEATURES, pose, 1.2 * math.sin(2 * math.pi * k / 90), rng))
         lost = lost or est.is_lost
-        ok = math.dist(est.pose_field[:2], pose[:2]) < 0.2
+        ok = math.dist(est.pose_team[:2], pose[:2]) < 0.2
         if lost and recovered is None and ok and not est.is_lost:
             recovered = k
     assert lost
     assert recovered is not None and recovered - 60 < 240      # within 8 s
-    assert math.dist(est.pose_field[:2], pose[:2]) < 0.2 and not est.is_lost
+    assert math.dist(est.pose_team[:2], pose[:2]) < 0.2 and not est.is_lost
 
 
 def _corner_frame(kind: str, rel, orientation: float) -> GroundPercepts:
@@ -146,11 +146,11 @@ def test_particle_count_adapts_to_the_state():
 
 def test_odometry_is_applied_on_the_next_camera_frame():
     loc = Localisation(DIMS, np.random.default_rng(3), initial_poses=[(0.0, 0.0, math.pi / 2)])
-    x0, y0, _ = loc.estimate().pose_field
+    x0, y0, _ = loc.estimate().pose_team
     for _ in range(30):                       # 0.3 m forward (along +y), turning 0.3 rad
         loc.predict((0.01, 0.0, 0.01))
     est = loc.update(GroundPercepts())        # no features: odometry only
-    x, y, th = est.pose_field
+    x, y, th = est.pose_team
     assert abs(y - y0 - 0.3) < 0.03 and abs(x - x0 + 0.045) < 0.03
     assert abs(math.remainder(th - (math.pi / 2 + 0.3), 2 * math.pi)) < 0.05
 
@@ -163,8 +163,8 @@ def test_corner_directions_localise_from_the_own_half():
     for k in range(120):
         est = loc.update(visible_ground_percepts(FEATURES, pose, 1.2 * math.sin(2 * math.pi * k / 90), rng,
                                                  corner_directions=True))
-    assert math.dist(est.pose_field[:2], pose[:2]) < 0.2 and not est.is_lost
-    assert abs(math.remainder(est.pose_field[2] - pose[2], 2 * math.pi)) < math.radians(10)
+    assert math.dist(est.pose_team[:2], pose[:2]) < 0.2 and not est.is_lost
+    assert abs(math.remainder(est.pose_team[2] - pose[2], 2 * math.pi)) < math.radians(10)
 
 
 def test_bad_particle_counts_are_rejected_naming_the_field():
