@@ -37,6 +37,7 @@ import numpy as np
 
 from match.bench.imu_synthetic import circle_walk
 from match.bench.sensing_synthetic import localisation_blind_spells, localisation_synthetic, team_ball_run
+from match.world.sensor_noise import SensorNoiseConfig
 from robots.interface import CONTROL_DT
 from robots.motion.request import MotionRequest
 from robots.sensing.body_state import support_cop_offset
@@ -47,26 +48,22 @@ from robots.sensing.imu_noise import (ImuRecording, accelerometer_tilt, derive_n
                                       steady_state_gain)
 from robots.sensing.orientation import body_rates_to_euler_rates
 
-# The world's IMU noise model (match/world/sensor_noise.py, SensorNoiseConfig's defaults;
-# robots/ may not import match/, tests/robots/sensing/test_imu_noise.py checks these are the
-# world's values and that the world's own SensorNoise measures the same).
-@dataclass(frozen=True)
-class WorldImuNoiseConfig:
-    gyro_std: float = 0.01               # rad/s per reading
-    gyro_bias_std: float = 0.02          # rad/s, initial offset per axis
-    gyro_drift_std: float = 0.01         # rad/s, size of the slow (thermal) offset change
-    gyro_drift_time: float = 120.0       # s, time constant of that change
-    gyro_random_walk: float = 2e-4       # rad/s per sqrt(s)
-    accel_std: float = 0.05              # m/s^2
-    accel_bias_std: float = 0.02         # m/s^2
+# The world's IMU noise values (match/world/sensor_noise.py SensorNoiseConfig), as the JSON reports them.
+IMU_NOISE_FIELDS = ("gyro_std", "gyro_bias_std", "gyro_drift_std", "gyro_drift_time", "gyro_random_walk",
+                    "accel_std", "accel_bias_std")
+
+
+def imu_noise_values(config: SensorNoiseConfig = SensorNoiseConfig()) -> dict:
+    return {name: getattr(config, name) for name in IMU_NOISE_FIELDS}
 
 
 class WorldImuNoise:
-    """The world's gyro and accelerometer imperfections (the same process as
-    match/world/sensor_noise.SensorNoise: an initial offset, a creep towards a drawn
-    target, a random walk, white noise), one Generator per run."""
+    """The world's gyro and accelerometer imperfections with its values (the same process
+    as match/world/sensor_noise.SensorNoise: an initial offset, a creep towards a drawn
+    target, a random walk, white noise) on a run's physics readings, one Generator per run
+    (tests/robots/sensing/test_imu_noise.py checks the world's SensorNoise spreads the same)."""
 
-    def __init__(self, rng: np.random.Generator, config: WorldImuNoiseConfig = WorldImuNoiseConfig()) -> None:
+    def __init__(self, rng: np.random.Generator, config: SensorNoiseConfig = SensorNoiseConfig()) -> None:
         c = self.config = config
         self.rng = rng
         self._bias0 = rng.normal(0, c.gyro_bias_std, 3)
@@ -321,7 +318,7 @@ def kalman_noise_derivation(seed: int, trials: int, standing_seconds: float = 12
                               if f.name in ("gyro_std", "accel_roll_std", "accel_pitch_std",
                                             "roll_disturbance_std", "pitch_disturbance_std")},
             "params_unmeasured": UNMEASURED_PARAMS, "steady_state_gain": gains,
-            "world_noise_model": {f.name: getattr(WorldImuNoiseConfig(), f.name) for f in fields(WorldImuNoiseConfig)},
+            "world_noise_model": imu_noise_values(),
             "how": "robots/sensing/imu_noise.py"}
 
 
@@ -432,7 +429,7 @@ def run(seconds: float, seed: int, loc_seconds: float, team_seconds: float, tria
         parts: tuple[str, ...] = ("imu", "derivation", "gyro", "cost", "team_ball", "localisation")) -> dict:
     rng = np.random.default_rng(seed)
     out: dict = {"seed": seed, "trials": trials,
-                 "noise": {f.name: getattr(WorldImuNoiseConfig(), f.name) for f in fields(WorldImuNoiseConfig)}}
+                 "noise": imu_noise_values()}
     t0 = time.time()
     if "imu" in parts:
         out["imu"] = imu_comparison(seconds, seed, trials)

@@ -124,6 +124,13 @@ def _errorbars(ax, xs, stats: list[dict], key_mean="mean", **kw):
     return ax.errorbar(xs, ys, yerr=[lo, hi], capsize=4, **kw)
 
 
+def _save(fig, path: Path) -> None:
+    """The figure laid out, written as a PNG at 110 dpi, and closed."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_outcomes(cells: list[dict], path: Path) -> None:
     fig, ax = plt.subplots(figsize=(max(5.0, 1.2 * len(cells) + 2), 3.8))
     width = 0.27
@@ -137,9 +144,7 @@ def plot_outcomes(cells: list[dict], path: Path) -> None:
     ax.set_ylabel("share of matches (home's view)")
     ax.set_title("win / draw / loss per cell, 95 % Wilson intervals")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_goals(cells: list[dict], path: Path) -> None:
@@ -152,9 +157,7 @@ def plot_goals(cells: list[dict], path: Path) -> None:
     ax.set_ylabel("goals per match")
     ax.set_title("goals per cell, mean and 95 % bootstrap interval")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_goal_diff_vs_loss(cells: list[dict], loss: str, model: str | None, path: Path) -> None:
@@ -174,9 +177,7 @@ def plot_goal_diff_vs_loss(cells: list[dict], loss: str, model: str | None, path
     ax.set_title("goal difference against packet loss" + (f" per {model}" if model else "")
                  + ", 95 % bootstrap")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_behaviour(cells: list[dict], path: Path) -> list[str]:
@@ -199,9 +200,7 @@ def plot_behaviour(cells: list[dict], path: Path) -> list[str]:
     for ax in list(axes.flat)[len(metrics):]:
         ax.axis("off")
     fig.suptitle("per-team figures per match, mean and 95 % bootstrap interval", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return metrics
 
 

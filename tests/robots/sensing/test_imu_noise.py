@@ -4,14 +4,12 @@ the filter's gyro noise, a short physics walk gives its accelerometer and proces
 and the steady-state gain is what those values give."""
 from __future__ import annotations
 
-from dataclasses import fields
-
 import numpy as np
 import pytest
 
-from match.bench.robot_sensing import WorldImuNoise, WorldImuNoiseConfig, record_run
+from match.bench.robot_sensing import WorldImuNoise, record_run
 from match.world.ids import RobotId
-from match.world.sensor_noise import SensorNoise, SensorNoiseConfig
+from match.world.sensor_noise import SensorNoise
 from robots.interface import CONTROL_DT
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import stance_harness
@@ -21,11 +19,9 @@ from robots.sensing.imu_noise import (allan_variance, derive_noise, steady_state
 
 
 def test_the_bench_noise_model_is_the_worlds():
-    world = SensorNoiseConfig()
-    for f in fields(WorldImuNoiseConfig):
-        assert getattr(WorldImuNoiseConfig(), f.name) == getattr(world, f.name), f.name
-    # and the same process: the offset after 60 s (drift towards a target + random walk)
-    # spreads as the world's does (100 robots each: the std is known to about 10 %)
+    """The bench reads the world's values (SensorNoiseConfig) and runs the same process:
+    the offset after 60 s (drift towards a target + random walk) spreads as the world's
+    does (100 robots each: the std is known to about 10 %)."""
     rng = np.random.default_rng(0)
     ours = []
     for _ in range(100):
