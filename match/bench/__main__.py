@@ -38,7 +38,7 @@ def summary(doc: str, width: int = 90) -> str:
 
 def usage(names: dict[str, str]) -> str:
     width = max(map(len, names))
-    lines = [f"usage: python -m match.bench NAME [options]   (python -m match.bench NAME --help)", "",
+    lines = ["usage: python -m match.bench NAME [options]   (python -m match.bench NAME --help)", "",
              "benchmarks:"]
     lines += [f"  {name:<{width}}  {doc}" for name, doc in names.items()]
     return "\n".join(lines)

@@ -5,8 +5,8 @@ on synthetic data: no physics, no world.
   teammates and ball, team messages at 1 Hz);
 - localisation_synthetic: synthetic percepts from the field map (match/bench/percept_synthetic.py)
   along a walk around the pitch with 10 % odometry error;
-- solo_walk_blind_spells / localisation_blind_spells: the same walk with blind spells
-  (issue 7): how often the estimate is the mirror pose.
+- solo_walk_blind_spells / localisation_blind_spells: the same walk with blind spells: how
+  often the estimate is the mirror pose.
 """
 from __future__ import annotations
 
