@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from field.presets import preset
+from match.bench.percept_synthetic import visible_ground_percepts
 from robots.sensing.field_features import field_features
 from robots.sensing.localisation import Localisation
-from robots.sensing.percept_synthetic import visible_ground_percepts
 
 DIMS = preset("current").field
 FEATURES = field_features(DIMS)
@@ -22,8 +22,8 @@ def _rel(p, pose):
 
 
 def _errors(est, pose):
-    return (math.dist(est.pose_field[:2], pose[:2]),
-            abs(math.remainder(est.pose_field[2] - pose[2], 2 * math.pi)))
+    return (math.dist(est.pose_team[:2], pose[:2]),
+            abs(math.remainder(est.pose_team[2] - pose[2], 2 * math.pi)))
 
 
 def _head_yaw(k):
