@@ -32,6 +32,10 @@ from match.process_guard import preexec_for
 from match.zenoh_session import free_port, port_free
 
 STOP_GRACE = 5.0   # s a child gets between SIGTERM and SIGKILL
+# The recorder's close writes the log's summary section, the summary attachment and
+# <log>.summary.json: on a loaded machine a long match's close took more than STOP_GRACE,
+# and the SIGKILL left a log without its footer and no summary file beside it.
+RECORDER_STOP_GRACE = 120.0
 # Robots run at a lower CPU priority than the world: in lockstep the world's tick is the
 # critical path, and with more robot processes than cores the scheduler would otherwise
 # give the world only its 1/N share while the robots compute. SCHED_BATCH as well: each
@@ -67,6 +71,7 @@ class Child:
     stdout: bool = False   # read its stdout as JSON lines (the world)
     nice: int = 0
     batch: bool = False    # SCHED_BATCH: its wake-ups do not preempt a running process
+    grace: float = STOP_GRACE  # s between SIGTERM and SIGKILL when the match stops
 
 
 @dataclass
@@ -184,17 +189,26 @@ class Conductor:
             pass
 
     def _stop_all(self) -> None:
+        """SIGTERM to every child, then each gets its own grace (all waited at once, so a
+        slow one does not eat another's) before SIGKILL."""
         for child in self.children.values():
             self._stop(child)
-        deadline = time.monotonic() + STOP_GRACE
+        start = time.monotonic()
+        waiting = [c for c in self.children.values() if c.proc is not None]
+        while waiting:
+            now = time.monotonic()
+            for child in list(waiting):
+                if child.proc.poll() is not None:
+                    waiting.remove(child)
+                elif now >= start + child.grace:
+                    self._stop(child, signal.SIGKILL)
+                    child.proc.wait()
+                    waiting.remove(child)
+            if waiting:
+                time.sleep(0.02)   # polling the children's exit, bounded by their graces
         for child in self.children.values():
             if child.proc is None:
                 continue
-            try:
-                child.proc.wait(timeout=max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                self._stop(child, signal.SIGKILL)
-                child.proc.wait()
             try:  # the group may hold grandchildren
                 os.killpg(child.proc.pid, signal.SIGKILL)
             except (ProcessLookupError, PermissionError):
@@ -282,9 +296,10 @@ class Conductor:
         if c.record:
             if not module_exists("match.recording.recorder"):
                 raise MatchFailed("--record: the recorder (match/recording/recorder.py) is not installed")
-            self._add("recorder", [self.python, "-m", "match.recording.recorder", "--match-id", c.match_id,
-                                   "--connect", c.connect_endpoint, "--output", c.record,
-                                   "--config", config_path])
+            recorder = self._add("recorder", [self.python, "-m", "match.recording.recorder",
+                                              "--match-id", c.match_id, "--connect", c.connect_endpoint,
+                                              "--output", c.record, "--config", config_path])
+            recorder.grace = RECORDER_STOP_GRACE
         if c.view:
             if not module_exists("match.spectator.server"):
                 raise MatchFailed("--view: the spectator (match/spectator/server.py) is not installed")
