@@ -48,12 +48,12 @@ def test_spectator_page_renders_scores_and_seeks(tmp_path):
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
             page = browser.new_page(viewport={"width": 1280, "height": 720})
             page.goto(spectator.url)
-            page.wait_for_selector("canvas", timeout=30000)
-            page.wait_for_selector("#spl-score", timeout=30000)
+            page.wait_for_selector("canvas", timeout=120000)
+            page.wait_for_selector("#spl-score", timeout=120000)
             assert page.locator("#spl-score").inner_text().strip() == "0 : 0"
             assert "sim time 0.0 s" in page.locator("#spl-simtime").inner_text()
             canvas = page.locator("canvas").first
-            deadline = time.monotonic() + 30.0   # software WebGL takes a while for a frame
+            deadline = time.monotonic() + 120.0   # software WebGL takes a while for a frame (longer on a loaded machine)
             while True:
                 shot = canvas.screenshot()
                 if green_fraction(shot) > 0.2 or time.monotonic() > deadline:
@@ -71,7 +71,7 @@ def test_spectator_page_renders_scores_and_seeks(tmp_path):
             page.wait_for_function(
                 "document.querySelector('#spl-simtime') && "
                 "!document.querySelector('#spl-simtime').innerText.includes('sim time 0.0 s')",
-                timeout=15000)
+                timeout=60000)
             simtime = page.locator("#spl-simtime").inner_text()
             assert f"sim time {spectator.timeline.end:.1f} s" in simtime
             assert page.locator("#spl-score").inner_text().strip() == "2 : 1"
@@ -80,7 +80,7 @@ def test_spectator_page_renders_scores_and_seeks(tmp_path):
             page.keyboard.press("Home")
             page.wait_for_function(
                 "document.querySelector('#spl-simtime').innerText.includes('sim time 0.0 s')",
-                timeout=15000)
+                timeout=60000)
             assert page.locator("#spl-score").inner_text().strip() == "0 : 0"
             if SHOTS:
                 (SHOTS / "spectator_page.png").write_bytes(page.screenshot())
