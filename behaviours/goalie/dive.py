@@ -5,6 +5,15 @@ carpet until it crosses the goalie's lateral line (robot frame x = 0), gated by 
 filter's moving mode and the determinant. The dive decision (steps 2 and 4) adds destY,
 the 1.1 x post and 3000 mm checks, and picks DiveCentre, DiveLeft or DiveRight.
 
+One check the seed does not have (`dive_stop_check`, after step 2): a ball rolling towards
+the goal (team-frame x velocity < 0) whose stopping point, decelerating at `a`, lies more
+than `dive_stop_margin` in front of the goal line does not score, so the goalie does not
+dive at it ("5.7.1.2:stops"). The seed's time to pass counts to the goalie's lateral line,
+so a slow ball rolling up to a goalie walking out in Intercept gave a side dive (lying
+still by design, then a get-up) in front of a ball that would have stopped 0.1-0.4 m short
+of the line (5v5 matches, docs/sweeps/team_5v5_3min: 2 of the 5 dives). Balls rolling away
+from the goal keep the seed's step 4 (DiveCentre).
+
 After the dive (5.7.2): a side dive lies still after `dive_side_time`; then the arm flick
 sweeps a ball lying within arm reach (when the motion engine has the `arm_flick` kind),
 then the goalie asks to stand and the motion engine's safety skill gets it up. The
@@ -74,7 +83,27 @@ def dive_check(sit: Situation, params: GoalieParams) -> DiveCheck:
         return DiveCheck(math.inf, t, dest_y, "5.7.1.2:wide")
     if sit.ball_rel[0] > params.dive_max_ball_x:
         return DiveCheck(math.inf, t, dest_y, "5.7.1.2:far")
+    if params.dive_stop_check and stops_short_of_goal_line(sit, params):
+        return DiveCheck(math.inf, t, dest_y, "5.7.1.2:stops")
     return DiveCheck(t, t, dest_y, "5.7.1.2:ok")
+
+
+def ball_stop_x(ball_team: tuple[float, float], vel_team: tuple[float, float], deceleration: float) -> float:
+    """Team-frame x where a ball rolling at `vel_team` stops, decelerating at `deceleration`
+    along its path (distance v^2 / 2a; -inf without deceleration for a goalward ball)."""
+    speed = math.hypot(vel_team[0], vel_team[1])
+    if deceleration <= 0.0:
+        return -math.inf if vel_team[0] < 0.0 else math.inf
+    return ball_team[0] + vel_team[0] * speed / (2.0 * deceleration)
+
+
+def stops_short_of_goal_line(sit: Situation, params: GoalieParams) -> bool:
+    """A ball rolling towards the own goal that stops more than `dive_stop_margin` in front
+    of the goal line (team frame, own goal line at x = GOAL_X)."""
+    if sit.pose is None or sit.is_lost or sit.ball_team is None or sit.ball_vel_team[0] >= 0.0:
+        return False         # without a pose the dive stays robot-relative (5.7.1 step 3)
+    stop_x = ball_stop_x(sit.ball_team, sit.ball_vel_team, params.deceleration)
+    return stop_x > sit.goal_x + params.dive_stop_margin
 
 
 def choose_dive(dest_y: float, abs_ball_vel_x: float, params: GoalieParams) -> str:

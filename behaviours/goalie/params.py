@@ -114,6 +114,9 @@ class GoalieParams:
     dive_post_leniency: float = field(default=1.1, metadata=_r(0.0, 10.0))      # step 2: GOAL_POST_Y * 1.1
     dive_max_ball_x: float = field(default=3.0, metadata=_r(0.0, 20.0))         # m; step 2: ballx > 3000 mm
     dive_centre_half_width: float = field(default=0.28, metadata=_r(0.0, 2.0))  # m; step 4: |destY| < 280 mm
+    # not in the seed (dive.py): no dive for a ball rolling goalwards that stops short of the line
+    dive_stop_check: bool = True
+    dive_stop_margin: float = field(default=0.0, metadata=_r(-1.0, 2.0))        # m in front of the goal line the stop must lie
 
     # ---- 5.7.2 after the dive ---------------------------------------------------------
     dive_side_time: float = field(default=1.0, metadata=_r(0.0, 10.0))          # s a side dive takes to lie still (measured 0.55 s to full reach)

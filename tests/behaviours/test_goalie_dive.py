@@ -176,3 +176,54 @@ def test_step3_the_dive_is_decided_on_robot_relative_information_alone():
 def msgspec_replace(struct, **changes):
     import msgspec
     return msgspec.structs.replace(struct, **changes)
+
+
+# ---- not in the seed: no dive at a goalward ball that stops short of the goal line -------
+
+def _slow_ball(speed, goalie_x=GOAL_X + 0.8, ball_ahead=0.3, **kwargs):
+    """The goalie out of its goal (Intercept), a slow ball rolling straight at it."""
+    pose = (goalie_x, 0.0, 0.0)
+    return board(pose=pose, ball=(goalie_x + ball_ahead, 0.1), ball_velocity_team=(-speed, 0.3 * speed),
+                 ball_moving=True, visible=2, **kwargs)
+
+
+def test_ball_stop_x_is_v_squared_over_2a_along_its_path():
+    assert dive_mod.ball_stop_x((0.0, 0.0), (-1.0, 0.0), 0.4) == pytest.approx(-1.25)
+    assert dive_mod.ball_stop_x((0.0, 0.0), (-0.6, 0.8), 0.5) == pytest.approx(-0.6)   # 1 m along (-0.6, 0.8)
+
+
+def test_no_dive_at_a_slow_ball_that_stops_before_the_goal_line():
+    # 0.7 m/s stops 0.64 m further on, 0.46 m in front of the line: it passes the goalie's
+    # lateral line within the threshold but never the goal line
+    b = _slow_ball(0.7)
+    c = dive_check(situation(b, P, DIMS), P)
+    assert c.raw_time < P.dive_threshold
+    assert c.time == math.inf and c.label == "5.7.1.2:stops"
+    assert Goalie(P, DIMS).decide(b).decision.state != "Dive"
+
+
+def test_a_ball_that_reaches_the_goal_line_is_still_dived_at():
+    # 1.4 m/s stops 2.45 m further on, behind the goal line
+    b = _slow_ball(1.4, ball_ahead=0.8)
+    c = dive_check(situation(b, P, DIMS), P)
+    assert c.label == "5.7.1.2:ok" and c.time < P.dive_threshold
+    assert Goalie(P, DIMS).decide(b).decision.state == "Dive"
+
+
+def test_the_stop_check_can_be_switched_off_and_its_margin_moved():
+    b = _slow_ball(0.7)
+    off = dataclasses.replace(P, dive_stop_check=False)
+    assert dive_check(situation(b, off, DIMS), off).label == "5.7.1.2:ok"
+    # the ball stops 0.46 m before the line: a margin of 1 m counts that as a threat
+    wide = dataclasses.replace(P, dive_stop_margin=1.0)
+    assert dive_check(situation(b, wide, DIMS), wide).label == "5.7.1.2:ok"
+
+
+def test_the_stop_check_needs_a_pose_and_leaves_balls_rolling_away_to_step_4():
+    from robots.representations import PoseModel
+    lost = _slow_ball(0.7, lost=True)
+    assert dive_check(situation(lost, P, DIMS), P).label != "5.7.1.2:stops"
+    # a goalie facing its own goal, the ball rolling away from the goal towards it
+    pose = (GOAL_X + 1.5, 0.0, math.pi)
+    away = board(pose=pose, ball=(GOAL_X + 1.0, 0.0), ball_velocity_team=(0.8, 0.0), ball_moving=True, visible=2)
+    assert dive_check(situation(away, P, DIMS), P).label == "5.7.1.2:ok"
