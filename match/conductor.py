@@ -243,12 +243,29 @@ class Conductor:
             res.error = str(exc)
         finally:
             self._stop_all()
+        if c.stage_times:
+            self._write_stage_times()
         res.restarts = sum(ch.restarts for ch in self.children.values())
         if res.result and "ticks" in res.result:
             self._say(format_result(c, res.result, self.gc))
         elif res.error:
             self._say(f"match failed: {res.error}")
         return res
+
+    def _write_stage_times(self) -> None:
+        """The robots' stage tables (their logs live in the work dir, which goes) beside the
+        match log: match/stage_times.py."""
+        from match import stage_times
+        logs = [ch.log_path for name, ch in sorted(self.children.items()) if name.startswith("robot-")]
+        table = stage_times.collect(logs)
+        path = stage_times.output_path(self.conf.record, self.conf.match_id)
+        try:
+            with open(path, "w") as f:
+                json.dump(table, f, indent=1)
+        except OSError as exc:
+            self._say(f"stage times: cannot write {path!r} ({exc.strerror})")
+            return
+        self._say(f"{stage_times.headline(table)}; every robot's table: {path}")
 
     def request_stop(self) -> None:
         """End the match now (from another thread): the world finishes the tick, reports

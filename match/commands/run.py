@@ -23,6 +23,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--pace", type=float, metavar="F", help="real-time factor cap (1.0 to watch)")
     p.add_argument("--record", metavar="FILE.mcap", help="record the match")
     p.add_argument("--view", action="store_true", default=None, help="start the spectator")
+    p.add_argument("--stage-times", action="store_true", default=None,
+                   help="robots measure each stage's CPU time; the tables go beside the log "
+                        "(FILE.stage_times.json; without --record: MATCH_ID.stage_times.json here)")
     p.add_argument("--perception", choices=("simulated", "perfect"),
                    help="cameras: noisy percepts (default) or noise-free ground truth in view")
     p.add_argument("--gc-udp", action="store_true", default=None,
@@ -45,7 +48,7 @@ def overrides(args: argparse.Namespace) -> dict:
         "match.seed": args.seed, "match.pace": args.pace, "match.id": args.match_id,
         "wifi.packet_loss": args.packet_loss, "wifi.loss_model": args.loss_model,
         "wifi.burst": args.burst, "output.record": args.record, "output.view": args.view,
-        "output.gc_udp": args.gc_udp, "world.perception": args.perception,
+        "output.gc_udp": args.gc_udp, "robots.stage_times": args.stage_times, "world.perception": args.perception,
         "network.connect": args.connect, "robots.remote": args.remote_robot, "network.listen": args.listen, "network.port": args.port,
     }
 

@@ -1,0 +1,71 @@
+"""The robots' stage-time tables of one match (`[robots] stage_times`, `spl-match run
+--stage-times`), collected after the match from each robot process's summary line (its
+last JSON line with "stages", robots/stage_clock.py's table) and written beside the match
+log as `<log>.stage_times.json` (without --record: `<match_id>.stage_times.json` in the
+current folder): every robot's table and, per stage, the median over the robots of their
+CPU ms per call and per tick."""
+from __future__ import annotations
+
+import json
+import os
+import statistics
+from pathlib import Path
+
+
+def robot_stage_line(text: str) -> dict | None:
+    """The last JSON object line of a robot process's output that carries "stages"."""
+    found = None
+    for line in text.splitlines():
+        line = line.strip()
+        if not line.startswith("{"):
+            continue
+        try:
+            value = json.loads(line)
+        except ValueError:
+            continue
+        if isinstance(value, dict) and isinstance(value.get("stages"), dict) and "robot" in value:
+            found = value
+    return found
+
+
+def medians(robots: list[dict]) -> dict:
+    """Per stage label: the median over the robots of ms per call and ms per tick."""
+    labels: dict[str, list[dict]] = {}
+    for row in robots:
+        for label, cell in row["stages"].items():
+            labels.setdefault(label, []).append(cell)
+    return {label: {"ms_per_call_median": round(statistics.median(c["ms_per_call"] for c in cells), 4),
+                    "ms_per_tick_median": round(statistics.median(c["ms_per_tick"] for c in cells), 4),
+                    "robots": len(cells)}
+            for label, cells in sorted(labels.items())}
+
+
+def collect(log_paths: list[str]) -> dict:
+    """{"robots": [each robot's summary line], "median": medians(...)} of the logs that hold one."""
+    robots = []
+    for path in log_paths:
+        try:
+            text = Path(path).read_text(errors="replace")
+        except OSError:
+            continue
+        row = robot_stage_line(text)
+        if row is not None:
+            robots.append(row)
+    robots.sort(key=lambda r: str(r["robot"]))
+    return {"robots": robots, "median": medians(robots)}
+
+
+def output_path(record: str, match_id: str) -> str:
+    """Beside the match log, or in the current folder without one."""
+    if record:
+        p = Path(record)
+        return str(p.with_name(p.stem + ".stage_times.json"))
+    return os.path.join(os.getcwd(), f"{match_id}.stage_times.json")
+
+
+def headline(table: dict) -> str:
+    """One line for the terminal: the behaviour's and the whole tick's stages."""
+    med = table["median"]
+    parts = [f"{label} {med[label]['ms_per_call_median']:.4f}" for label in ("behaviour", "sensing_total", "motion")
+             if label in med]
+    return f"stage times, ms per call (median of {len(table['robots'])} robots): " + ", ".join(parts)

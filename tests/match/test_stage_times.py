@@ -1,0 +1,69 @@
+"""The robots' stage-time tables reach the match's output: match/stage_times.py and the
+conductor writing them beside the log (`spl-match run --stage-times`)."""
+import io
+import json
+
+from match import config as match_config
+from match import stage_times
+from match.cli import build_parser
+from match.commands.run import overrides
+from match.conductor import Child, Conductor
+
+
+def _line(robot, behaviour_ms, ticks=1000):
+    return json.dumps({"robot": robot, "ticks": ticks, "step_cpu_ms_per_tick": 1.0,
+                       "process_cpu_ms_per_tick": 2.0,
+                       "stages": {"behaviour": {"ms_per_tick": behaviour_ms / 3, "ms_per_call": behaviour_ms,
+                                                "calls": ticks // 3},
+                                  "motion": {"ms_per_tick": 0.2, "ms_per_call": 0.2, "calls": ticks}}})
+
+
+def test_the_last_stage_line_of_a_robot_log_is_found():
+    text = "\n".join(["zenoh: connected", '{"robot": "0/1", "ticks": 5}',   # no stages: not it
+                      _line("0/1", 0.5), "Traceback? no", _line("0/1", 0.07), "{not json"])
+    assert robot_line_behaviour(stage_times.robot_stage_line(text)) == 0.07
+    assert stage_times.robot_stage_line("no json here\n{\"a\": 1}") is None
+
+
+def robot_line_behaviour(row):
+    return row["stages"]["behaviour"]["ms_per_call"]
+
+
+def test_medians_over_robots_per_stage():
+    rows = [json.loads(_line(f"0/{n}", ms)) for n, ms in ((1, 0.05), (2, 0.09), (3, 0.30))]
+    med = stage_times.medians(rows)
+    assert med["behaviour"]["ms_per_call_median"] == 0.09 and med["behaviour"]["robots"] == 3
+    assert med["motion"]["ms_per_tick_median"] == 0.2
+
+
+def test_output_path_beside_the_log_or_here(tmp_path, monkeypatch):
+    assert stage_times.output_path(str(tmp_path / "m" / "match.mcap"), "x") == \
+        str(tmp_path / "m" / "match.stage_times.json")
+    monkeypatch.chdir(tmp_path)
+    assert stage_times.output_path("", "m42") == str(tmp_path / "m42.stage_times.json")
+
+
+def test_the_conductor_writes_every_robots_table_beside_the_log(tmp_path):
+    record = tmp_path / "out" / "match.mcap"
+    record.parent.mkdir()
+    conf = match_config.resolve({"robots": {"stage_times": True}, "output": {"record": str(record)}})
+    out = io.StringIO()
+    conductor = Conductor(conf, out=out, workdir=str(tmp_path / "work"))
+    (tmp_path / "work").mkdir()
+    for name, text in (("robot-t0p1", _line("0/1", 0.06)), ("robot-t1p1", _line("1/1", 0.08)),
+                       ("world", _line("9/9", 5.0))):            # only robots count
+        log = tmp_path / "work" / f"{name}.log"
+        log.write_text("start\n" + text + "\n")
+        conductor.children[name] = Child(name, [], str(log))
+    conductor._write_stage_times()
+    table = json.loads((tmp_path / "out" / "match.stage_times.json").read_text())
+    assert [r["robot"] for r in table["robots"]] == ["0/1", "1/1"]
+    assert table["median"]["behaviour"]["ms_per_call_median"] == 0.07
+    assert "behaviour 0.0700" in out.getvalue() and "match.stage_times.json" in out.getvalue()
+
+
+def test_run_flag_turns_stage_times_on():
+    args = build_parser().parse_args(["run", "--stage-times"])
+    assert match_config.resolve({}, overrides(args)).stage_times is True
+    args = build_parser().parse_args(["run"])
+    assert match_config.resolve({}, overrides(args)).stage_times is False
