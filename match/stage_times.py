@@ -3,7 +3,8 @@
 last JSON line with "stages", robots/stage_clock.py's table) and written beside the match
 log as `<log>.stage_times.json` (without --record: `<match_id>.stage_times.json` in the
 current folder): every robot's table and, per stage, the median over the robots of their
-CPU ms per call and per tick."""
+CPU ms per call and per tick. A robot the world declared dead and restarted appends a
+run to the same log; its runs are summed (a killed run prints nothing and is missing)."""
 from __future__ import annotations
 
 import json
@@ -12,9 +13,10 @@ import statistics
 from pathlib import Path
 
 
-def robot_stage_line(text: str) -> dict | None:
-    """The last JSON object line of a robot process's output that carries "stages"."""
-    found = None
+def robot_stage_lines(text: str) -> list[dict]:
+    """Every JSON object line of a robot process's output that carries "stages" (one per
+    run of the process: a restarted robot appends to the same log)."""
+    found = []
     for line in text.splitlines():
         line = line.strip()
         if not line.startswith("{"):
@@ -24,8 +26,28 @@ def robot_stage_line(text: str) -> dict | None:
         except ValueError:
             continue
         if isinstance(value, dict) and isinstance(value.get("stages"), dict) and "robot" in value:
-            found = value
+            found.append(value)
     return found
+
+
+def merge_runs(rows: list[dict]) -> dict | None:
+    """One robot's runs as one table: CPU and calls summed per stage (a run's ms per call
+    times its calls), ticks summed; None without a run that ticked."""
+    rows = [r for r in rows if r.get("ticks", 0) > 0 and r["stages"]]
+    if not rows:
+        return None
+    ticks = sum(r["ticks"] for r in rows)
+    ms: dict[str, float] = {}
+    calls: dict[str, int] = {}
+    for r in rows:
+        for label, cell in r["stages"].items():
+            ms[label] = ms.get(label, 0.0) + cell["ms_per_call"] * cell["calls"]
+            calls[label] = calls.get(label, 0) + cell["calls"]
+    stages = {label: {"ms_per_tick": round(ms[label] / ticks, 4),
+                      "ms_per_call": round(ms[label] / max(1, calls[label]), 4),
+                      "calls": calls[label]}
+              for label in sorted(ms, key=lambda k: -ms[k])}
+    return {"robot": rows[-1]["robot"], "ticks": ticks, "runs": len(rows), "stages": stages}
 
 
 def medians(robots: list[dict]) -> dict:
@@ -48,7 +70,7 @@ def collect(log_paths: list[str]) -> dict:
             text = Path(path).read_text(errors="replace")
         except OSError:
             continue
-        row = robot_stage_line(text)
+        row = merge_runs(robot_stage_lines(text))
         if row is not None:
             robots.append(row)
     robots.sort(key=lambda r: str(r["robot"]))

@@ -18,15 +18,19 @@ def _line(robot, behaviour_ms, ticks=1000):
                                   "motion": {"ms_per_tick": 0.2, "ms_per_call": 0.2, "calls": ticks}}})
 
 
-def test_the_last_stage_line_of_a_robot_log_is_found():
+def test_a_robots_runs_are_found_and_summed():
     text = "\n".join(["zenoh: connected", '{"robot": "0/1", "ticks": 5}',   # no stages: not it
-                      _line("0/1", 0.5), "Traceback? no", _line("0/1", 0.07), "{not json"])
-    assert robot_line_behaviour(stage_times.robot_stage_line(text)) == 0.07
-    assert stage_times.robot_stage_line("no json here\n{\"a\": 1}") is None
-
-
-def robot_line_behaviour(row):
-    return row["stages"]["behaviour"]["ms_per_call"]
+                      _line("0/1", 0.5, ticks=300), "Traceback? no", _line("0/1", 0.1, ticks=600),
+                      _line("0/1", 0.0, ticks=0), "{not json"])
+    rows = stage_times.robot_stage_lines(text)
+    assert len(rows) == 3
+    merged = stage_times.merge_runs(rows)
+    # 100 calls at 0.5 ms and 200 at 0.1 ms; the run that never ticked adds nothing
+    assert merged["ticks"] == 900 and merged["runs"] == 2
+    assert merged["stages"]["behaviour"]["calls"] == 300
+    assert abs(merged["stages"]["behaviour"]["ms_per_call"] - (50.0 + 20.0) / 300) < 1e-4
+    assert stage_times.robot_stage_lines("no json here\n{\"a\": 1}") == []
+    assert stage_times.merge_runs([json.loads(_line("0/1", 0.1, ticks=0))]) is None
 
 
 def test_medians_over_robots_per_stage():
