@@ -6,6 +6,12 @@ head is external"): trackBall and localise.
   close for the top one (the bottom camera looks 39.7 deg lower, robots/nao/kinematics,
   docs/reference.md), within the HeadYaw/HeadPitch limits (robots/nao/joints.py).
   Without the own ball it looks at the team ball; without any ball it sweeps for one.
+  A ball near enough for the bottom camera is looked at with |yaw| at most `near_yaw_max`
+  (0.7 rad): turned further, the own shoulder hides the bottom camera's view of the
+  ground beside the feet (measured in physics, standing, a ball 0.4 m away at 60 deg:
+  seen on 0 of 26 frames with the head at the ball's bearing or at yaw 0.9, on 26 of 26
+  at yaw 0.7); the ball then lies off the image centre, inside the image up to a bearing
+  of 0.7 rad + the half field of view (0.49 rad).
 - `localise`: a yaw sweep at a pitch that keeps the horizon (goal posts) in the top
   camera's upper half and the lines 0.7-3 m ahead in its lower half.
 
@@ -47,6 +53,7 @@ class HeadSkillParams:
     localise_yaw: float = 1.3                 # rad, the sweep's half range
     localise_pitch: float = 0.20              # rad: horizon and lines in view
     scan_speed: float = 1.2                   # rad/s, sweeps (search, localise)
+    near_yaw_max: float = 0.7                 # rad: |yaw| for a ball in the bottom camera (module docstring)
 
 
 HEAD = HeadSkillParams()
@@ -63,7 +70,10 @@ def look_at_rel(point_rel: tuple[float, float], params: HeadSkillParams = HEAD,
     x, y = point_rel
     yaw = _clip(math.atan2(y, x), p.yaw_min, p.yaw_max)
     below = math.atan2(p.camera_height, max(math.hypot(x, y), 1e-3))
-    camera = p.bottom_camera_pitch if below > p.bottom_camera_below else p.top_camera_pitch
+    near = below > p.bottom_camera_below
+    camera = p.bottom_camera_pitch if near else p.top_camera_pitch
+    if near:
+        yaw = _clip(yaw, -p.near_yaw_max, p.near_yaw_max)
     pitch = _clip(below - camera, p.pitch_min, p.pitch_max)
     return HeadRequest(yaw=yaw, pitch=pitch, speed=p.track_speed if speed is None else speed)
 

@@ -12,6 +12,16 @@ camera frames with a consistent direction: a jump-and-return spike reverses, so 
 not make the ball "move". Observations outside a Mahalanobis gate are held as
 candidates; a cluster of consistent candidates re-initialises the track (the ball was
 moved while unseen), single ones are false positives and are dropped.
+
+Negative information (`missed_in_view`): the sensing pipeline reports each camera frame
+on which the track's position lay well inside a camera's view, near enough to be seen
+almost surely, and no ball was accepted; after `view_miss_frames` such frames in a row
+the track is dropped. At close range the bottom camera's footprint on the ground is a
+fraction of a square metre, so the rare false positives (world: 0.5 % of images) fall
+near each other and near an old track: two of them made a ghost ball 0.44 m from the
+real one at a goalie's feet, the head then centred the ghost, never saw the real ball
+beside it, and further false positives kept the ghost alive (goalie_physics scenario
+`still_ball_in_goal_area_cleared`, seed 1).
 """
 from __future__ import annotations
 
@@ -91,6 +101,7 @@ class BallFilterParams:
     moving_confirm_frames: int = 4      # consecutive camera frames of evidence
     unstable_std_factor: float = 3.0    # observation noise while the camera is unstable
     confirm_hits: int = 2               # hits before a new track is valid
+    view_miss_frames: int = 10          # camera frames in view but unseen, in a row, that drop the track
     lost_after: float = BALL_LOST_AFTER
 
 
@@ -123,6 +134,25 @@ class BallFilter:
         self._moving_votes = 0
         self._last_vote_velocity: np.ndarray | None = None
         self._extra_angle_std = 0.0
+        self._view_misses = 0
+
+    def missed_in_view(self) -> bool:
+        """The track lay in view on this camera frame and no ball was accepted. Returns
+        True when that has now happened `view_miss_frames` times in a row and the track is
+        dropped (the next observation starts a new one)."""
+        if not self._initialised:
+            return False
+        self._view_misses += 1
+        if self._view_misses < self.params.view_miss_frames:
+            return False
+        self._initialised = False
+        self.hits = 0
+        self.moving = False
+        self._view_misses = 0
+        self._moving_votes = 0
+        self._last_vote_velocity = None
+        self._candidates.clear()
+        return True
 
     def _observation(self, rel, rot: np.ndarray, origin: tuple[float, float], inflate: float
                      ) -> tuple[tuple[float, float], np.ndarray, float]:
@@ -180,6 +210,7 @@ class BallFilter:
         self.moving = False
         self._initialised = True
         self.hits = 1
+        self._view_misses = 0
         self._moving_votes = 0
         px, py = pos
         self._recent = deque(r for r in self._recent if _near(r[1], px, py, self.params.fit_radius))
@@ -273,6 +304,7 @@ class BallFilter:
                     self._update(r, S)
                     self.hits += 1
                     self.last_seen = self.time
+                    self._view_misses = 0
                 else:
                     self._candidates.append((self.time, z))
                     radius = max(p.candidate_radius, 2.0 * std)

@@ -32,7 +32,7 @@ from robots.representations import (
 from robots.sensing.ball_filter import BallEstimate, BallFilter, BallFilterParams
 from robots.sensing.body_state import BodyState, BodyStateEstimator, BodyStateParams
 from robots.sensing.localisation import Localisation, LocalisationEstimate, LocalisationParams
-from robots.sensing.projection import Projector
+from robots.sensing.projection import Projector, point_in_view
 from robots.sensing.robot_filter import RobotFilter, RobotFilterParams, RobotTrack
 from robots.sensing.team_ball import BallReport, TeamBall, TeamBallEstimate, TeamBallParams
 
@@ -49,6 +49,11 @@ class SensingParams:
     blur_std_per_rad_s: float = 0.01      # rad of extra angle error per rad/s of camera rotation
     ball_report_std_base: float = 0.1     # m, a teammate's ball: 1-sigma at 0 m ...
     ball_report_std_per_metre: float = 0.1  # ... plus this per m of its distance to the ball
+    # negative information for the ball filter (BallFilter.missed_in_view): a track this near,
+    # inside this fraction of a camera's half field of view, unseen on a stable camera frame
+    view_miss_range: float = 2.0          # m (world: detection 0.95 out to 2 m)
+    view_miss_fov_fraction: float = 0.8
+    view_miss_head_yaw: float = 0.75      # rad: beyond, the own shoulder may hide the bottom camera's view
 
 
 class SensingPipeline:
@@ -154,6 +159,10 @@ class SensingPipeline:
         odo = (float(ox), float(oy), float(oth))
         self.ball = self.ball_filter.step(ground.balls, odo, self._camera_dt, camera_unstable=unstable,
                                           extra_angle_std=blur)
+        if not unstable and abs(sensor.head_angles[0]) < p.view_miss_head_yaw \
+                and self._ball_missed_in_view(cams) and self.ball_filter.missed_in_view():
+            self.team_ball_fusion.forget(0)
+            self.ball = self.ball_filter.estimate()
         own = self._own_report()
         if own is not None:
             self.team_ball_fusion.receive(own)
@@ -169,6 +178,18 @@ class SensingPipeline:
         self._fields = self._frame_fields()
         self._odometry = (0.0, 0.0, 0.0)
         self._camera_dt = 0.0
+
+    def _ball_missed_in_view(self, cams: dict[int, np.ndarray]) -> bool:
+        """The ball track was not seen on this frame although it lies near, well inside a
+        camera's view (a ghost from false positives, or a ball taken away)."""
+        b, p = self.ball, self.params
+        if not math.isfinite(b.age) or b.age < 1e-9:
+            return False
+        rx, ry = b.ball_rel
+        if math.hypot(rx, ry) > p.view_miss_range:
+            return False
+        point = (rx, ry, self.projector.params.ball_radius)
+        return any(point_in_view(point, cam, p.view_miss_fov_fraction) for cam in cams.values())
 
     def _frame_fields(self) -> tuple[PoseModel, BallModel, tuple[RobotObstacle, ...], TeamBallModel]:
         """The Estimate's parts that only a camera frame changes: made once a frame, not

@@ -118,6 +118,18 @@ def _frame_rays(percepts: Percepts, views: dict) -> dict:
     return out
 
 
+def point_in_view(point_rel: tuple[float, float, float], camera: np.ndarray, fov_fraction: float,
+                  fov: tuple[float, float] = kinematics.CAMERA_FOV) -> bool:
+    """Is a robot-frame point in front of the camera (4x4 camera pose in the robot frame:
+    x forward, y left, z up) within `fov_fraction` of its half field of view each way?"""
+    t = camera[:3, 3]
+    d = camera[:3, :3].T @ (np.asarray(point_rel, dtype=float) - t)
+    if d[0] <= 1e-6:
+        return False
+    return (abs(math.atan2(d[1], d[0])) < fov_fraction * fov[0] / 2.0
+            and abs(math.atan2(d[2], d[0])) < fov_fraction * fov[1] / 2.0)
+
+
 def angles_from_ray(d) -> tuple[float, float]:
     return math.atan2(d[1], d[0]), math.atan2(-d[2], math.hypot(d[0], d[1]))
 

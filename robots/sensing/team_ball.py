@@ -53,6 +53,10 @@ class TeamBall:
         if old is None or report.received_at - report.age >= old.received_at - old.age:
             self._latest[report.player] = report
 
+    def forget(self, player: int) -> None:
+        """Drop a player's report (the own ball filter dropped its track)."""
+        self._latest.pop(player, None)
+
     def step(self, now: float) -> TeamBallEstimate:
         p = self.params
         items = []

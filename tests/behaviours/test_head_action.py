@@ -92,8 +92,23 @@ def test_track_ball_centres_within_the_joint_limits_at_a_blur_safe_speed(rel):
     h = look_at_rel(rel)
     assert YAW.lower <= h.yaw <= YAW.upper and PITCH.lower <= h.pitch <= PITCH.upper
     assert h.speed <= 1.0
-    if rel[0] > 0 and abs(math.atan2(rel[1], rel[0])) < YAW.upper:
+    near = math.atan2(HEAD.camera_height, math.hypot(*rel)) > HEAD.bottom_camera_below
+    limit = HEAD.near_yaw_max if near else YAW.upper
+    if rel[0] > 0 and abs(math.atan2(rel[1], rel[0])) < limit:
         assert h.yaw == pytest.approx(math.atan2(rel[1], rel[0]))
+
+
+@pytest.mark.parametrize("rel", [(0.2, -0.35), (0.5, 0.5), (0.1, 0.3)])
+def test_a_near_ball_far_to_the_side_is_looked_at_past_the_shoulder(rel):
+    # the bottom camera's view beside the feet is hidden by the own shoulder beyond
+    # |yaw| 0.7 rad: the head stops there, the ball inside the image (half hfov 0.49 rad)
+    h = look_at_rel(rel)
+    bearing = math.atan2(rel[1], rel[0])
+    assert abs(bearing) > HEAD.near_yaw_max
+    assert h.yaw == pytest.approx(math.copysign(HEAD.near_yaw_max, bearing))
+    assert HEAD.near_yaw_max == pytest.approx(0.7)
+    far = look_at_rel((3.0 * rel[0] / math.hypot(*rel), 3.0 * rel[1] / math.hypot(*rel)))
+    assert far.yaw == pytest.approx(bearing)        # far balls: the top camera, no cap
 
 
 def test_track_ball_pitch_centres_far_balls_in_the_top_camera_and_near_ones_in_the_bottom():

@@ -133,3 +133,52 @@ def test_ball_rolling_towards_the_robot_after_a_transition_is_detected():
         pos = pos + np.array([-1.2, 0.0]) * DT
         states.append(f.step([_obs(pos, rng)], (0.0, 0.0, 0.0), DT).ball_moving)
     assert states[-1] and sum(states) > 10
+
+
+# ---- negative information: a track in view but unseen is dropped -------------------------
+
+def _ghost_filter():
+    """Two false positives near each other at a robot's feet: a confirmed ghost track."""
+    f = BallFilter()
+    f.step([BallObservation((0.25, 0.08), 0.26, 1)], (0.0, 0.0, 0.0), DT)
+    est = f.step([BallObservation((0.27, 0.10), 0.29, 1)], (0.0, 0.0, 0.0), DT)
+    assert est.valid
+    return f
+
+
+def test_a_track_unseen_in_view_for_view_miss_frames_is_dropped():
+    f = _ghost_filter()
+    n = f.params.view_miss_frames
+    for _ in range(n - 1):
+        f.step([], (0.0, 0.0, 0.0), DT)
+        assert not f.missed_in_view()
+    assert f.estimate().valid
+    f.step([], (0.0, 0.0, 0.0), DT)
+    assert f.missed_in_view()
+    assert not f.estimate().valid
+    # the real ball, 0.44 m from the ghost, is a new track at once
+    real = (0.2, -0.35)
+    f.step([BallObservation(real, 0.4, 1)], (0.0, 0.0, 0.0), DT)
+    est = f.step([BallObservation(real, 0.4, 1)], (0.0, 0.0, 0.0), DT)
+    assert est.valid and math.dist(est.ball_rel, real) < 0.01
+
+
+def test_without_the_misses_the_ghost_holds_against_the_real_ball():
+    f = _ghost_filter()
+    real = (0.2, -0.35)
+    for _ in range(2):               # fewer than the candidate hits that re-initialise
+        est = f.step([BallObservation(real, 0.4, 1)], (0.0, 0.0, 0.0), DT)
+    assert est.valid and math.dist(est.ball_rel, real) > 0.3
+
+
+def test_a_hit_resets_the_miss_count():
+    f = _ghost_filter()
+    n = f.params.view_miss_frames
+    for _ in range(n - 1):
+        f.step([], (0.0, 0.0, 0.0), DT)
+        f.missed_in_view()
+    f.step([BallObservation((0.26, 0.09), 0.28, 1)], (0.0, 0.0, 0.0), DT)
+    for _ in range(n - 1):
+        f.step([], (0.0, 0.0, 0.0), DT)
+        assert not f.missed_in_view()
+    assert f.estimate().valid

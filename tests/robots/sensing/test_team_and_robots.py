@@ -91,3 +91,57 @@ def test_pipeline_fuses_a_teammates_message_into_the_team_ball():
     assert math.dist(tb.ball_team, (2.0, -1.0)) <= tb.std
     not_seen = TeamMessage(player_number=4, team_number=5, ball_valid=False)
     assert pipe.ball_report_from_message(not_seen, 0.0) is None
+
+
+def _pipeline_frame(tick, head, balls=()):
+    from robots.interface import Percepts, SensorFrame
+    from robots.nao.poses import STAND
+    return SensorFrame(tick=tick, sim_time=0.05 + 0.03 * tick, joint_position=list(STAND),
+                       joint_stiffness=[1.0] * 25, gyro=(0.0, 0.0, 0.0), accelerometer=(0.0, 0.0, 9.81),
+                       fsr_left=(6.0,) * 4, fsr_right=(6.0,) * 4, head_angles=head,
+                       percepts=Percepts(balls=list(balls)))
+
+
+def _ball_percept(pipe, head, point_rel):
+    """The bottom camera's percept of a ball at a robot-frame ground point."""
+    import numpy as np
+    from robots.interface import BOTTOM_CAMERA, BallPercept
+    from robots.nao.poses import STAND
+    from robots.sensing.projection import angles_from_ray
+    cam = pipe.projector.camera_poses(list(STAND), head, 0.0, 0.0)[BOTTOM_CAMERA]
+    p = np.array([point_rel[0], point_rel[1], 0.05])
+    d = cam[:3, :3].T @ (p - cam[:3, 3])
+    yaw, pitch = angles_from_ray(d)
+    return BallPercept(BOTTOM_CAMERA, yaw, pitch, math.asin(0.05 / float(np.linalg.norm(d))))
+
+
+def test_pipeline_drops_a_ball_it_looks_at_and_does_not_see():
+    from field.presets import preset
+    from robots.sensing.pipeline import SensingPipeline
+    from robots.sensing.projection import point_in_view
+
+    def pipe_with_ball(head):
+        pipe = SensingPipeline(preset("current").field, own_team=0, seed=1, initial_poses=[(-4.25, 0.0, 0.0)])
+        for k in range(3):
+            pipe.step(_pipeline_frame(k, head, [_ball_percept(pipe, head, (0.3, 0.05))]), (0.0, 0.0, 0.0), 0.03)
+        assert pipe.ball.valid and math.dist(pipe.ball.ball_rel, (0.3, 0.05)) < 0.05
+        return pipe
+
+    down = (0.0, 0.3)          # the bottom camera looks at the ball's spot
+    cams = SensingPipeline(preset("current").field, own_team=0, seed=1).projector.camera_poses(
+        list(__import__("robots.nao.poses", fromlist=["STAND"]).STAND), down, 0.0, 0.0)
+    assert point_in_view((0.3, 0.05, 0.05), cams[1], 0.8)
+    pipe = pipe_with_ball(down)
+    misses = pipe.params.ball.view_miss_frames
+    for k in range(3, 3 + misses - 1):
+        pipe.step(_pipeline_frame(k, down), (0.0, 0.0, 0.0), 0.03)
+    assert pipe.ball.valid
+    pipe.step(_pipeline_frame(3 + misses, down), (0.0, 0.0, 0.0), 0.03)
+    assert not pipe.ball.valid
+    assert 0 not in pipe.team_ball.contributors        # the own report went with it
+    # looking elsewhere the unseen ball is kept (it may still lie there)
+    away = (1.5, 0.3)
+    pipe = pipe_with_ball(down)
+    for k in range(3, 3 + 2 * misses):
+        pipe.step(_pipeline_frame(k, away), (0.0, 0.0, 0.0), 0.03)
+    assert pipe.ball.valid
