@@ -32,6 +32,7 @@ from match.process_guard import preexec_for
 from match.zenoh_session import free_port, port_free
 
 STOP_GRACE = 5.0   # s a child gets between SIGTERM and SIGKILL
+STAGE_TIMES_GRACE = 2.0   # s a dead-declared robot gets to print its stage table (--stage-times)
 # Robots run at a lower CPU priority than the world: in lockstep the world's tick is the
 # critical path, and with more robot processes than cores the scheduler would otherwise
 # give the world only its 1/N share while the robots compute. SCHED_BATCH as well: each
@@ -380,6 +381,14 @@ class Conductor:
         if child is None:
             return
         self._say(f"{name}: declared dead by the world" + ("; restarting" if self.conf.restart else ""))
+        if self.conf.stage_times and child.proc is not None:
+            # a robot too slow to answer usually still runs: SIGTERM lets it print its
+            # stage table (match/stage_times.py) before the SIGKILL
+            self._stop(child, signal.SIGTERM)
+            try:
+                child.proc.wait(timeout=STAGE_TIMES_GRACE)
+            except subprocess.TimeoutExpired:
+                pass
         self._stop(child, signal.SIGKILL)
         if child.proc is not None:
             child.proc.wait()

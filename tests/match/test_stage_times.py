@@ -71,3 +71,32 @@ def test_run_flag_turns_stage_times_on():
     assert match_config.resolve({}, overrides(args)).stage_times is True
     args = build_parser().parse_args(["run"])
     assert match_config.resolve({}, overrides(args)).stage_times is False
+
+
+def test_a_robot_declared_dead_gets_to_print_its_table_first(tmp_path):
+    import os
+    import sys
+    conf = match_config.resolve({"robots": {"stage_times": True}, "match": {"restart": False},
+                                 "output": {"record": str(tmp_path / "m.mcap")}})
+    conductor = Conductor(conf, out=io.StringIO(), workdir=str(tmp_path))
+    ready = tmp_path / "ready"
+    os.mkfifo(ready)
+    # a stand-in robot: on SIGTERM it prints its summary line and exits; it opens the FIFO
+    # once its handler is set, which is what the test waits for (no timing)
+    script = ("import signal, sys, time\n"
+              "def bye(*_):\n"
+              f"    print({_line('0/2', 0.05)!r}, flush=True); sys.exit(0)\n"
+              "signal.signal(signal.SIGTERM, bye)\n"
+              f"open({str(ready)!r}, 'w').close()\n"
+              "while True: time.sleep(0.05)\n")
+    log = tmp_path / "robot-t0p2.log"
+    child = Child("robot-t0p2", [sys.executable, "-c", script], str(log))
+    conductor.children[child.name] = child
+    conductor._spawn(child)
+    with open(ready) as f:                    # blocks until the stand-in has opened it
+        f.read()
+    conductor._robot_died({"team": 0, "number": 2})
+    conductor._stop_all()
+    table = stage_times.collect([str(log)])
+    assert [r["robot"] for r in table["robots"]] == ["0/2"]
+    assert table["median"]["behaviour"]["ms_per_call_median"] == 0.05
