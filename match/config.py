@@ -13,7 +13,7 @@ world and GameController processes as JSON.
     [[wifi.link]] team, sender, receiver and the same keys, for one directed link
     [teams.home] / [teams.away]     team_number, color, behaviour (overrides [robots])
     [robots]  behaviour, team_message_interval, teammate_timeout, stack (full | stand:
-              benchmarks), stage_times (each robot prints its stages' CPU time at the end)
+              benchmarks), stage_times (each robot's stage CPU time, written beside the log: match/stage_times.py)
     [behaviour.SECTION]             a behaviour's parameters (behaviours/registry.py lists
                                     the sections; e.g. [behaviour.goalie] should_clear)
     [teams.home.behaviour.SECTION]  the same for one team, over [behaviour.SECTION]
