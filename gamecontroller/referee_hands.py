@@ -16,15 +16,11 @@ if TYPE_CHECKING:
 def place_for_second_half(ref: Referee) -> None:
     """Rulebook, Initial Kick-off: before each half the teams place their robots on the
     touch lines of their own half. The sides have switched: each robot goes to the mirror
-    image (through the centre spot) of where it stood at the start. A robot removed to the
-    touch line in the first half is placed too; its first-half touch-line spot is forgotten,
-    so the end of its penalty at the half does not put it back in the other team's half."""
+    image (through the centre spot) of where it stood at the start."""
     for key in sorted(ref.start_poses):
         x, y, theta = ref.start_poses[key]
         ref.place_robot(key, (-x, -y, math.remainder(theta + math.pi, 2 * math.pi)),
                         "half-time: placed by its team in its new half")
-        if key in ref.tracks:
-            ref.tracks[key].removal_spot = None
 
 
 def set_up_penalty_shot(ref: Referee, kicking: int) -> None:

@@ -414,21 +414,3 @@ def test_penalty_shootout_set_up_goal_and_shot_over():
     assert m.game.state == State.FINISHED and m.game.teams[1].score == 0
     p = last_packet(m)
     assert p.game_phase.name == "PENALTYSHOOT" and p.team(1).penalty_shot == 1
-
-
-def test_a_robot_penalized_over_half_time_stays_in_its_new_half():
-    # the away goalie lies fallen until it is removed to the touch line of its first-half
-    # (+x) half; the half ends during its penalty: the team places it in its new (-x) half
-    # and the penalty's end must not return it to the old spot in the other team's half
-    m = two_teams(ScriptedMatch(overrides={"half_duration": 30.0}))
-    m.to_playing()
-    m.robots["1/1"].fallen = True
-    m.run_until(lambda: m.game.teams[1].player(1).penalty == Penalty.INACTIVE_PLAYER)
-    m.robots["1/1"].fallen = False
-    removed = m.placements_of("1/1")[-1]
-    assert removed.pose_field[0] > 0.0 and abs(removed.pose_field[1]) > m.dims.half_width
-    m.run_until(lambda: m.game.phase == Phase.SECOND_HALF and m.game.state == State.STANDBY)
-    assert m.game.teams[1].player(1).penalty == Penalty.NONE
-    last = m.placements_of("1/1")[-1]
-    assert "half-time" in last.reason
-    assert m.robots["1/1"].pose[0] == pytest.approx(-4.3)        # its new half, in the goal
