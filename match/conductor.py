@@ -36,6 +36,7 @@ STOP_GRACE = 5.0   # s a child gets between SIGTERM and SIGKILL
 # <log>.summary.json: on a loaded machine a long match's close took more than STOP_GRACE,
 # and the SIGKILL left a log without its footer and no summary file beside it.
 RECORDER_STOP_GRACE = 120.0
+STAGE_TIMES_GRACE = 2.0   # s a dead-declared robot gets to print its stage table (--stage-times)
 # Robots run at a lower CPU priority than the world: in lockstep the world's tick is the
 # critical path, and with more robot processes than cores the scheduler would otherwise
 # give the world only its 1/N share while the robots compute. SCHED_BATCH as well: each
@@ -257,12 +258,29 @@ class Conductor:
             res.error = str(exc)
         finally:
             self._stop_all()
+        if c.stage_times:
+            self._write_stage_times()
         res.restarts = sum(ch.restarts for ch in self.children.values())
         if res.result and "ticks" in res.result:
             self._say(format_result(c, res.result, self.gc))
         elif res.error:
             self._say(f"match failed: {res.error}")
         return res
+
+    def _write_stage_times(self) -> None:
+        """The robots' stage tables (their logs live in the work dir, which goes) beside the
+        match log: match/stage_times.py."""
+        from match import stage_times
+        logs = [ch.log_path for name, ch in sorted(self.children.items()) if name.startswith("robot-")]
+        table = stage_times.collect(logs)
+        path = stage_times.output_path(self.conf.record, self.conf.match_id)
+        try:
+            with open(path, "w") as f:
+                json.dump(table, f, indent=1)
+        except OSError as exc:
+            self._say(f"stage times: cannot write {path!r} ({exc.strerror})")
+            return
+        self._say(f"{stage_times.headline(table)}; every robot's table: {path}")
 
     def request_stop(self) -> None:
         """End the match now (from another thread): the world finishes the tick, reports
@@ -378,6 +396,14 @@ class Conductor:
         if child is None:
             return
         self._say(f"{name}: declared dead by the world" + ("; restarting" if self.conf.restart else ""))
+        if self.conf.stage_times and child.proc is not None:
+            # a robot too slow to answer usually still runs: SIGTERM lets it print its
+            # stage table (match/stage_times.py) before the SIGKILL
+            self._stop(child, signal.SIGTERM)
+            try:
+                child.proc.wait(timeout=STAGE_TIMES_GRACE)
+            except subprocess.TimeoutExpired:
+                pass
         self._stop(child, signal.SIGKILL)
         if child.proc is not None:
             child.proc.wait()
