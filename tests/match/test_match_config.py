@@ -73,9 +73,11 @@ def test_malformed_toml_names_the_file(tmp_path):
 def test_malformed_config_starts_no_process(tmp_path, monkeypatch):
     bad = tmp_path / "bad.toml"
     bad.write_text("[match]\nplayers = 2\n[wifi]\nloss_model = 'carrier-pigeon'\n")
+    # the parser imports every command (mujoco among them, which runs a subprocess on its
+    # first import): built before Popen is watched
+    args = build_parser().parse_args(["run", "--config", str(bad)])
     started = []
     monkeypatch.setattr(subprocess, "Popen", lambda *a, **k: started.append(a))
-    args = build_parser().parse_args(["run", "--config", str(bad)])
     with pytest.raises(mc.MatchConfigError, match="wifi.loss_model: 'carrier-pigeon'; allowed: none, bernoulli, gilbert"):
         run_command.run(args)
     assert started == []
