@@ -95,7 +95,9 @@ def sideways_and_turn(seconds: float) -> dict:
 def acceleration(bend: bool, seconds_full: float = 6.0) -> dict:
     """Stand -> full forward speed -> stop: times to 90 % of the steady speed and to below
     10 % of it, on a half-period moving average of the torso's ground speed."""
-    params = replace(WalkParameters(), acceleration_bend=bend)
+    # the thesis's comparison: the 2010-2011 walk (slow ramp, no bend) against 2012's (fast
+    # ramp with the bend); the four combinations are in match/bench/walk_ablations.py
+    params = replace(WalkParameters(), acceleration_bend=bend, fast_ramp=bend)
     h, r = _runner(params)
     r.run(MotionRequest("stand"), 0.5)
     window = int(params.step_period / DT)

@@ -239,7 +239,10 @@ class MotionEngine:
             else:   # still stepping: the settling starts once the walk has stopped
                 self._kick_wait = self._kick_quiet = 0.0
         walk_cmd = request.walk if kind == "walk" else (0.0, 0.0, 0.0)
-        ws = WalkSensors(sensor.gyro, sensor.accelerometer, _good(sensor.fsr_left, body, "L"),
+        gyro = sensor.gyro
+        if self.walk.p.gyro_filtered and body is not None and hasattr(body, "pitch_rate"):
+            gyro = (body.roll_rate, body.pitch_rate, body.yaw_rate)   # filtered, calibrated (seed 4.6.3 filGyro)
+        ws = WalkSensors(gyro, sensor.accelerometer, _good(sensor.fsr_left, body, "L"),
                          _good(sensor.fsr_right, body, "R"), pitch, roll, sensor.joint_position)
         out = self.walk.step(walk_cmd, request.speed, ws, dt)
         active = "walk" if out.standing is False else "stand"

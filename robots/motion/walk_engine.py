@@ -52,10 +52,13 @@ class WalkParameters:
     max_left: float = 0.15              # m/s -> about 0.13 m/s walked
     max_turn: float = 100.0 * DEG       # rad/s -> about 70 deg/s turned
     # Ramp towards the request, per step. Without the bend the 2010-2011 walk needed 2.2 s
-    # to full speed (seed 4.2.1); the bend allows a faster ramp.
-    ramp_time_no_bend: float = 2.2      # s from 0 to full speed, seed 4.2.1: 2.2 s
-    ramp_time_bend_accel: float = 1.0   # s, tuned so the physical figure meets seed 4.2.1: 1.3 s
-    ramp_time_bend_decel: float = 0.5   # s, tuned against seed 4.2.1: 0.7 s stop
+    # to full speed (seed 4.2.1); the bend is what lets the 2012 walk ramp faster. The ramp
+    # and the bend are switched separately, so that the bend's benefit is measured
+    # (match/bench/walk_ablations.py accel: the fast ramp without the bend).
+    fast_ramp: bool = True              # the 2012 ramp times below, else ramp_time_slow
+    ramp_time_slow: float = 2.2         # s from 0 to full speed, seed 4.2.1: 2.2 s (2010-2011)
+    ramp_time_fast_accel: float = 1.0   # s, tuned so the physical figure meets seed 4.2.1: 1.3 s
+    ramp_time_fast_decel: float = 0.5   # s, tuned against seed 4.2.1: 0.7 s stop
     acceleration_bend: bool = True      # seed 4.2
     bend_angle: float = 10.0 * DEG      # rad, seed 4.2: DEG2RAD(10)
     bend_interpolation: float = 0.1     # per tick, seed 4.2: toFall += 0.1*(fall - toFall)
@@ -73,7 +76,8 @@ class WalkParameters:
     lean_gain: float = 1.0 / 6.0        # seed 4.6.3: /6.0
     acc_x_filter: float = 0.04          # seed 4.6.3: filAccX += 0.04*(...)
     acc_x_gain: float = 0.2 * DEG       # rad per m/s^2, seed 4.6.3: DEG2RAD(accX*0.2)
-    gyro_gain: float = 0.03             # s; seed 4.6.3: gyro/400 in the V4's sensor units (tuned in SI)
+    gyro_gain: float = 0.03             # s; seed 4.6.3: filGyro/400 (0.0025 s with a rad/s gyro), tuned in SI
+    gyro_filtered: bool = True          # seed 4.6.3 filGyro: the body state's filtered, calibrated rate
     default_lean: float = 3.0 * DEG     # rad, seed 4.6.3: "a slight default lean forward"
     # Coronal stabilisation, seed 4.6.4 (from 2010): wait in double support until the
     # centre of pressure has moved onto the next support foot.
@@ -83,8 +87,11 @@ class WalkParameters:
     # Stance
     ankle_x: float = -0.010             # m, ankles behind the hips: CoM over the sole centre
     foot_spread: float = 0.0            # m, extra sideways distance of each foot from its hip
-    # Arms, seed 4.4: swing against the legs; shoulders 10 %, elbows 30 % stiffness.
-    arm_swing: float = 1.2              # rad of shoulder pitch per m of opposite foot x
+    # Arms, seed 4.4: "alternating swings to counter balance" the gait; shoulders 10 %,
+    # elbows 30 % stiffness. Each arm swings against its own leg (the left arm forward with
+    # the right foot, as people and earlier rUNSWift walks): positive arm_swing; negative
+    # swings each arm with its own leg (match/bench/walk_ablations.py arms: yaw torque).
+    arm_swing: float = 1.2              # rad of shoulder pitch per m of the own foot's x
     shoulder_stiffness: float = 0.10    # seed 4.4: 10 %
     elbow_stiffness: float = 0.30       # seed 4.4: 30 %
     arm_collision_error: float = 0.35   # rad, filtered arm joint position error = collision
@@ -218,10 +225,10 @@ class WalkEngine:
         p = self.p
         ts = self.half_period
         accelerating = abs(want) > abs(cur) and want * cur >= 0
-        if p.acceleration_bend:
-            ramp_time = p.ramp_time_bend_accel if accelerating else p.ramp_time_bend_decel
+        if p.fast_ramp:
+            ramp_time = p.ramp_time_fast_accel if accelerating else p.ramp_time_fast_decel
         else:
-            ramp_time = p.ramp_time_no_bend
+            ramp_time = p.ramp_time_slow
         max_change = limit * ts / ramp_time
         return cur + min(max(want - cur, -max_change), max_change)
 
@@ -292,6 +299,9 @@ class WalkEngine:
                     if not wants_motion and not moving and feet_home:
                         self.walking = False
                         self.support = "double"
+                        # the step that ramped down to a stop set a bend for its change;
+                        # no step follows to clear it: standing, the bend returns to zero
+                        self.fall = 0.0
                     else:
                         self.support = "right" if self.support == "left" else "left"
                         self._begin_step(want)
@@ -431,9 +441,10 @@ class WalkEngine:
         for hip_roll, ankle_roll in _ROLL_PAIRS:
             q[hip_roll] += r
             q[ankle_roll] -= r
-        # arms: swing against the opposite leg (seed 4.4: counter-balance the weight shift)
-        q[_L_SHOULDER_PITCH] = ARM_POSE["LShoulderPitch"] + p.arm_swing * f.xr
-        q[_R_SHOULDER_PITCH] = ARM_POSE["RShoulderPitch"] + p.arm_swing * f.xl
+        # arms: each swings against its own leg (seed 4.4: counter-balance the gait); shoulder
+        # pitch grows backwards, so the left arm comes forward as the left foot goes back
+        q[_L_SHOULDER_PITCH] = ARM_POSE["LShoulderPitch"] + p.arm_swing * f.xl
+        q[_R_SHOULDER_PITCH] = ARM_POSE["RShoulderPitch"] + p.arm_swing * f.xr
         for i, v in _ARM_HOLD:
             q[i] = v
         return q

@@ -39,12 +39,44 @@ def _ticks_to_reach(params, target):
     return math.inf
 
 
-def test_ramp_is_faster_with_the_acceleration_bend():
+def test_the_fast_ramp_and_the_acceleration_bend_are_separate_switches():
     full = (WalkParameters().max_forward, 0.0, 0.0)
-    with_bend = _ticks_to_reach(WalkParameters(), full)
-    without = _ticks_to_reach(WalkParameters(acceleration_bend=False), full)
-    assert with_bend < without
-    assert without == pytest.approx(2.2, abs=0.3)     # the 2010-2011 ramp of seed 4.2.1
+    fast = _ticks_to_reach(WalkParameters(), full)
+    slow = _ticks_to_reach(WalkParameters(fast_ramp=False), full)
+    assert fast < slow
+    assert slow == pytest.approx(2.2, abs=0.3)        # the 2010-2011 ramp of seed 4.2.1
+    # the bend off leaves the ramp as it is (the ablation's fast ramp without the bend)
+    assert _ticks_to_reach(WalkParameters(acceleration_bend=False), full) == fast
+
+
+def test_no_bend_is_left_in_the_hips_after_a_slow_walk_stops():
+    """The step that ramps a slow walk down to a stop sets a bend for its change and no step
+    follows to clear it: once standing, the bend returns to zero."""
+    eng = WalkEngine()
+    for _ in range(300):
+        eng.step((0.02, 0.0, 0.0), 1.0, STILL, 0.01)
+    for _ in range(400):
+        eng.step((0.0, 0.0, 0.0), 1.0, STILL, 0.01)
+    assert eng.walking is False
+    assert abs(eng.to_fall) < math.radians(0.01)
+
+
+def test_each_arm_swings_against_its_own_leg():
+    """seed 4.4: the arms counter-balance the legs; the left arm comes forward (smaller
+    shoulder pitch) while the left foot is behind its hip."""
+    from robots.motion.walk_engine import ARM_POSE
+    from robots.nao.joints import JOINT_INDEX
+    eng = WalkEngine()
+    seen = 0
+    for _ in range(300):
+        out = eng.step((0.3, 0.0, 0.0), 1.0, STILL, 0.01)
+        xl, xr = eng.feet.xl, eng.feet.xr
+        if abs(xl) > 0.01:
+            seen += 1
+            l_fwd = out.targets[JOINT_INDEX["LShoulderPitch"]] < ARM_POSE["LShoulderPitch"]
+            r_fwd = out.targets[JOINT_INDEX["RShoulderPitch"]] < ARM_POSE["RShoulderPitch"]
+            assert l_fwd == (xl < 0) and r_fwd == (xr < 0)
+    assert seen > 50
 
 
 def test_acceleration_bend_leans_into_the_acceleration():
