@@ -100,7 +100,7 @@ def trial(case: str, side: str, rng: np.random.Generator) -> dict:
     if ok:
         r.run(MotionRequest("stand"), 1.0)
         ok = h.upright()
-    return {"ok": ok, "t_up": t_up, "getups": getups, "aborted": r.engine.getups_aborted}
+    return {"ok": ok, "t_up": t_up, "getups": getups, "aborted": r.engine.getups_aborted, "yaw": yaw}
 
 
 def run(cases: tuple[str, ...], trials: int, seed: int = 1) -> dict:

@@ -88,3 +88,27 @@ def test_a_getup_leaning_far_early_in_the_motion_is_not_given_up():
     for _ in range(int((motion_engine.GETUP_COMMITTED["getup_back"] - 0.1) / CONTROL_DT)):
         assert robot.step().active_motion == "getup_back"
     assert robot.engine.getups_aborted == 0
+
+
+def test_the_back_getup_stands_at_headings_along_the_carpets_friction_axes():
+    """Physics at the world's 2.5 ms step: lying on the back at heading 0 or 90 deg (the
+    pyramidal friction cone's axes), the back get-up stands at the first attempt (with its
+    arms level in the forward squat it tipped onto the front there)."""
+    import numpy as np
+    from robots.motion.sim_harness import EngineRunner, SimHarness
+    stance = MotionEngine().stance()
+    for yaw in (0.0, math.pi / 2):
+        h = SimHarness(pose=stance, lying="back", yaw=yaw, timestep=0.0025)
+        for _ in range(100):
+            h.step_tick(stance, np.zeros(len(stance)))
+        r = EngineRunner(h)
+        getups, prev = 0, None
+        for _ in range(1300):
+            out = r.step(STAND)
+            getups += out.active_motion.startswith("getup") and out.active_motion != prev
+            prev = out.active_motion
+            if out.active_motion == "stand" and h.upright():
+                break
+        assert getups == 1 and r.engine.getups_aborted == 0, yaw
+        r.run(STAND, 1.0)
+        assert h.upright(), yaw
