@@ -22,7 +22,6 @@ rule (gamecontroller/referee.py fallen_timeout) and is still standing 1 s later.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -34,6 +33,7 @@ from robots.interface import CONTROL_DT
 from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness
+from match.bench.output import print_result
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025        # s, the world's physics step (docs/architecture.md, Time)
@@ -135,11 +135,7 @@ def main(argv=None) -> int:
     res = run(cases, args.trials)
     res["bench_wall_s"] = round(time.time() - t0, 1)
     res = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in res.items()}
-    if args.json:
-        print(json.dumps(res, indent=1))
-    else:
-        for k, v in res.items():
-            print(f"{k:45s} {v}")
+    print_result(res, args.json, 45)
     return 0
 
 

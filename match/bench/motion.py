@@ -11,7 +11,6 @@ velocity) is read from the simulation only to measure. --quick shortens every tr
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -25,6 +24,7 @@ from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness, stance_harness
 from robots.motion.walk_engine import WalkParameters
+from match.bench.output import print_result
 
 DT = CONTROL_DT
 BALL_RADIUS = 0.05    # m, SPL ball (10 cm diameter)
@@ -365,11 +365,7 @@ def main(argv=None) -> int:
         res.update(pushes())
     res["bench_wall_s"] = time.time() - t0
     res = {k: _plain(v) for k, v in res.items()}
-    if args.json:
-        print(json.dumps(res, indent=1))
-    else:
-        for k, v in res.items():
-            print(f"{k:40s} {v}")
+    print_result(res, args.json, 40)
     return 0
 
 

@@ -28,7 +28,6 @@ Trials differ by the start heading and a small random joint offset at the start.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import time
@@ -42,6 +41,7 @@ from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness
 from robots.motion.walk_engine import WalkParameters
+from match.bench.output import print_result
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025      # s, the world's physics step
@@ -223,20 +223,7 @@ def rock(trials: int, rng: np.random.Generator, random_s: float = 60.0) -> dict:
     out = {}
     for tag, on in (("with_rock", True), ("without_rock", False)):
         base = replace(WalkParameters(), coronal_rock=on)
-        falls = 0
-        for _ in range(trials):
-            h, r = _runner(base, rng)
-            t, req = 0.0, MotionRequest("stand")
-            while t < random_s:
-                if int(round(t / DT)) % 200 == 0:
-                    walk = (float(rng.uniform(-0.6, 1.0) * base.max_forward), float(rng.uniform(-1, 1) * base.max_left),
-                            float(rng.uniform(-1, 1) * base.max_turn))
-                    req = MotionRequest("walk", walk=walk, speed=float(rng.uniform(0.3, 1.0)))
-                r.step(req)
-                t += DT
-                if not h.upright():
-                    falls += 1
-                    h, r = _runner(base, rng)
+        falls = sum(_random_falls(base, rng, random_s) for _ in range(trials))
         out[f"rock_{tag}_random_falls"] = falls
         out[f"rock_{tag}_random_s"] = trials * random_s
         best_cmd, best_speed = [], []
@@ -328,11 +315,7 @@ def main(argv=None) -> int:
         res.update(fns[e](args.trials, rng))
     res["bench_wall_s"] = round(time.time() - t0, 1)
     res = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in res.items()}
-    if args.json:
-        print(json.dumps(res, indent=1))
-    else:
-        for k, v in res.items():
-            print(f"{k:55s} {v}")
+    print_result(res, args.json, 55)
     return 0
 
 

@@ -1,0 +1,13 @@
+"""How a benchmark prints its result: one JSON object (--json), else one `name value` line
+per figure."""
+from __future__ import annotations
+
+import json
+
+
+def print_result(res: dict, as_json: bool, width: int = 40) -> None:
+    if as_json:
+        print(json.dumps(res, indent=1))
+    else:
+        for k, v in res.items():
+            print(f"{k:{width}s} {v}")
