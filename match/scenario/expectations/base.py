@@ -10,6 +10,7 @@ from field.presets import FieldDims
 from match.scenario.checks import ROBOT, Check, ScenarioError, check_table, choice, number, parse_robot, robot_name
 from match.scenario.regions import REGIONS, region_test
 from match.scenario.timeline import WHATS, Timeline
+from robots.comm.team_message import ROLES
 
 
 @dataclass(frozen=True)
@@ -36,6 +37,7 @@ REGION_KEYS: dict[str, Check] = {"region": choice(REGIONS),
                                                    for x in v) and v[0] < v[2] and v[1] < v[3]),
                                           "[x_min, y_min, x_max, y_max] in metres, min < max")}
 TEAM: dict[str, Check] = {"team": choice(("home", "away"))}
+TEAM_ROLES = tuple(r for r in ROLES if r != "none")   # the roles a robot reports
 
 
 class Expectation:
@@ -53,6 +55,14 @@ class Expectation:
             if key in table and table[key] > ctx.duration + 1e-9:
                 raise ScenarioError(f"{ctx.file}: {ctx.where}.{key}: {table[key]!r}; allowed: "
                                     f"0..{ctx.duration} (the scenario's duration)")
+        # a window that ends before it starts would judge nothing and pass
+        for first in ("from", "by"):
+            if first in table and "until" in table and table["until"] < table[first]:
+                raise ScenarioError(f"{ctx.file}: {ctx.where}.until: {table['until']!r}; allowed: "
+                                    f">= {first} ({table[first]!r})")
+        if "role" in table and table["role"] not in TEAM_ROLES:
+            raise ScenarioError(f"{ctx.file}: {ctx.where}.role: {table['role']!r}; allowed: "
+                                f"{', '.join(TEAM_ROLES)}")
         self.setup()
 
     # ------------------------------------------------------------------ helpers

@@ -23,4 +23,8 @@ class EventCount(Expectation):
                  and (robot is None or event_robot(e) == robot)]
         ok = lo <= len(times) <= hi
         when = times[hi] if len(times) > hi else stop
-        return Verdict(ok, when, f"{len(times)} {kind} events (allowed {lo}..{'' if hi == 10**6 else hi})")
+        value = f"{len(times)} {kind} events (allowed {lo}..{'' if hi == 10**6 else hi})"
+        if not times:   # a misspelt kind reads as none: say which kinds the log holds
+            seen = sorted({e.kind for e in tl.events})
+            value += f"; the log's event kinds: {', '.join(seen) or 'none'}"
+        return Verdict(ok, when, value)

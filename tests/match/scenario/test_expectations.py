@@ -204,3 +204,10 @@ def test_event_count(rec):
     assert expectation({"kind": "event_count", "event": "director", "min": 2, "max": 2}).judge(tl).ok
     over = expectation({"kind": "event_count", "event": "director", "max": 1}).judge(tl)
     assert not over.ok and over.time == 2.0
+
+
+def test_event_count_of_a_kind_not_in_the_log_names_the_kinds_it_holds(rec):
+    rec.event(1.0, "director", action="kick_ball")
+    rec.event(2.0, "fall")
+    verdict = expectation({"kind": "event_count", "event": "falls"}).judge(rec.timeline())
+    assert not verdict.ok and "0 falls events" in verdict.value and "director, fall" in verdict.value

@@ -98,6 +98,11 @@ def test_the_away_frame_turns_every_coordinate(tmp_path):
     (('region = "own_goal_area"', 'region = "goal"'), "expect[0].region", "own_goal_area"),
     (('kind = "ball_outside"', 'kind = "robot_inside"\nrobot = "home/9"'), "expect[0].robot", "home/1"),
     (("pose = [-3.0, 0.1, 3.14159]", "pose = [-4.1, 0.0, 0.0]"), "robot[1].pose", "at least 0.35 m"),
+    (("by = 15.0", "by = 15.0\nuntil = 10.0"), "expect[0].until", ">= by (15.0)"),
+    (('kind = "ball_outside"\nregion = "own_goal_area"\nby = 15.0', 'kind = "no_fall"\nfrom = 4.0\nuntil = 2.0'),
+     "expect[0].until", ">= from (4.0)"),
+    (('kind = "ball_outside"\nregion = "own_goal_area"\nby = 15.0', 'kind = "role_count"\nrole = "strike"'),
+     "expect[0].role", "goalie, striker, defender, supporter"),
 ])
 def test_a_bad_key_is_named_with_what_is_allowed(tmp_path, change, key, allowed):
     old, new = change
