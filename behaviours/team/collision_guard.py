@@ -18,7 +18,8 @@ leans to). Motion away from or across a robot is left alone, so a robot can alwa
 off. A striker at the ball may come closer to a robot beyond the ball
 (`guard_ball_stop_distance`): the ball lies between them, so it can still reach it.
 
-Known robots: the robot filter's tracks younger than `guard_track_age`, and teammates'
+Known robots: the robot filter's tracks younger than `guard_track_age` (but not one at the
+ball: `guard_ball_ghost`; held back by it, a striker never reached the ball), and teammates'
 reported positions younger than `guard_mate_age` that no track already explains (the
 filter sees only what the camera sees; a teammate beside or behind is known from its
 messages). Plain floats, no numpy.
@@ -38,10 +39,13 @@ _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is 
 
 
 def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
-    """The robots this one knows of, robot frame (m)."""
+    """The robots this one knows of, robot frame (m). A track within `guard_ball_ghost`
+    of the robot's own seen ball is not a robot (no robot's centre fits there)."""
     p = params
     est = board.estimate
-    out = [t.rel for t in est.robots if t.age <= p.guard_track_age]
+    ball = est.ball.rel if est.ball.valid and est.ball.age <= p.guard_track_age else None
+    out = [t.rel for t in est.robots if t.age <= p.guard_track_age
+           and (ball is None or math.dist(t.rel, ball) > p.guard_ball_ghost)]
     pose = est.pose.pose_team
     if pose is None:
         return out

@@ -102,10 +102,13 @@ class FieldPlayer:
             alloc = None
             role = R.NONE if penalized else self._ready_role(mates)
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        guarded = False
         if motion.kind == "walk" and state in (GameState.READY, GameState.PLAYING):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
+            wanted = motion
             motion = guard_walk(motion, known_robots_rel(board, p), p,
                                 ball_rel=est.ball.rel if ball_seen else None)
+            guarded = motion is not wanted
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
@@ -128,6 +131,8 @@ class FieldPlayer:
                           claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
+        if guarded:                                   # the collision guard changed the walk
+            values["guard"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in known_robots_rel(board, p))
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(

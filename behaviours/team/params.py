@@ -67,6 +67,10 @@ class TeamParams:
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from
     guard_track_age: float = field(default=1.0, metadata=_r(0.0, 10.0))       # s: robot-filter tracks this young count
     guard_mate_age: float = field(default=2.0, metadata=_r(0.0, 30.0))        # s: a teammate's reported position this young counts
+    # a robot's centre cannot be this near the ball (its feet are in the way: a kicking
+    # robot's centre is 0.16-0.2 m behind it); the robot filter does report tracks there
+    # (a lone striker's filter, 0.01-0.07 m from the ball, held it 0.28 m behind the ball)
+    guard_ball_ghost: float = field(default=0.12, metadata=_r(0.0, 0.5))      # m: a track this near the seen ball is no robot
 
     # --- field-player decisions (behaviours/team/field_player.py) -------------------------
     position_tolerance: float = field(default=0.15, metadata=_r(0.01, 1.0))  # m: arrived
@@ -78,4 +82,5 @@ class TeamParams:
     dribble_width: float = field(default=0.10, metadata=_r(0.01, 0.5))     # m: ... and this far to the side
     dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
     dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
+    kick_hold_heading: float = field(default=0.35, metadata=_r(0.05, 1.5))  # rad: a kick asked for is held while facing the target this well
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

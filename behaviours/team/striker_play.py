@@ -15,6 +15,16 @@ kick is lined up". It steers the ball with small sidesteps and turns towards the
 The kick window is the shared skill's, widened a little (`kick_x_tolerance`,
 `kick_y_tolerance`: a noisy ball estimate otherwise hops in and out of it) with a
 stronger aligning gain (small commands barely move the walk).
+
+Why the kick is held: a kick asked for while walking starts only after the walk has
+stopped and the torso settled (robots/motion/engine.py, about 1.3 s from the request in a
+lone striker's run); meanwhile the last steps move the robot and the estimate, and in a
+2 x 60 s 5v5 match 7 of 21 kick requests left the window and went back to aligning before
+the kick began (the motion restarts its wait at the next request). Once asked for, the
+kick is held (until its motion has run) while the ball stays in the reach where the kick still drives it (`KICK_HOLD`,
+robot frame: in the world the kick gives 1.8-2.0 m/s for the ball 0.16-0.20 m ahead and 0-9
+cm out on the foot's side, 1.4-1.5 m/s at 0.24 m, 0.3 m/s at 0.12 m) and the robot faces
+the target within `kick_hold_heading`.
 """
 from __future__ import annotations
 
@@ -28,6 +38,9 @@ from robots.motion.request import MotionRequest
 from robots.representations import Blackboard
 
 FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x_tolerance=0.06, kick_y_tolerance=0.05, align_gain=2.0)
+# (x_min, x_max, y_out_min, y_out_max) m, robot frame: a requested kick is held while the
+# ball is x ahead and y_out towards the kicking foot's side (left foot: +y)
+KICK_HOLD = (0.14, 0.245, -0.02, 0.11)
 
 
 class TeamStriker:
@@ -35,11 +48,21 @@ class TeamStriker:
         self.params = params
         self.striker_params = striker_params
         self._align_since: float | None = None
+        self._kick_foot: str | None = None      # the kick asked for last frame
+        self._kicked = False                    # ... and its kick motion has run
 
     def strike(self, board: Blackboard, target_team) -> tuple[MotionRequest, str]:
         p = self.params
         now = board.sim_time
         action = striker(board, tuple(target_team), self.striker_params)
+        if board.active_motion.startswith("kick"):
+            self._kicked = True                  # this request's kick has run: no holding after it
+        if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked \
+                and self._hold_kick(board, target_team):
+            action = type(action)(MotionRequest(kind="kick", kick_foot=self._kick_foot), "kick")
+        self._kick_foot = action.motion.kick_foot if action.sub_state == "kick" else None
+        if self._kick_foot is None:
+            self._kicked = False
         if action.sub_state != "align":
             self._align_since = None
         elif self._align_since is None:
@@ -54,6 +77,21 @@ class TeamStriker:
         if pressed or waited:
             return dribble, "dribble"
         return action.motion, action.sub_state
+
+    def _hold_kick(self, board: Blackboard, target_team) -> bool:
+        """Whether the kick asked for last frame still reaches the ball towards the target."""
+        est = board.estimate
+        pose, ball = est.pose.pose_team, est.ball
+        if pose is None or not ball.valid or ball.rel is None or ball.team is None \
+                or ball.age > self.striker_params.ball_age:
+            return False
+        bx, by = ball.rel
+        out = by if self._kick_foot == "left" else -by
+        x_min, x_max, out_min, out_max = KICK_HOLD
+        kick_heading = math.atan2(target_team[1] - ball.team[1], target_team[0] - ball.team[0])
+        return (x_min <= bx <= x_max and out_min <= out <= out_max
+                and abs(wrap_angle(kick_heading - pose[2])) < self.params.kick_hold_heading
+                and abs(wrap_angle(pose[2])) <= self.striker_params.max_kick_heading_team)
 
     def _dribble(self, board: Blackboard, target_team) -> MotionRequest | None:
         """The walk that pushes the ball towards the target, or None when the robot is not

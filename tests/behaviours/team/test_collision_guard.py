@@ -102,3 +102,26 @@ def test_field_player_does_not_walk_into_a_teammate_on_its_way():
     out = fp.decide(b)
     assert out.motion.kind == "walk"
     assert out.motion.walk[0] <= 1e-9
+
+
+def test_a_track_at_the_seen_ball_is_no_robot():
+    b = _board((0.0, 0.0, 0.0),
+               tracks=[RobotObstacle(rel=(0.27, -0.04), age=0.1),          # on the ball: a ghost
+                       RobotObstacle(rel=(0.55, 0.0), side="opponent", age=0.1)])   # beyond it: real
+    b.estimate = Estimate(pose=b.estimate.pose, robots=b.estimate.robots,
+                          ball=BallModel(valid=True, seen=True, rel=(0.28, -0.05), team=(0.28, -0.05), age=0.0),
+                          team_ball=TeamBallModel(team=(0.28, -0.05), balls_visible_to_team=1))
+    assert known_robots_rel(b, P) == [(0.55, 0.0)]
+    no_ball = _board((0.0, 0.0, 0.0), tracks=[RobotObstacle(rel=(0.27, -0.04), age=0.1)])
+    assert known_robots_rel(no_ball, P) == [(0.27, -0.04)]      # without a ball it counts
+
+
+def test_striker_behind_the_ball_walks_on_to_it_despite_a_ghost_track_at_the_ball():
+    from behaviours.team.shared_skills import SharedSkills
+    fp = FieldPlayer(2, P, preset("current"), skills=SharedSkills(P))
+    b = _board((1.0, 0.0, 0.0), tracks=[RobotObstacle(rel=(0.27, -0.01), age=0.1)])
+    b.estimate = Estimate(pose=b.estimate.pose, robots=b.estimate.robots,
+                          ball=BallModel(valid=True, seen=True, rel=(0.28, 0.0), team=(1.28, 0.0), age=0.0),
+                          team_ball=TeamBallModel(team=(1.28, 0.0), balls_visible_to_team=1))
+    out = fp.decide(b)
+    assert out.motion.kind == "walk" and out.motion.walk[0] > 0.1     # steps up to the kick window

@@ -51,3 +51,31 @@ def test_no_dribble_facing_away_from_the_target_or_with_the_ball_beside():
     assert sub != "dribble"                            # it would push the ball to its own goal
     _, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.20, 0.25), robots=[opp]), GOAL)
     assert sub != "dribble"
+
+
+def test_a_requested_kick_is_held_while_the_ball_stays_in_reach():
+    s = TeamStriker()
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.17, 0.05)), GOAL)
+    assert (motion.kind, motion.kick_foot) == ("kick", "left")
+    # the walk's last steps: the ball now 0.235 m ahead and 0.10 m out, outside the window
+    # the shared skill kicks in, but the kick still reaches it: held
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.235, 0.10), now=10.03), GOAL)
+    assert (motion.kind, motion.kick_foot, sub) == ("kick", "left", "kick")
+    fresh, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.235, 0.10), now=10.03), GOAL)
+    assert fresh.kind != "kick"                       # a new request needs the window
+    # out of reach: the kick is given up
+    motion, sub = s.strike(board((0.0, 0.0, 0.0), (0.30, 0.05), now=10.06), GOAL)
+    assert motion.kind != "kick"
+
+
+def test_no_hold_after_the_kick_has_run():
+    s = TeamStriker()
+    s.strike(board((0.0, 0.0, 0.0), (0.17, 0.05)), GOAL)
+    b = board((0.0, 0.0, 0.0), (0.17, 0.05), now=11.0)
+    b.active_motion = "kick_left"
+    motion, _ = s.strike(b, GOAL)
+    assert motion.kind == "kick"
+    after = board((0.0, 0.0, 0.0), (0.235, 0.10), now=12.5)     # the kick ran, the ball barely moved
+    after.active_motion = "to_stance"
+    motion, _ = s.strike(after, GOAL)
+    assert motion.kind != "kick"                      # line up again instead of standing on a spent request
