@@ -22,8 +22,8 @@ lone striker's run); meanwhile the last steps move the robot and the estimate, a
 2 x 60 s 5v5 match 7 of 21 kick requests left the window and went back to aligning before
 the kick began (the motion restarts its wait at the next request). Once asked for, the
 kick is held (until its motion has run) while the ball stays in the reach where the kick still drives it (`KICK_HOLD`,
-robot frame: in the world the kick gives 1.8-2.0 m/s for the ball 0.16-0.20 m ahead and 0-9
-cm out on the foot's side, 1.4-1.5 m/s at 0.24 m, 0.3 m/s at 0.12 m) and the robot faces
+robot frame: in the world the kick gives 1.85-2.0 m/s for the ball 0.15-0.22 m ahead and 0-9
+cm out on the foot's side, 1.4-1.5 m/s at 0.24 m, 0.2-0.35 m/s at 0.10-0.14 m) and the robot faces
 the target within `kick_hold_heading`.
 """
 from __future__ import annotations
@@ -37,10 +37,15 @@ from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
 from robots.representations import Blackboard
 
-FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x_tolerance=0.06, kick_y_tolerance=0.05, align_gain=2.0)
+# the kick window 0.165-0.235 m ahead: the kick drives the ball at 1.85-2.0 m/s from 0.15
+# to 0.22 m and only taps it (0.2-0.35 m/s) from 0.10-0.14 m, where the foot already touches
+# it (robots/motion kick, in the world; left foot, ball 5 cm out); the robot still steps in
+# by 3-5 cm while the walk stops before the kick
+FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x=0.20, kick_x_tolerance=0.035, kick_y_tolerance=0.05,
+                                       align_gain=2.0)
 # (x_min, x_max, y_out_min, y_out_max) m, robot frame: a requested kick is held while the
 # ball is x ahead and y_out towards the kicking foot's side (left foot: +y)
-KICK_HOLD = (0.14, 0.245, -0.02, 0.11)
+KICK_HOLD = (0.155, 0.245, -0.02, 0.11)
 
 
 class TeamStriker:

@@ -79,3 +79,11 @@ def test_no_hold_after_the_kick_has_run():
     after.active_motion = "to_stance"
     motion, _ = s.strike(after, GOAL)
     assert motion.kind != "kick"                      # line up again instead of standing on a spent request
+
+
+def test_no_kick_with_the_ball_at_the_toes():
+    # 0.12 m ahead the kick only taps the ball (0.3 m/s): step back into the window instead
+    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.12, 0.05)), GOAL)
+    assert motion.kind == "walk" and motion.walk[0] < 0.0
+    motion, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.20, 0.05)), GOAL)
+    assert motion.kind == "kick"
