@@ -35,6 +35,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.shot_target import shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
@@ -66,6 +67,7 @@ class FieldPlayer:
         self.head_action = FieldHeadAction(head_params)
         self.allocator = RoleAllocator(number, params)
         self._sent_claim = False
+        self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
         self._conflict_sent = -math.inf
         self.extra_errors: list[str] = []
 
@@ -131,6 +133,7 @@ class FieldPlayer:
                           claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
+            values["shot"] = self._shot_key or ""
         if guarded:                                   # the collision guard changed the walk
             values["guard"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in known_robots_rel(board, p))
         if self.extra_errors:
@@ -235,14 +238,18 @@ class FieldPlayer:
         return pos.obstacles_team(pose, [r.rel for r in robots if r.side == "opponent"])
 
     def _kick_target(self, ball, opponents) -> tuple[float, float]:
-        """The opponent goal's centre; from the own half with an opponent pressing near the
-        ball, the wing on the ball's side at the halfway line (clear it away from the goal)."""
+        """From the own half with an opponent pressing near the ball, the wing on the ball's
+        side at the halfway line (clear it away from the goal); else the shot: a point in the
+        opponent goal, or past an opponent, with a clear path (shot_target.py)."""
         dims, p = self.dims, self.params
         if ball is not None and ball[0] < 0.0:
             for ox, oy in opponents:
                 if math.hypot(ox - ball[0], oy - ball[1]) < p.wing_clear_pressure:
                     return (0.0, math.copysign(dims.half_width - 0.5, ball[1] if ball[1] != 0.0 else 1.0))
-        return pos.opponent_goal(dims)
+        if ball is None:
+            return pos.opponent_goal(dims)
+        self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
+        return target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
         est = board.estimate

@@ -1,0 +1,73 @@
+"""Where the striker shoots: a point in the opponent goal, or past an opponent, with the
+ball's path to it clear of the opponents this robot knows of. Pure function, team frame.
+
+    shot_target(ball, opponents, dims, previous, params) -> (key, target)
+
+Why: in two 5v5 matches of 2 x 60 s every kick gave the ball its clean 1.8-2.1 m/s, yet
+half of them (7 of 14 in one) hit an opponent 0.5-1 m further on, at the opponent's feet:
+the two strikers come to the ball from opposite sides, each lining up on the line from its
+target through the ball, so the opponent's striker stands on this one's line to the goal
+centre, and a kick at the goal centre is a kick at its shins.
+
+The candidates, in order of preference: the goal centre, the two points `shot_post_inset`
+inside the posts (the near one first), then kicks turned `shot_dodge_angle`, then
+`shot_dodge_angle_wide` away from the line to the goal centre (each side, a point 2 m
+ahead, kept `shot_dodge_margin` inside the touchlines). A
+candidate is blocked when an opponent is within `shot_block_range` of the ball, ahead of
+it along the candidate's line (but not beyond the target) and within `shot_block_width` of
+the line. The previous choice (its key) is kept while it is clear, so the approach does not
+hop between targets; with every candidate blocked the goal centre is the target.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from behaviours.team.params import TeamParams
+from field.presets import FieldDims
+
+Point = tuple[float, float]
+DODGE_DISTANCE = 2.0   # m from the ball: a dodge kick's aim point
+
+
+def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamParams) -> bool:
+    dx, dy = target[0] - ball[0], target[1] - ball[1]
+    n = math.hypot(dx, dy)
+    if n < 1e-6:
+        return False
+    ux, uy = dx / n, dy / n
+    reach = min(n, p.shot_block_range)
+    for ox, oy in opponents:
+        rx, ry = ox - ball[0], oy - ball[1]
+        along = rx * ux + ry * uy
+        if 0.0 < along <= reach and abs(-rx * uy + ry * ux) < p.shot_block_width:
+            return True
+    return False
+
+
+def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    gx = dims.half_length
+    inner = max(0.0, dims.goal_inner_width / 2.0 - p.shot_post_inset)
+    out: list[tuple[str, Point]] = [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
+    # the near post first: the shorter turn from the line to the goal centre
+    if ball[1] < 0.0:
+        out[1], out[2] = out[2], out[1]
+    base = math.atan2(-ball[1], gx - ball[0])
+    for angle in (p.shot_dodge_angle, p.shot_dodge_angle_wide):
+        for sign, name in ((1.0, "dodge_left"), (-1.0, "dodge_right")):
+            h = base + sign * angle
+            t = (ball[0] + DODGE_DISTANCE * math.cos(h), ball[1] + DODGE_DISTANCE * math.sin(h))
+            if abs(t[1]) <= dims.half_width - p.shot_dodge_margin and math.cos(h) > 0.0:
+                out.append((f"{name}_{angle:.2f}", t))
+    return out
+
+
+def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previous: str | None,
+                params: TeamParams) -> tuple[str, Point]:
+    """(key, target) of the shot from `ball` (see the module docstring)."""
+    cands = candidates(ball, dims, params)
+    clear = [(k, t) for k, t in cands if not _blocked(ball, t, opponents, params)]
+    for k, t in clear:
+        if k == previous:
+            return k, t
+    return clear[0] if clear else cands[0]

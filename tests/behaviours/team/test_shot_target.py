@@ -1,0 +1,73 @@
+"""The shot target: the goal centre when the path is clear, a post or a dodge past an
+opponent on the line, the previous choice kept while clear."""
+import math
+
+from behaviours.team.field_player import FieldPlayer
+from behaviours.team.params import TeamParams
+from behaviours.team.shot_target import shot_target
+from field.presets import preset
+from gamecontroller.wire import GameState
+from robots.representations import (BallModel, Blackboard, Estimate, GameInfo, PoseModel, RobotObstacle,
+                                    TeamBallModel)
+
+DIMS = preset("current").field
+P = TeamParams()
+
+
+def _clear(ball, target, opp):
+    dx, dy = target[0] - ball[0], target[1] - ball[1]
+    n = math.hypot(dx, dy)
+    rx, ry = opp[0] - ball[0], opp[1] - ball[1]
+    along = (rx * dx + ry * dy) / n
+    return along <= 0.0 or abs(-rx * dy / n + ry * dx / n) >= P.shot_block_width
+
+
+def test_goal_centre_when_nothing_is_in_the_way():
+    key, target = shot_target((1.5, 0.0), [(0.5, 0.0), (3.0, 2.0)], DIMS, None, P)
+    assert key == "centre" and target == (DIMS.half_length, 0.0)
+
+
+def test_a_post_when_the_goalie_stands_in_the_centre():
+    key, target = shot_target((2.5, 0.2), [(4.3, 0.0)], DIMS, None, P)
+    assert key in ("left_post", "right_post") and target[0] == DIMS.half_length
+    assert key == "left_post"                          # the near post: the ball is at +y
+    assert _clear((2.5, 0.2), target, (4.3, 0.0))
+
+
+def test_past_the_opposing_striker_lined_up_on_the_other_side_of_the_ball():
+    ball, opp = (0.5, 0.0), (0.8, 0.0)                 # its centre 0.3 m ahead, on the line
+    key, target = shot_target(ball, [opp], DIMS, None, P)
+    assert key.startswith("dodge")
+    assert _clear(ball, target, opp)
+    assert target[0] > ball[0] and abs(target[1]) <= DIMS.half_width - P.shot_dodge_margin
+
+
+def test_the_previous_choice_is_kept_while_clear():
+    first, _ = shot_target((2.5, -0.1), [(4.3, 0.05)], DIMS, None, P)
+    assert first == "right_post"
+    # the goalie moves a little: the centre is still blocked, the left post is clear too, but
+    # the robot keeps lining up on the right post
+    again, _ = shot_target((2.5, -0.1), [(4.3, 0.1)], DIMS, first, P)
+    assert again == first
+    freed, _ = shot_target((2.5, -0.1), [], DIMS, first, P)
+    assert freed == first                              # still clear: no hop back to the centre
+
+
+def test_everything_blocked_goes_for_the_centre():
+    wall = [(1.0 + 0.3 * math.cos(a), 0.3 * math.sin(a)) for a in (-1.4, -0.9, -0.45, 0.0, 0.45, 0.9, 1.4)]
+    key, _ = shot_target((1.0, 0.0), wall, DIMS, None, P)
+    assert key == "centre"
+
+
+def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
+    from behaviours.team.shared_skills import SharedSkills
+    fp = FieldPlayer(2, P, preset("current"), skills=SharedSkills(P))
+    b = Blackboard(2, 7)
+    b.sim_time = 10.0
+    b.estimate = Estimate(pose=PoseModel(pose_team=(0.0, 0.0, 0.0), std=(0.1, 0.1, 0.1), is_lost=False),
+                          ball=BallModel(valid=True, seen=True, rel=(0.5, 0.0), team=(0.5, 0.0), age=0.0),
+                          team_ball=TeamBallModel(team=(0.5, 0.0), balls_visible_to_team=1),
+                          robots=(RobotObstacle(rel=(0.85, 0.0), side="opponent", age=0.1),))
+    b.game = GameInfo(state=GameState.PLAYING)
+    out = fp.decide(b)
+    assert out.decision.values["shot"].startswith("dodge")
