@@ -83,11 +83,12 @@ class TeamParams:
     dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
     dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
     # the shot (behaviours/team/shot_target.py): past the opponents near the ball
-    shot_block_range: float = field(default=2.5, metadata=_r(0.0, 9.0))     # m from the ball: opponents farther do not block
+    shot_block_range: float = field(default=2.0, metadata=_r(0.0, 9.0))     # m from the ball: opponents farther do not block
     shot_block_width: float = field(default=0.25, metadata=_r(0.0, 1.0))    # m from the ball's line: a robot's feet and the ball's radius
     shot_post_inset: float = field(default=0.25, metadata=_r(0.0, 0.75))    # m inside a post: the post aim points
     shot_dodge_angle: float = field(default=0.5, metadata=_r(0.0, 1.5))     # rad off the line to the goal centre: a dodge kick
     shot_dodge_angle_wide: float = field(default=1.1, metadata=_r(0.0, 1.5))  # rad: the wider dodge kick
-    shot_dodge_margin: float = field(default=0.4, metadata=_r(0.0, 3.0))    # m inside the touchline: a dodge kick's aim point
+    shot_dodge_margin: float = field(default=0.2, metadata=_r(0.0, 3.0))    # m inside the touchline: a dodge kick's roll
+    shot_switch_margin: float = field(default=0.08, metadata=_r(0.0, 0.5))  # m: the shot target's hysteresis on the block width
     kick_hold_heading: float = field(default=0.35, metadata=_r(0.05, 1.5))  # rad: a kick asked for is held while facing the target this well
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

@@ -12,11 +12,14 @@ centre, and a kick at the goal centre is a kick at its shins.
 The candidates, in order of preference: the goal centre, the two points `shot_post_inset`
 inside the posts (the near one first), then kicks turned `shot_dodge_angle`, then
 `shot_dodge_angle_wide` away from the line to the goal centre (each side, a point 2 m
-ahead, kept `shot_dodge_margin` inside the touchlines). A
+ahead, the ball's first 3 m of roll kept `shot_dodge_margin` inside the touchlines). A
 candidate is blocked when an opponent is within `shot_block_range` of the ball, ahead of
-it along the candidate's line (but not beyond the target) and within `shot_block_width` of
-the line. The previous choice (its key) is kept while it is clear, so the approach does not
-hop between targets; with every candidate blocked the goal centre is the target.
+it along the candidate's line (but not beyond the target) and within a width of the line.
+The opponents' tracks are noisy (0.1-0.2 m at 1-1.5 m), so the choice has hysteresis: the
+previous choice (its key) is kept until blocked within `shot_block_width -
+shot_switch_margin`; a new one is the first clear by `shot_block_width +
+shot_switch_margin`, else the first clear by `shot_block_width`; with every candidate
+blocked the goal centre is the target.
 """
 from __future__ import annotations
 
@@ -28,9 +31,10 @@ from field.presets import FieldDims
 
 Point = tuple[float, float]
 DODGE_DISTANCE = 2.0   # m from the ball: a dodge kick's aim point
+DODGE_ROLL = 3.0       # m a dodge kick's ball rolls at least (2 m/s on the carpet: 5 m) before it is met
 
 
-def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamParams) -> bool:
+def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamParams, width: float) -> bool:
     dx, dy = target[0] - ball[0], target[1] - ball[1]
     n = math.hypot(dx, dy)
     if n < 1e-6:
@@ -40,7 +44,7 @@ def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamPara
     for ox, oy in opponents:
         rx, ry = ox - ball[0], oy - ball[1]
         along = rx * ux + ry * uy
-        if 0.0 < along <= reach and abs(-rx * uy + ry * ux) < p.shot_block_width:
+        if 0.0 < along <= reach and abs(-rx * uy + ry * ux) < width:
             return True
     return False
 
@@ -57,7 +61,8 @@ def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, P
         for sign, name in ((1.0, "dodge_left"), (-1.0, "dodge_right")):
             h = base + sign * angle
             t = (ball[0] + DODGE_DISTANCE * math.cos(h), ball[1] + DODGE_DISTANCE * math.sin(h))
-            if abs(t[1]) <= dims.half_width - p.shot_dodge_margin and math.cos(h) > 0.0:
+            rolls_to = ball[1] + DODGE_ROLL * math.sin(h)
+            if abs(rolls_to) <= dims.half_width - p.shot_dodge_margin and math.cos(h) > 0.0:
                 out.append((f"{name}_{angle:.2f}", t))
     return out
 
@@ -65,9 +70,13 @@ def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, P
 def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previous: str | None,
                 params: TeamParams) -> tuple[str, Point]:
     """(key, target) of the shot from `ball` (see the module docstring)."""
-    cands = candidates(ball, dims, params)
-    clear = [(k, t) for k, t in cands if not _blocked(ball, t, opponents, params)]
-    for k, t in clear:
-        if k == previous:
+    p = params
+    cands = candidates(ball, dims, p)
+    for k, t in cands:      # the previous choice while clearly not blocked
+        if k == previous and not _blocked(ball, t, opponents, p, p.shot_block_width - p.shot_switch_margin):
             return k, t
-    return clear[0] if clear else cands[0]
+    for width in (p.shot_block_width + p.shot_switch_margin, p.shot_block_width):
+        for k, t in cands:
+            if not _blocked(ball, t, opponents, p, width):
+                return k, t
+    return cands[0]

@@ -71,3 +71,21 @@ def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
     b.game = GameInfo(state=GameState.PLAYING)
     out = fp.decide(b)
     assert out.decision.values["shot"].startswith("dodge")
+
+
+def test_no_dodge_that_rolls_the_ball_over_the_touchline():
+    ball = (0.5, 2.3)                                  # near the left touchline
+    key, target = shot_target(ball, [(0.8, 2.3)], DIMS, None, P)
+    if key.startswith("dodge"):
+        h = math.atan2(target[1] - ball[1], target[0] - ball[0])
+        assert abs(ball[1] + 3.0 * math.sin(h)) <= DIMS.half_width - P.shot_dodge_margin
+
+
+def test_a_noisy_opponent_beside_the_line_does_not_flip_the_choice():
+    ball = (1.5, 0.0)
+    chosen, _ = shot_target(ball, [(2.7, 0.25 + P.shot_switch_margin / 2)], DIMS, None, P)
+    assert chosen != "centre"                          # too near the centre line for a new choice
+    # the track jitters towards and away from the line: the choice stays
+    for y in (0.20, 0.30, 0.24, 0.31):
+        again, _ = shot_target(ball, [(2.7, y)], DIMS, chosen, P)
+        assert again == chosen
