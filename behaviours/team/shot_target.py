@@ -12,14 +12,16 @@ centre, and a kick at the goal centre is a kick at its shins.
 The candidates, in order of preference: the goal centre, the two points `shot_post_inset`
 inside the posts (the near one first), then kicks turned `shot_dodge_angle`, then
 `shot_dodge_angle_wide` away from the line to the goal centre (each side, a point 2 m
-ahead, the ball's first 3 m of roll kept `shot_dodge_margin` inside the touchlines). A
-candidate is blocked when an opponent is within `shot_block_range` of the ball, ahead of
-it along the candidate's line (but not beyond the target) and within a width of the line.
+ahead, the ball's 5 m roll kept `shot_dodge_margin` inside the touchlines). A candidate
+is blocked when an opponent is between `shot_block_near` and `shot_block_range` of the
+ball along the candidate's line (but not beyond the target) and within a width of the line.
 The opponents' tracks are noisy (0.1-0.2 m at 1-1.5 m), so the choice has hysteresis: the
 previous choice (its key) is kept until blocked within `shot_block_width -
 shot_switch_margin`; a new one is the first clear by `shot_block_width +
 shot_switch_margin`, else the first clear by `shot_block_width`; with every candidate
-blocked the goal centre is the target.
+blocked the goal centre is the target. Tracks nearer than `shot_block_near` along the line
+are left out: the robot filter reports robots at the ball that are not there
+(collision_guard.py), and they turned every candidate but the widest dodge into a block.
 """
 from __future__ import annotations
 
@@ -31,7 +33,7 @@ from field.presets import FieldDims
 
 Point = tuple[float, float]
 DODGE_DISTANCE = 2.0   # m from the ball: a dodge kick's aim point
-DODGE_ROLL = 3.0       # m a dodge kick's ball rolls at least (2 m/s on the carpet: 5 m) before it is met
+DODGE_ROLL = 5.0       # m a kick's ball rolls (2 m/s, 0.4 m/s^2 on the carpet: docs/performance.md)
 
 
 def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamParams, width: float) -> bool:
@@ -44,7 +46,7 @@ def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamPara
     for ox, oy in opponents:
         rx, ry = ox - ball[0], oy - ball[1]
         along = rx * ux + ry * uy
-        if 0.0 < along <= reach and abs(-rx * uy + ry * ux) < width:
+        if p.shot_block_near < along <= reach and abs(-rx * uy + ry * ux) < width:
             return True
     return False
 

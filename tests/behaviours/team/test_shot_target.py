@@ -35,7 +35,7 @@ def test_a_post_when_the_goalie_stands_in_the_centre():
 
 
 def test_past_the_opposing_striker_lined_up_on_the_other_side_of_the_ball():
-    ball, opp = (0.5, 0.0), (0.8, 0.0)                 # its centre 0.3 m ahead, on the line
+    ball, opp = (0.5, 0.0), (1.1, 0.0)                 # coming to the ball, 0.6 m ahead, on the line
     key, target = shot_target(ball, [opp], DIMS, None, P)
     assert key.startswith("dodge")
     assert _clear(ball, target, opp)
@@ -54,7 +54,7 @@ def test_the_previous_choice_is_kept_while_clear():
 
 
 def test_everything_blocked_goes_for_the_centre():
-    wall = [(1.0 + 0.3 * math.cos(a), 0.3 * math.sin(a)) for a in (-1.4, -0.9, -0.45, 0.0, 0.45, 0.9, 1.4)]
+    wall = [(1.0 + 0.6 * math.cos(a), 0.6 * math.sin(a)) for a in (-1.1, -0.5, -0.12, 0.0, 0.12, 0.5, 1.1)]
     key, _ = shot_target((1.0, 0.0), wall, DIMS, None, P)
     assert key == "centre"
 
@@ -67,7 +67,7 @@ def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
     b.estimate = Estimate(pose=PoseModel(pose_team=(0.0, 0.0, 0.0), std=(0.1, 0.1, 0.1), is_lost=False),
                           ball=BallModel(valid=True, seen=True, rel=(0.5, 0.0), team=(0.5, 0.0), age=0.0),
                           team_ball=TeamBallModel(team=(0.5, 0.0), balls_visible_to_team=1),
-                          robots=(RobotObstacle(rel=(0.85, 0.0), side="opponent", age=0.1),))
+                          robots=(RobotObstacle(rel=(1.1, 0.0), side="opponent", age=0.1),))
     b.game = GameInfo(state=GameState.PLAYING)
     out = fp.decide(b)
     assert out.decision.values["shot"].startswith("dodge")
@@ -78,7 +78,7 @@ def test_no_dodge_that_rolls_the_ball_over_the_touchline():
     key, target = shot_target(ball, [(0.8, 2.3)], DIMS, None, P)
     if key.startswith("dodge"):
         h = math.atan2(target[1] - ball[1], target[0] - ball[0])
-        assert abs(ball[1] + 3.0 * math.sin(h)) <= DIMS.half_width - P.shot_dodge_margin
+        assert abs(ball[1] + 5.0 * math.sin(h)) <= DIMS.half_width - P.shot_dodge_margin
 
 
 def test_a_noisy_opponent_beside_the_line_does_not_flip_the_choice():
@@ -89,3 +89,9 @@ def test_a_noisy_opponent_beside_the_line_does_not_flip_the_choice():
     for y in (0.20, 0.30, 0.24, 0.31):
         again, _ = shot_target(ball, [(2.7, y)], DIMS, chosen, P)
         assert again == chosen
+
+
+def test_a_track_at_the_ball_blocks_nothing():
+    # the robot filter's ghost tracks at the ball (collision_guard.py): no dodge for them
+    key, _ = shot_target((1.5, 0.0), [(1.7, -0.1), (1.6, 0.1)], DIMS, None, P)
+    assert key == "centre"
