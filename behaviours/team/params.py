@@ -83,7 +83,7 @@ class TeamParams:
     dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
     dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
     # the shot (behaviours/team/shot_target.py): past the opponents near the ball
-    shot_block_range: float = field(default=2.0, metadata=_r(0.0, 9.0))     # m from the ball: opponents farther do not block
+    shot_block_range: float = field(default=1.1, metadata=_r(0.0, 9.0))     # m ahead of the ball: farther opponents do not block (their tracks are too noisy; the blocks seen were 0.5-1 m on)
     shot_block_near: float = field(default=0.35, metadata=_r(0.0, 2.0))    # m ahead of the ball: nearer tracks do not block
     shot_block_width: float = field(default=0.25, metadata=_r(0.0, 1.0))    # m from the ball's line: a robot's feet and the ball's radius
     shot_post_inset: float = field(default=0.25, metadata=_r(0.0, 0.75))    # m inside a post: the post aim points

@@ -23,15 +23,17 @@ def _clear(ball, target, opp):
 
 
 def test_goal_centre_when_nothing_is_in_the_way():
-    key, target = shot_target((1.5, 0.0), [(0.5, 0.0), (3.0, 2.0)], DIMS, None, P)
+    # behind the ball, far beside the line, and beyond the blocking range on the line
+    key, target = shot_target((1.5, 0.0), [(0.5, 0.0), (3.0, 2.0), (1.5 + P.shot_block_range + 0.2, 0.0)],
+                              DIMS, None, P)
     assert key == "centre" and target == (DIMS.half_length, 0.0)
 
 
 def test_a_post_when_the_goalie_stands_in_the_centre():
-    key, target = shot_target((2.5, 0.2), [(4.3, 0.0)], DIMS, None, P)
+    key, target = shot_target((3.5, 0.2), [(4.3, 0.0)], DIMS, None, P)
     assert key in ("left_post", "right_post") and target[0] == DIMS.half_length
     assert key == "left_post"                          # the near post: the ball is at +y
-    assert _clear((2.5, 0.2), target, (4.3, 0.0))
+    assert _clear((3.5, 0.2), target, (4.3, 0.0))
 
 
 def test_past_the_opposing_striker_lined_up_on_the_other_side_of_the_ball():
@@ -43,13 +45,13 @@ def test_past_the_opposing_striker_lined_up_on_the_other_side_of_the_ball():
 
 
 def test_the_previous_choice_is_kept_while_clear():
-    first, _ = shot_target((2.5, -0.1), [(4.3, 0.05)], DIMS, None, P)
+    first, _ = shot_target((3.5, -0.1), [(4.3, 0.05)], DIMS, None, P)
     assert first == "right_post"
     # the goalie moves a little: the centre is still blocked, the left post is clear too, but
     # the robot keeps lining up on the right post
-    again, _ = shot_target((2.5, -0.1), [(4.3, 0.1)], DIMS, first, P)
+    again, _ = shot_target((3.5, -0.1), [(4.3, 0.1)], DIMS, first, P)
     assert again == first
-    freed, _ = shot_target((2.5, -0.1), [], DIMS, first, P)
+    freed, _ = shot_target((3.5, -0.1), [], DIMS, first, P)
     assert freed == first                              # still clear: no hop back to the centre
 
 
@@ -82,7 +84,7 @@ def test_no_dodge_that_rolls_the_ball_over_the_touchline():
 
 
 def test_a_noisy_opponent_beside_the_line_does_not_flip_the_choice():
-    ball = (1.5, 0.0)
+    ball = (1.8, 0.0)
     chosen, _ = shot_target(ball, [(2.7, 0.25 + P.shot_switch_margin / 2)], DIMS, None, P)
     assert chosen != "centre"                          # too near the centre line for a new choice
     # the track jitters towards and away from the line: the choice stays
