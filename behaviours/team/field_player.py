@@ -134,6 +134,7 @@ class FieldPlayer:
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
+            values["opponents"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in opponents)
         if guarded:                                   # the collision guard changed the walk
             values["guard"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in known_robots_rel(board, p))
         if self.extra_errors:
