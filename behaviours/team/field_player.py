@@ -35,6 +35,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.shot_target import shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
@@ -66,6 +67,7 @@ class FieldPlayer:
         self.head_action = FieldHeadAction(head_params)
         self.allocator = RoleAllocator(number, params)
         self._sent_claim = False
+        self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
         self._conflict_sent = -math.inf
         self.extra_errors: list[str] = []
 
@@ -102,10 +104,13 @@ class FieldPlayer:
             alloc = None
             role = R.NONE if penalized else self._ready_role(mates)
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        guarded = False
         if motion.kind == "walk" and state in (GameState.READY, GameState.PLAYING):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
+            wanted = motion
             motion = guard_walk(motion, known_robots_rel(board, p), p,
                                 ball_rel=est.ball.rel if ball_seen else None)
+            guarded = motion is not wanted
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
@@ -128,6 +133,10 @@ class FieldPlayer:
                           claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
+            values["shot"] = self._shot_key or ""
+            values["opponents"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in opponents)
+        if guarded:                                   # the collision guard changed the walk
+            values["guard"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in known_robots_rel(board, p))
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(
@@ -230,14 +239,18 @@ class FieldPlayer:
         return pos.obstacles_team(pose, [r.rel for r in robots if r.side == "opponent"])
 
     def _kick_target(self, ball, opponents) -> tuple[float, float]:
-        """The opponent goal's centre; from the own half with an opponent pressing near the
-        ball, the wing on the ball's side at the halfway line (clear it away from the goal)."""
+        """From the own half with an opponent pressing near the ball, the wing on the ball's
+        side at the halfway line (clear it away from the goal); else the shot: a point in the
+        opponent goal, or past an opponent, with a clear path (shot_target.py)."""
         dims, p = self.dims, self.params
         if ball is not None and ball[0] < 0.0:
             for ox, oy in opponents:
                 if math.hypot(ox - ball[0], oy - ball[1]) < p.wing_clear_pressure:
                     return (0.0, math.copysign(dims.half_width - 0.5, ball[1] if ball[1] != 0.0 else 1.0))
-        return pos.opponent_goal(dims)
+        if ball is None:
+            return pos.opponent_goal(dims)
+        self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
+        return target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
         est = board.estimate
