@@ -296,7 +296,8 @@ def debug_message(runtime: RobotRuntime, team: int, sim_time: float) -> bytes:
         pose_uncertainty_m=max(est.pose.std[0], est.pose.std[1]) if pose is not None else None,
         ball_field_belief=ball, ball_age_s=est.ball.age if ball is not None else None,
         team_ball_field=team_ball,
-        head_yaw=head[0] if head is not None else None, active_motion=board.active_motion))
+        head_yaw=head[0] if head is not None else None, active_motion=board.active_motion,
+        robots_rel=[(r.rel[0], r.rel[1], r.side, r.age) for r in est.robots]))
 
 
 def _wait_for_subscriber(pub: zenoh.Publisher, timeout: float) -> None:

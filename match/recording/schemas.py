@@ -110,6 +110,10 @@ class RobotDebug(msgspec.Struct, frozen=True):
     team_ball_field: tuple[float, float] | None = None
     head_yaw: float | None = None     # rad, commanded, for the field-of-view overlay
     active_motion: str = ""
+    # the robot filter's tracks: (x, y) robot frame (m), side (teammate / opponent /
+    # unknown), age (s since last seen); robot-relative, so a log can place them through
+    # the robot's true pose and judge the filter apart from the localisation
+    robots_rel: list[tuple[float, float, str, float]] = []
 
 
 # --------------------------------------------------------------------------- team messages

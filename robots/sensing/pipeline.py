@@ -201,7 +201,12 @@ class SensingPipeline:
             if timer is not None:
                 timer.stop("localisation.update", t)
         t = timer.start() if timer is not None else 0.0
-        self.robots = self.robot_filter.step(ground.robots, odo, self._camera_dt)
+        in_view = None
+        if not unstable and abs(sensor.head_angles[0]) < p.view_miss_head_yaw:
+            def in_view(rel: tuple[float, float]) -> bool:
+                return any(point_in_view((rel[0], rel[1], 0.0), cam, p.view_miss_fov_fraction)
+                           for cam in cams.values())
+        self.robots = self.robot_filter.step(ground.robots, odo, self._camera_dt, in_view)
         if timer is not None:
             timer.stop("robot_filter", t)
         self._fields = self._frame_fields()

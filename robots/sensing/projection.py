@@ -76,6 +76,7 @@ class LineObservation(msgspec.Struct, frozen=True):
 class RobotObservation(msgspec.Struct, frozen=True):
     robot_rel: tuple[float, float]
     team: int
+    camera: int = -1      # the image it was seen in (-1: not known); a robot shows once per image
 
 
 class GroundPercepts(msgspec.Struct, frozen=True):
@@ -328,5 +329,5 @@ class Projector:
         for r in percepts.robots:
             pt = _ray_ground(views[r.camera], *next(rays[r.camera]), 0.0, p)
             if pt is not None:
-                out.robots.append(RobotObservation(pt, r.team))
+                out.robots.append(RobotObservation(pt, r.team, r.camera))
         return out

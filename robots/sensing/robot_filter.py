@@ -1,10 +1,33 @@
 """Robot filter: tracks the robots around this one from robot percepts, with team
 classification (seed 5.4.1: the robot filter gave accurate robot data up to 2 m; the
 world's cameras report a robot's team only within that range, sometimes wrongly, so the
-filter votes). Tracks live in the odometry frame and are reported robot-relative."""
+filter votes). Tracks live in the odometry frame and are reported robot-relative.
+
+A track is reported once confirmed: `confirm_hits` detections within `confirm_window` of
+its first; a tentative track that is not confirmed by then is dropped. The world's false
+robot detections (0.5 % of images per camera, docs/sensing.md) fall at random angles in the
+image, so with the head on the ball they land in the bottom camera's small footprint around
+it and one track's gate (which grows 0.4 m/sqrt(s) unseen) takes any two of them within
+`forget_after`; two hits confirmed such phantoms near the ball. Four within 0.5 s: a real
+robot in view gives ~14 (0.9 per image, 30 images/s), false detections (0.3/s for both
+cameras) a chance of 5e-4 per false detection. Observations are associated by cost, the
+cheapest pair first, so a false detection does not take a real robot's track from the real
+robot's own detection; a track takes one observation per camera image, so a robot seen by
+both cameras in one frame updates its one track twice instead of starting a second track
+(which, no longer fed once the robot left one camera's image, grew its gate and moved onto
+false detections near the ball: an "opponent" ahead of the ball).
+
+Negative information: a confirmed track's gate grows while it is unseen, so later false
+detections near it keep a phantom alive. The pipeline passes `in_view`, a test of a
+robot-frame ground point against the cameras of this frame (None when the frame cannot
+tell: the camera unstable, the head turned far); a track within `view_miss_range` that lies
+in view and is not detected `view_miss_frames` frames in a row is dropped (a real robot
+there is detected 0.9 of the time per image).
+"""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import msgspec
@@ -25,7 +48,10 @@ class RobotFilterParams:
     motion_std: float = 0.4           # m/sqrt(s), robots walk
     gate: float = 3.0                 # sigmas for association
     forget_after: float = 2.0         # s unseen
-    confirm_hits: int = 2
+    confirm_hits: int = 4             # detections ...
+    confirm_window: float = 0.5       # s, ... within this of the first, else the track is dropped
+    view_miss_range: float = 2.0      # m (world: robot detection 0.9 out to 2 m)
+    view_miss_frames: int = 8         # camera frames in view and unseen, in a row, that drop a track
     vote_margin: int = 2              # team votes ahead by this many before a team is named
 
 
@@ -46,7 +72,10 @@ class _Track:
         self.pos = (float(pos[0]), float(pos[1]))
         self.var = var
         self.last = t
+        self.born = t
         self.hits = 1
+        self.confirmed = False
+        self.view_misses = 0
         self.votes = {0: 0, 1: 0}
 
 
@@ -66,15 +95,19 @@ class RobotFilter:
         return self.params.obs_std_base + self.params.obs_std_per_metre * d
 
     def step(self, observations: list[RobotObservation],
-             odometry_delta: tuple[float, float, float], dt: float) -> list[RobotTrack]:
+             odometry_delta: tuple[float, float, float], dt: float,
+             in_view: Callable[[tuple[float, float]], bool] | None = None) -> list[RobotTrack]:
+        """One camera frame. `in_view(robot_rel)`: is that ground point well inside a camera's
+        view this frame (None: unknown, no track counts a miss)."""
         p = self.params
         self.time += dt
         self.odom.apply(odometry_delta)
         for tr in self._tracks:
             tr.var += p.motion_std ** 2 * dt
-        used: set[int] = set()
-        # nearest first; each distance once (a stable sort on it, as sorting by it)
+        # nearest first (new tracks are made in this order); each distance once (a
+        # stable sort on it, as sorting by it)
         ranked = sorted([(math.hypot(*ob.robot_rel), ob) for ob in observations], key=_first)
+        ranked = [(d, ob) for d, ob in ranked if d <= p.max_range]
         odom: list = []
         if ranked:
             # OdometryFrame.to_odom of every observation in one stacked product (numpy
@@ -82,38 +115,82 @@ class RobotFilter:
             rel = np.array([ob.robot_rel for _, ob in ranked], dtype=float)
             odom = (np.matmul(self.odom.rotation(), rel[:, :, None])[:, :, 0]
                     + np.array([self.odom.x, self.odom.y])).tolist()
-        for (d, ob), (zx, zy) in zip(ranked, odom):
-            if d > p.max_range:
-                continue
-            r = self._std(d) ** 2
-            best, best_cost = None, p.gate ** 2
+        noise = [self._std(d) ** 2 for d, _ in ranked]
+        # every (observation, track) pair inside the gate, the cheapest first
+        pairs = []
+        gate2 = p.gate ** 2
+        for j, ((zx, zy), r) in enumerate(zip(odom, noise)):
             for i, tr in enumerate(self._tracks):
-                if i in used:
-                    continue
                 dx, dy = zx - tr.pos[0], zy - tr.pos[1]
                 cost = (dx * dx + dy * dy) / (tr.var + r)
-                if cost < best_cost:
-                    best, best_cost = i, cost
-            if best is None:
-                self._tracks.append(_Track((zx, zy), r, self.time))
-                tr = self._tracks[-1]
-                used.add(len(self._tracks) - 1)
+                if cost < gate2:
+                    pairs.append((cost, j, i))
+        pairs.sort()
+        track_of: dict[int, int] = {}
+        taken: set[tuple[int, int]] = set()     # (track, camera)
+        for _, j, i in pairs:
+            key = (i, ranked[j][1].camera)
+            if j not in track_of and key not in taken:
+                track_of[j] = i
+                taken.add(key)
+        n_old = len(self._tracks)
+        for j, ((d, ob), (zx, zy), r) in enumerate(zip(ranked, odom, noise)):
+            i = track_of.get(j)
+            if i is None:
+                # a track started this frame from the other camera's image, else a new one
+                i = self._new_track_for(zx, zy, r, ob.camera, n_old, taken)
+            if i is None:
+                tr = _Track((zx, zy), r, self.time)
+                self._tracks.append(tr)
+                taken.add((len(self._tracks) - 1, ob.camera))
             else:
-                tr = self._tracks[best]
+                taken.add((i, ob.camera))
+                tr = self._tracks[i]
                 k = tr.var / (tr.var + r)
                 tr.pos = (tr.pos[0] + k * (zx - tr.pos[0]), tr.pos[1] + k * (zy - tr.pos[1]))
                 tr.var = (1 - k) * tr.var
                 tr.last = self.time
                 tr.hits += 1
-                used.add(best)
+                tr.view_misses = 0
+            if tr.hits >= p.confirm_hits:
+                tr.confirmed = True
             if ob.team in (0, 1) and d <= p.team_range:
                 tr.votes[ob.team] += 1
-        self._tracks = [t for t in self._tracks if self.time - t.last < p.forget_after]
+        if in_view is not None:
+            self._count_view_misses(in_view)
+        self._tracks = [t for t in self._tracks if self.time - t.last < p.forget_after
+                        and (t.confirmed or self.time - t.born <= p.confirm_window)
+                        and t.view_misses < p.view_miss_frames]
         return self.tracks()
+
+    def _new_track_for(self, zx: float, zy: float, r: float, camera: int, n_old: int,
+                       taken: set[tuple[int, int]]) -> int | None:
+        best, best_cost = None, self.params.gate ** 2
+        for i in range(n_old, len(self._tracks)):
+            if (i, camera) in taken:
+                continue
+            tr = self._tracks[i]
+            dx, dy = zx - tr.pos[0], zy - tr.pos[1]
+            cost = (dx * dx + dy * dy) / (tr.var + r)
+            if cost < best_cost:
+                best, best_cost = i, cost
+        return best
+
+    def _count_view_misses(self, in_view) -> None:
+        p = self.params
+        for t in self._tracks:
+            if not t.confirmed or t.last == self.time:
+                continue
+            rel = self.odom.to_rel(t.pos)
+            rx, ry = float(rel[0]), float(rel[1])
+            if math.hypot(rx, ry) <= p.view_miss_range and in_view((rx, ry)):
+                t.view_misses += 1
+            else:
+                t.view_misses = 0
 
     def tracks(self) -> list[RobotTrack]:
         p = self.params
-        confirmed = [t for t in self._tracks if t.hits >= p.confirm_hits]
+        confirmed = [t for t in self._tracks if t.confirmed]
         if not confirmed:
             return []
         # OdometryFrame.to_rel of every track in one stacked product (numpy computes each

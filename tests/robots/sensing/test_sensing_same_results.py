@@ -141,7 +141,7 @@ def test_robot_tracks_are_reported_through_the_odometry_frame_exactly():
     for _ in range(20):
         obs = [RobotObservation((float(x), float(y)), 1) for x, y in rng.uniform(-2.0, 2.0, (4, 2))]
         tracks = f.step(obs, (0.01, 0.002, 0.03), 0.03)
-        confirmed = [t for t in f._tracks if t.hits >= f.params.confirm_hits]
+        confirmed = [t for t in f._tracks if t.confirmed]
         assert len(tracks) == len(confirmed)
         for track, t in zip(tracks, confirmed):
             assert track.robot_rel == tuple(f.odom.to_rel(t.pos).tolist())
