@@ -7,7 +7,11 @@ figures judge the filter and not the localisation. Per observing robot:
 - false share: samples with a track within NEAR_BALL of the true ball and no real robot
   (other than the observer) within MATCH_DIST of it;
 - miss share: of the samples where a real robot stands within NEAR_BALL of the ball and
-  within SEE_RANGE of the observer, those with no track within MATCH_DIST of it.
+  within SEE_RANGE of the observer, those with no track within MATCH_DIST of it;
+- duplicate samples: samples with two tracks within MATCH_DIST of one real robot (a split);
+- false samples by the phantom's side: "unknown" (no team votes: false detections alone)
+  or a team (the track had real detections with team colour: a real robot's track that
+  moved onto false detections).
 
 `python -m match.recording.robot_filter_figures LOG...` prints one JSON object.
 """
@@ -50,14 +54,18 @@ def figures(path: str | Path) -> dict:
         tracks = [frames.point_rel_to_field((x, y), me.pose_field) for x, y, _side, _age in d.robots_rel]
         f = per_robot.setdefault(f"{d.team}/{d.number}", {
             "samples": 0, "false_samples": 0, "near_samples": 0, "miss_samples": 0,
-            "false_tracks": []})
+            "duplicate_samples": 0, "false_by_side": {}, "false_tracks": []})
+        if any(sum(math.dist(t, o) < MATCH_DIST for t in tracks) >= 2 for o in others):
+            f["duplicate_samples"] += 1
         f["samples"] += 1
         false_here = [t for t in tracks if math.dist(t, ball) < NEAR_BALL
                       and all(math.dist(t, o) >= MATCH_DIST for o in others)]
         if false_here:
             f["false_samples"] += 1
+            side = next(sd for t, (_x, _y, sd, _a) in zip(tracks, d.robots_rel) if t in false_here)
+            f["false_by_side"][side] = f["false_by_side"].get(side, 0) + 1
             for t, (x, y, side, age) in zip(tracks, d.robots_rel):
-                if (t[0], t[1]) in [(q[0], q[1]) for q in false_here]:
+                if t in false_here:
                     f["false_tracks"].append({
                         "t": round(d.sim_time, 2), "field": [round(t[0], 2), round(t[1], 2)],
                         "to_ball": round(math.dist(t, ball), 2), "range": round(math.hypot(x, y), 2),

@@ -17,6 +17,11 @@ both cameras in one frame updates its one track twice instead of starting a seco
 (which, no longer fed once the robot left one camera's image, grew its gate and moved onto
 false detections near the ball: an "opponent" ahead of the ball).
 
+The gate grows while a track is unseen (a robot out of view may walk), but never past
+`gate_max` (or two observation sigmas): a real robot's track unseen for a second had a gate
+of ~1.3 m and one false detection near the ball pulled it there (gain ~1). A robot that
+reappears farther off starts a new track, confirmed within a few frames.
+
 Negative information: a confirmed track's gate grows while it is unseen, so later false
 detections near it keep a phantom alive. The pipeline passes `in_view`, a test of a
 robot-frame ground point against the cameras of this frame (None when the frame cannot
@@ -46,7 +51,8 @@ class RobotFilterParams:
     obs_std_base: float = 0.08        # m
     obs_std_per_metre: float = 0.08
     motion_std: float = 0.4           # m/sqrt(s), robots walk
-    gate: float = 3.0                 # sigmas for association
+    gate: float = 3.0                 # sigmas for association ...
+    gate_max: float = 0.4             # m, ... and no farther than this, or 2 observation sigmas
     forget_after: float = 2.0         # s unseen
     confirm_hits: int = 4             # detections ...
     confirm_window: float = 0.5       # s, ... within this of the first, else the track is dropped
@@ -120,10 +126,12 @@ class RobotFilter:
         pairs = []
         gate2 = p.gate ** 2
         for j, ((zx, zy), r) in enumerate(zip(odom, noise)):
+            far2 = max(p.gate_max ** 2, 4.0 * r)
             for i, tr in enumerate(self._tracks):
                 dx, dy = zx - tr.pos[0], zy - tr.pos[1]
-                cost = (dx * dx + dy * dy) / (tr.var + r)
-                if cost < gate2:
+                d2 = dx * dx + dy * dy
+                cost = d2 / (tr.var + r)
+                if cost < gate2 and d2 < far2:
                     pairs.append((cost, j, i))
         pairs.sort()
         track_of: dict[int, int] = {}
@@ -166,13 +174,14 @@ class RobotFilter:
     def _new_track_for(self, zx: float, zy: float, r: float, camera: int, n_old: int,
                        taken: set[tuple[int, int]]) -> int | None:
         best, best_cost = None, self.params.gate ** 2
+        far2 = max(self.params.gate_max ** 2, 4.0 * r)
         for i in range(n_old, len(self._tracks)):
             if (i, camera) in taken:
                 continue
             tr = self._tracks[i]
             dx, dy = zx - tr.pos[0], zy - tr.pos[1]
             cost = (dx * dx + dy * dy) / (tr.var + r)
-            if cost < best_cost:
+            if cost < best_cost and dx * dx + dy * dy < far2:
                 best, best_cost = i, cost
         return best
 

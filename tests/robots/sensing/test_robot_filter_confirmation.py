@@ -161,3 +161,14 @@ def test_a_robot_seen_by_both_cameras_in_one_frame_is_one_track():
             obs.append(RobotObservation((0.7, -0.1), -1, BOTTOM_CAMERA))
         tracks = f.step(obs, (0.0, 0.0, 0.0), FRAME_DT)
         assert len(tracks) == 1 and math.dist(tracks[0].robot_rel, real) < 0.15
+
+
+def test_a_false_detection_does_not_pull_an_unseen_robot_s_track_onto_itself():
+    f = RobotFilter(own_team=0)
+    real = (1.8, 0.1)
+    for _ in range(10):
+        f.step([RobotObservation(real, 1, TOP_CAMERA)], (0.0, 0.0, 0.0), FRAME_DT)
+    for _ in range(30):       # out of view for 0.9 s: its gate has grown past a metre
+        f.step([], (0.0, 0.0, 0.0), FRAME_DT)
+    tracks = f.step([RobotObservation((1.4, -0.2), -1, BOTTOM_CAMERA)], (0.0, 0.0, 0.0), FRAME_DT)
+    assert len(tracks) == 1 and math.dist(tracks[0].robot_rel, real) < 0.01
