@@ -11,13 +11,14 @@ from match.recording.schemas import RobotDebug
 from match.robot_process import debug_message
 from robots.motion.head import HeadController
 from robots.representations import (BallModel, BehaviourOutput, Blackboard, Decision, Estimate, GameInfo,
-                                    PoseModel, StateChange, TeamBallModel, TeamIntent)
+                                    PoseModel, RobotObstacle, StateChange, TeamBallModel, TeamIntent)
 
 
 def _runtime(first_half: bool):
     est = Estimate(pose=PoseModel((-2.0, 1.0, 0.0), (0.1, 0.2, 0.05), is_lost=False),
                    ball=BallModel(valid=True, rel=(3.0, -1.5), team=(1.0, -0.5), age=0.1),
-                   team_ball=TeamBallModel(team=(1.5, 0.5), balls_visible_to_team=2))
+                   team_ball=TeamBallModel(team=(1.5, 0.5), balls_visible_to_team=2),
+                   robots=(RobotObstacle(rel=(1.2, -0.3), side="opponent", age=0.4),))
     board = Blackboard(player_number=3, team_number=2)
     board.estimate, board.game = est, GameInfo(first_half=first_half)
     head = HeadController()
@@ -47,3 +48,8 @@ def test_debug_carries_the_decision_path_and_every_change_once():
     assert first.decision == {"ttb": 1.5}
     assert [(c.tick, c.what, c.old, c.new) for c in first.changes] == [(12, "state", "CoverGoal", "Anticipate")]
     assert msgspec.msgpack.decode(debug_message(rt, 0, 1.1), type=RobotDebug).changes == []
+
+
+def test_debug_carries_the_robot_filter_s_tracks_robot_relative():
+    msg = msgspec.msgpack.decode(debug_message(_runtime(True), 1, 2.0), type=RobotDebug)
+    assert msg.robots_rel == [(1.2, -0.3, "opponent", 0.4)]
