@@ -8,18 +8,18 @@ its first; a tentative track that is not confirmed by then is dropped. The world
 robot detections (0.5 % of images per camera, docs/sensing.md) fall at random angles in the
 image, so with the head on the ball they land in the bottom camera's small footprint around
 it and one track's gate (which grows 0.4 m/sqrt(s) unseen) takes any two of them within
-`forget_after`; two hits confirmed such phantoms near the ball. Four within 0.5 s: a real
+`forget_after`, so two hits would confirm phantoms near the ball. Four within 0.5 s: a real
 robot in view gives ~14 (0.9 per image, 30 images/s), false detections (0.3/s for both
 cameras) a chance of 5e-4 per false detection. Observations are associated by cost, the
 cheapest pair first, so a false detection does not take a real robot's track from the real
 robot's own detection; a track takes one observation per camera image, so a robot seen by
 both cameras in one frame updates its one track twice instead of starting a second track
-(which, no longer fed once the robot left one camera's image, grew its gate and moved onto
+(which, no longer fed once the robot left one camera's image, would grow its gate and move onto
 false detections near the ball: an "opponent" ahead of the ball).
 
 The gate grows while a track is unseen (a robot out of view may walk), but never past
 `gate_max` (or two observation sigmas): a real robot's track unseen for a second had a gate
-of ~1.3 m and one false detection near the ball pulled it there (gain ~1). A robot that
+of ~1.3 m would let one false detection near the ball pull it there (gain ~1). A robot that
 reappears farther off starts a new track, confirmed within a few frames.
 
 Negative information: a confirmed track's gate grows while it is unseen, so later false
