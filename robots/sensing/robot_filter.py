@@ -18,8 +18,8 @@ both cameras in one frame updates its one track twice instead of starting a seco
 false detections near the ball: an "opponent" ahead of the ball).
 
 The gate grows while a track is unseen (a robot out of view may walk), but never past
-`gate_max` (or two observation sigmas): a real robot's track unseen for a second had a gate
-of ~1.3 m would let one false detection near the ball pull it there (gain ~1). A robot that
+`gate_max` (or two observation sigmas): a real robot's track unseen for a second, with a gate
+of ~1.3 m, would take one false detection near the ball and jump there (gain ~1). A robot that
 reappears farther off starts a new track, confirmed within a few frames.
 
 Negative information: a confirmed track's gate grows while it is unseen, so later false
