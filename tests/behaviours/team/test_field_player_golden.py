@@ -1,0 +1,36 @@
+"""FieldPlayer.decide returns exactly the recorded outputs (motion, head, intent with its
+extra bytes, decision with its values) on the recorded 5v5 blackboards under every game
+variant (field_player_golden.py records them; rewrite only for a meant change of decisions)."""
+import os
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(__file__))   # field_player_golden.py
+
+import field_player_golden as golden
+
+GOLDEN = golden.load()
+
+
+@pytest.mark.parametrize("variant", sorted(golden.variants()))
+def test_field_player_outputs_equal_recorded(variant):
+    spec = golden.variants()[variant]
+    recorded = GOLDEN["outputs"][variant]
+    assert len(recorded) == len(GOLDEN["streams"]) >= 8
+    compared = 0
+    for stream, want in zip(GOLDEN["streams"], recorded):
+        got = golden.replay(stream, spec)
+        assert len(got) == len(want) >= 300
+        for i, (g, w) in enumerate(zip(got, want)):
+            assert g == w, f"{variant} robot {stream['team']}/{stream['number']} call {i}:\n got {g}\nwant {w}"
+            compared += 1
+    assert compared >= 2400
+
+
+def test_recorded_streams_are_varied():
+    """The recording exercises teammates, every field role and the strike path."""
+    boards = [item for s in GOLDEN["streams"] for kind, item in s["items"] if kind == "board"]
+    assert sum(1 for b in boards if len(b.teammates) == 4) > 0.9 * len(boards)
+    subs = {o.decision.sub_state for outs in GOLDEN["outputs"]["playing"] for o in outs}
+    assert {"strike", "support", "defend", "search", "fallen"} <= subs
