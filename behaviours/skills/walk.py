@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from behaviours.skills.geometry import Pose, clamp, team_to_rel, wrap_angle
+from behaviours.skills.geometry import Pose, clamp, wrap_angle
 from robots.motion.request import MotionRequest
 from robots.motion.walk_engine import WalkParameters
 from robots.representations import Blackboard
@@ -70,18 +70,21 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
     if pose is None:
         return STAND
     p = params
-    fx, fy = team_to_rel((target_team[0], target_team[1]), pose)
+    px, py, pt = pose
+    c, s = math.cos(pt), math.sin(pt)
+    dx, dy = target_team[0] - px, target_team[1] - py
+    fx, fy = c * dx + s * dy, -s * dx + c * dy          # team_to_rel, the rotation written out
     distance = math.hypot(fx, fy)
     bearing = math.atan2(fy, fx)
     face = None
     if keep_facing:
         face = face_team if face_team is not None else known_ball_team(board)
     if face is not None:
-        heading_error = wrap_angle(math.atan2(face[1] - pose[1], face[0] - pose[0]) - pose[2])
+        heading_error = wrap_angle(math.atan2(face[1] - py, face[0] - px) - pt)
     elif distance > p.far_distance:
         heading_error = bearing
     else:
-        heading_error = wrap_angle(target_team[2] - pose[2])
+        heading_error = wrap_angle(target_team[2] - pt)
     if distance < p.arrived_distance and abs(heading_error) < p.arrived_heading:
         return STAND
     speed = min(distance * p.position_gain, p.max_forward)
@@ -92,9 +95,12 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
         scale = speed / distance if distance > 1e-9 else 0.0
         forward, left = fx * scale, fy * scale
     if use_avoidance:
-        points = [t.rel for t in board.estimate.robots if t.age <= p.avoid_max_age]
-        points.extend(team_to_rel(o, pose) for o in fixed_obstacles_team)
-        push = _avoidance(points, fx, fy, distance, p)
+        max_age = p.avoid_max_age
+        points = [t.rel for t in board.estimate.robots if t.age <= max_age]
+        for ox, oy in fixed_obstacles_team:
+            dx, dy = ox - px, oy - py
+            points.append((c * dx + s * dy, -s * dx + c * dy))
+        push = _avoidance(points, fx, fy, distance, p) if points else 0.0
         if push:
             forward -= push * fy / distance   # along the path's left normal (-uy, ux)
             left += push * fx / distance

@@ -114,34 +114,37 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     who is nearest faster than messages arrive, and under loss a teammate's report can be
     seconds old while its pose has moved little."""
     out = []
+    timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
+    own_ball = ball_team is not None and target_team is not None
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
-        if msg.player_number == own_number or age > params.teammate_timeout or msg.role == R.GOALIE \
-                or (msg.player_number == R.GOALIE_NUMBER and msg.role == R.NONE):
+        number, role = msg.player_number, msg.role
+        if number == own_number or age > timeout or role == R.GOALIE \
+                or (number == R.GOALIE_NUMBER and role == R.NONE):
             continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
         claim, why = read_claim(msg.extra)
         if why and errors is not None and msg.extra:
-            errors.append(f"teammate {msg.player_number}: {why}")
+            errors.append(f"teammate {number}: {why}")
         ttb = msg.time_to_ball
-        claims, held, target = False, 0.0, None
+        fallen, penalized = msg.fallen, msg.penalized
+        claims = claimed = False
+        held, target = 0.0, None
         if claim is not None:
             if claim.strength != math.inf:
                 ttb = claim.strength
-            claims = (claim.claims_striker and age <= params.claim_timeout
-                      and not msg.fallen and not msg.penalized)
+            claimed = claim.claims_striker
+            claims = claimed and age <= claim_timeout and not fallen and not penalized
             held = claim.held + age
             target = claim.kick_target_team
-        if ball_team is not None and target_team is not None:
-            ttb = time_to_ball(msg.pose_team, ball_team, target_team, params, fallen=msg.fallen,
-                               penalized=msg.penalized,
+        pose = msg.pose_team
+        if own_ball:
+            ttb = time_to_ball(pose, ball_team, target_team, params, fallen=fallen, penalized=penalized,
                                ball_seen=msg.ball_valid and msg.ball_age <= params.ball_age_limit)
-        if msg.fallen:
+        if fallen:
             ttb = max(ttb, params.fallen_penalty)
-        out.append(MateView(number=msg.player_number, time_to_ball=ttb, x=msg.pose_team[0],
-                            y=msg.pose_team[1], role=msg.role, claims=claims,
-                            claimed=claim is not None and claim.claims_striker, held=held, fallen=msg.fallen,
-                            penalized=msg.penalized, age=age, kick_target_team=target))
+        out.append(MateView(number, ttb, pose[0], pose[1], role, claims, claimed, held, fallen,
+                            penalized, age, target))
     return out
 
 

@@ -91,14 +91,29 @@ def decode_claim(extra: bytes) -> TeamClaim:
                      ball_in_own_goal_area=bool(flags & _FLAG_BALL_IN_GOAL_AREA))
 
 
+_READ_CACHE: dict[bytes, tuple[TeamClaim | None, str]] = {}
+_READ_CACHE_SIZE = 64      # distinct extras kept: a team's latest messages, read every frame
+
+
 def read_claim(extra: bytes) -> tuple[TeamClaim | None, str]:
-    """A receiver's view: (claim, "") or (None, why). Empty extra: (None, "no extra")."""
+    """A receiver's view: (claim, "") or (None, why). Empty extra: (None, "no extra").
+    A pure function of the bytes: the answers for the latest few extras are kept (every
+    field player reads each teammate's message on every frame until the next arrives)."""
     if not extra:
         return None, "no extra"
+    if type(extra) is bytes:
+        known = _READ_CACHE.get(extra)
+        if known is not None:
+            return known
     try:
-        return decode_claim(extra), ""
+        answer = decode_claim(extra), ""
     except ClaimCodecError as exc:
-        return None, str(exc)
+        answer = None, str(exc)
+    if type(extra) is bytes:
+        if len(_READ_CACHE) >= _READ_CACHE_SIZE:
+            _READ_CACHE.clear()
+        _READ_CACHE[extra] = answer
+    return answer
 
 
 def _time_count(name: str, value: float, inf_ok: bool) -> int:

@@ -43,21 +43,31 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     of the robot's own seen ball is not a robot (no robot's centre fits there)."""
     p = params
     est = board.estimate
-    ball = est.ball.rel if est.ball.valid and est.ball.age <= p.guard_track_age else None
-    out = [t.rel for t in est.robots if t.age <= p.guard_track_age
-           and (ball is None or math.dist(t.rel, ball) > p.guard_ball_ghost)]
+    max_age = p.guard_track_age
+    ball = est.ball.rel if est.ball.valid and est.ball.age <= max_age else None
+    if ball is None:
+        out = [t.rel for t in est.robots if t.age <= max_age]
+    else:
+        ghost = p.guard_ball_ghost
+        out = [t.rel for t in est.robots if t.age <= max_age and math.dist(t.rel, ball) > ghost]
     pose = est.pose.pose_team
-    if pose is None:
+    if pose is None or not board.teammates:
         return out
     x, y, th = pose
     c, s = math.cos(th), math.sin(th)
     tracks = list(out)
+    now, mate_age = board.sim_time, p.guard_mate_age
+    dist = math.dist
     for mate in board.teammates.values():
-        if board.sim_time - mate.received_time > p.guard_mate_age or mate.message.penalized:
+        msg = mate.message
+        if now - mate.received_time > mate_age or msg.penalized:
             continue
-        mx, my = mate.message.pose_team[0] - x, mate.message.pose_team[1] - y
+        mx, my = msg.pose_team[0] - x, msg.pose_team[1] - y
         rel = (c * mx + s * my, -s * mx + c * my)
-        if all(math.dist(rel, t) > _SAME_ROBOT for t in tracks):
+        for t in tracks:
+            if not dist(rel, t) > _SAME_ROBOT:     # the same robot as a track
+                break
+        else:
             out.append(rel)
     return out
 

@@ -82,8 +82,9 @@ class FieldPlayer:
     def decide(self, board: Blackboard) -> BehaviourOutput:
         p, game, est, now = self.params, board.game, board.estimate, board.sim_time
         pose = est.pose.pose_team
-        ball_seen = est.ball.valid and est.ball.team is not None and est.ball.age <= p.ball_age_limit
-        ball = est.ball.team if ball_seen else est.team_ball.team
+        own_ball = est.ball
+        ball_seen = own_ball.valid and own_ball.team is not None and own_ball.age <= p.ball_age_limit
+        ball = own_ball.team if ball_seen else est.team_ball.team
         opponents = self._opponents(pose, est.robots)
         target = self._kick_target(ball, opponents)
         penalized = game.penalized
@@ -105,17 +106,19 @@ class FieldPlayer:
             role = R.NONE if penalized else self._ready_role(mates)
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
         guarded = False
-        if motion.kind == "walk" and state in (GameState.READY, GameState.PLAYING):
+        known: list = []
+        if motion.kind == "walk" and (playing or state == GameState.READY):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
             wanted = motion
-            motion = guard_walk(motion, known_robots_rel(board, p), p,
-                                ball_rel=est.ball.rel if ball_seen else None)
+            known = known_robots_rel(board, p)
+            motion = guard_walk(motion, known, p, ball_rel=own_ball.rel if ball_seen else None)
             guarded = motion is not wanted
         head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
         self._sent_claim = claims
-        if claims and any(m.claims for m in mates) and now - self._conflict_sent >= p.conflict_resend:
+        claimants = [m for m in mates if m.claims]
+        if claims and claimants and now - self._conflict_sent >= p.conflict_resend:
             urgent = True                            # another claims too and loses to this one:
             self._conflict_sent = now                # tell it again, so it yields
         finite_ttb = min(ttb, p.time_to_ball_cap)
@@ -130,13 +133,13 @@ class FieldPlayer:
                           best=alloc.best if alloc.best is not None else 0,
                           yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
                           reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
-                          claimants=" ".join(f"{m.number}:{m.time_to_ball:.2f}" for m in mates if m.claims))
+                          claimants=" ".join([f"{m.number}:{m.time_to_ball:.2f}" for m in claimants]))
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
-            values["opponents"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in opponents)
+            values["opponents"] = " ".join([f"{x:.2f},{y:.2f}" for x, y in opponents])
         if guarded:                                   # the collision guard changed the walk
-            values["guard"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in known_robots_rel(board, p))
+            values["guard"] = " ".join([f"{x:.2f},{y:.2f}" for x, y in known])
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(
@@ -146,7 +149,7 @@ class FieldPlayer:
             intent=TeamIntent(role=role if playing else R.NONE, intention=intention,
                               time_to_ball=finite_ttb, extra=extra,
                               urgent=urgent),
-            decision=Decision(role=role, state=_STATE_NAMES.get(state, str(state)), sub_state=sub,
+            decision=Decision(role=role, state=_STATE_NAMES.get(state) or str(state), sub_state=sub,
                               head_action=head_name, values=values))
 
     # ------------------------------------------------------------------ acting
@@ -234,33 +237,40 @@ class FieldPlayer:
         return None
 
     def _opponents(self, pose, robots):
-        if pose is None:
+        """The opponent tracks in the team frame (as positions.obstacles_team)."""
+        if pose is None or not robots:
             return []
-        return pos.obstacles_team(pose, [r.rel for r in robots if r.side == "opponent"])
+        x, y, th = pose
+        c, s = math.cos(th), math.sin(th)
+        return [(x + c * rx - s * ry, y + s * rx + c * ry)
+                for (rx, ry), side in ((r.rel, r.side) for r in robots) if side == "opponent"]
 
     def _kick_target(self, ball, opponents) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
         side at the halfway line (clear it away from the goal); else the shot: a point in the
         opponent goal, or past an opponent, with a clear path (shot_target.py)."""
         dims, p = self.dims, self.params
-        if ball is not None and ball[0] < 0.0:
-            for ox, oy in opponents:
-                if math.hypot(ox - ball[0], oy - ball[1]) < p.wing_clear_pressure:
-                    return (0.0, math.copysign(dims.half_width - 0.5, ball[1] if ball[1] != 0.0 else 1.0))
         if ball is None:
             return pos.opponent_goal(dims)
+        bx, by = ball
+        if bx < 0.0:
+            pressure = p.wing_clear_pressure
+            for ox, oy in opponents:
+                if math.hypot(ox - bx, oy - by) < pressure:
+                    return (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
         return target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
         est = board.estimate
         enemy = math.inf
-        if ball is not None:
-            for ox, oy in opponents:
-                enemy = min(enemy, math.hypot(ox - ball[0], oy - ball[1]))
+        if ball is not None and opponents:
+            bx, by = ball
+            enemy = min(math.hypot(ox - bx, oy - by) for ox, oy in opponents)
         near = False
-        if role == R.STRIKER and est.ball.rel is not None:
-            near = math.hypot(*est.ball.rel) < self.params.striker_track_distance
+        ball_rel = est.ball.rel
+        if role == R.STRIKER and ball_rel is not None:
+            near = math.hypot(ball_rel[0], ball_rel[1]) < self.params.striker_track_distance
         return self.head_action.choose(
             lost=est.pose.is_lost or pose is None, ball_seen=ball_seen,
             balls_visible_to_team=est.team_ball.balls_visible_to_team, enemy_ball_distance=enemy,

@@ -24,8 +24,8 @@ class SharedSkills:
         avoidance, the teammates' reported positions are obstacles beside the robot
         filter's tracks."""
         mates: tuple = ()
-        if use_avoidance:
-            mates = tuple(tuple(t.message.pose_team[:2]) for t in board.present_teammates())
+        if use_avoidance and board.teammates:
+            mates = tuple([tuple(t.message.pose_team[:2]) for t in board.present_teammates()])
         return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
                              keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
 

@@ -51,21 +51,34 @@ def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamPara
     return False
 
 
+_DODGE_KEYS: dict[float, tuple[str, str]] = {}    # angle -> the two dodges' keys
+
+
+def _dodge_keys(angle: float) -> tuple[str, str]:
+    keys = _DODGE_KEYS.get(angle)
+    if keys is None:
+        keys = _DODGE_KEYS[angle] = (f"dodge_left_{angle:.2f}", f"dodge_right_{angle:.2f}")
+    return keys
+
+
 def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
     gx = dims.half_length
     inner = max(0.0, dims.goal_inner_width / 2.0 - p.shot_post_inset)
-    out: list[tuple[str, Point]] = [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
+    bx, by = ball
     # the near post first: the shorter turn from the line to the goal centre
-    if ball[1] < 0.0:
-        out[1], out[2] = out[2], out[1]
-    base = math.atan2(-ball[1], gx - ball[0])
+    if by < 0.0:
+        out: list[tuple[str, Point]] = [("centre", (gx, 0.0)), ("right_post", (gx, -inner)), ("left_post", (gx, inner))]
+    else:
+        out = [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
+    base = math.atan2(-by, gx - bx)
+    roll_limit = dims.half_width - p.shot_dodge_margin
     for angle in (p.shot_dodge_angle, p.shot_dodge_angle_wide):
-        for sign, name in ((1.0, "dodge_left"), (-1.0, "dodge_right")):
+        keys = _dodge_keys(angle)
+        for sign, key in ((1.0, keys[0]), (-1.0, keys[1])):
             h = base + sign * angle
-            t = (ball[0] + DODGE_DISTANCE * math.cos(h), ball[1] + DODGE_DISTANCE * math.sin(h))
-            rolls_to = ball[1] + DODGE_ROLL * math.sin(h)
-            if abs(rolls_to) <= dims.half_width - p.shot_dodge_margin and math.cos(h) > 0.0:
-                out.append((f"{name}_{angle:.2f}", t))
+            c, s = math.cos(h), math.sin(h)
+            if abs(by + DODGE_ROLL * s) <= roll_limit and c > 0.0:
+                out.append((key, (bx + DODGE_DISTANCE * c, by + DODGE_DISTANCE * s)))
     return out
 
 

@@ -21,6 +21,9 @@ import msgspec
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 GOLDEN = os.path.join(HERE, "data", "field_player_golden.pickle.gz")
+REPO = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+if REPO not in sys.path:
+    sys.path.insert(0, REPO)   # this checkout's code, also when run as a script
 
 
 def variants():
@@ -92,7 +95,6 @@ def replay(stream, variant):
 
 def record(ticks: int, seed: int) -> list[dict]:
     """Each field player's stream: [("board", Blackboard) | ("event", GameEvent)] in order."""
-    sys.path.insert(0, os.path.abspath(os.path.join(HERE, "..", "..", "..")))
     from behaviours.team.field_player import FieldPlayer
     from match import config as mc
     from gamecontroller import wire
