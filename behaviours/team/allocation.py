@@ -148,6 +148,19 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     return out
 
 
+_DEFENDERS: dict[int, int] = {}
+
+
+def _defender_count(n: int) -> int:
+    """Defenders among `n` active field players (roles.field_roles; the striker is one of them)."""
+    count = _DEFENDERS.get(n)
+    if count is None:
+        slots = list(R.field_roles(n))
+        slots.remove(R.STRIKER)
+        count = _DEFENDERS[n] = slots.count(R.DEFENDER)
+    return count
+
+
 class RoleAllocator:
     """One field player's allocation, stepped with explicit time."""
 
@@ -269,15 +282,14 @@ class RoleAllocator:
             return {self.number: R.NONE}
         active = [(m.number, m.x, m.role) for m in mates if not m.penalized]
         active.append((self.number, me.x, self.role))
-        slots = list(R.field_roles(len(active)))
         roles: dict[int, str] = {}
-        if striker is not None and any(n == striker for n, _, _ in active):
+        if striker is not None and any(a[0] == striker for a in active):
             roles[striker] = R.STRIKER
-        slots.remove(R.STRIKER)
-        others = [a for a in active if a[0] not in roles]
-        n_def = slots.count(R.DEFENDER)
-        margin = self.params.role_x_margin
-        others.sort(key=lambda a: (a[1] - (margin if a[2] == R.DEFENDER else 0.0), a[0]))
+        n_def = _defender_count(len(active))
+        others = [a for a in active if a[0] not in roles] if roles else active
+        if len(others) > 1:
+            margin = self.params.role_x_margin
+            others.sort(key=lambda a: (a[1] - (margin if a[2] == R.DEFENDER else 0.0), a[0]))
         for i, (number, _, _) in enumerate(others):
             roles[number] = R.DEFENDER if i < n_def else R.SUPPORTER
         return roles

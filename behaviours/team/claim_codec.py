@@ -27,6 +27,7 @@ from robots.comm.team_message import MAX_EXTRA_BYTES
 TAG = b"T"
 VERSION = 1
 _LAYOUT = struct.Struct("<1sBBHHhh")
+_PACK = _LAYOUT.pack
 SIZE = _LAYOUT.size
 assert SIZE <= MAX_EXTRA_BYTES
 
@@ -59,15 +60,16 @@ def encode_claim(claim: TeamClaim) -> bytes:
     flags = (_FLAG_CLAIM if claim.claims_striker else 0) | \
         (_FLAG_BALL_IN_GOAL_AREA if claim.ball_in_own_goal_area else 0)
     tx = ty = 0
-    if claim.kick_target_team is not None:
-        x, y = claim.kick_target_team
-        for name, v in (("kick_target_team.x", x), ("kick_target_team.y", y)):
-            if not (-_TARGET_MAX <= v <= _TARGET_MAX):
-                raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
+    target = claim.kick_target_team
+    if target is not None:
+        x, y = target
+        if not (-_TARGET_MAX <= x <= _TARGET_MAX and -_TARGET_MAX <= y <= _TARGET_MAX):
+            name, v = ("kick_target_team.x", x) if not (-_TARGET_MAX <= x <= _TARGET_MAX) else ("kick_target_team.y", y)
+            raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
         flags |= _FLAG_TARGET
         tx, ty = round(x * _MM), round(y * _MM)
-    return _LAYOUT.pack(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
-                        _time_count("held", claim.held, False), tx, ty)
+    return _PACK(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
+                 _time_count("held", claim.held, False), tx, ty)
 
 
 def decode_claim(extra: bytes) -> TeamClaim:

@@ -29,6 +29,7 @@ claim decoded per new teammate message, no numpy.
 from __future__ import annotations
 
 import math
+from itertools import chain
 
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
@@ -49,6 +50,16 @@ from robots.representations import BehaviourOutput, Blackboard, Decision, GameEv
 STAND = MotionRequest(kind="stand")
 FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
 _STATE_NAMES = {s: s.name.lower() for s in GameState}
+_XY_FORMATS: dict[int, str] = {}      # n -> "%.2f,%.2f %.2f,%.2f ..." (n points)
+
+
+def _xy_text(points) -> str:
+    """Points as "x,y x,y" with 2 decimals (the debug values), in one format call."""
+    n = len(points)
+    fmt = _XY_FORMATS.get(n)
+    if fmt is None:
+        fmt = _XY_FORMATS[n] = " ".join(["%.2f,%.2f"] * n)
+    return fmt % tuple(chain.from_iterable(points))
 
 
 class FieldPlayer:
@@ -133,13 +144,13 @@ class FieldPlayer:
                           best=alloc.best if alloc.best is not None else 0,
                           yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
                           reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
-                          claimants=" ".join([f"{m.number}:{m.time_to_ball:.2f}" for m in claimants]))
+                          claimants=" ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants]))
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
-            values["opponents"] = " ".join([f"{x:.2f},{y:.2f}" for x, y in opponents])
+            values["opponents"] = _xy_text(opponents)
         if guarded:                                   # the collision guard changed the walk
-            values["guard"] = " ".join([f"{x:.2f},{y:.2f}" for x, y in known])
+            values["guard"] = _xy_text(known)
         if self.extra_errors:
             values["extra_error"] = self.extra_errors[-1]
         return BehaviourOutput(
