@@ -61,16 +61,21 @@ def _dodge_keys(angle: float) -> tuple[str, str]:
     return keys
 
 
-def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+def _goal_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """The goal centre and the two points inside the posts, the near post first (the
+    shorter turn from the line to the goal centre)."""
     gx = dims.half_length
     inner = max(0.0, dims.goal_inner_width / 2.0 - p.shot_post_inset)
+    if ball[1] < 0.0:
+        return [("centre", (gx, 0.0)), ("right_post", (gx, -inner)), ("left_post", (gx, inner))]
+    return [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
+
+
+def _dodge_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """The dodges: narrow then wide, left then right, those that roll inside the pitch."""
     bx, by = ball
-    # the near post first: the shorter turn from the line to the goal centre
-    if by < 0.0:
-        out: list[tuple[str, Point]] = [("centre", (gx, 0.0)), ("right_post", (gx, -inner)), ("left_post", (gx, inner))]
-    else:
-        out = [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
-    base = math.atan2(-by, gx - bx)
+    out: list[tuple[str, Point]] = []
+    base = math.atan2(-by, dims.half_length - bx)
     roll_limit = dims.half_width - p.shot_dodge_margin
     for angle in (p.shot_dodge_angle, p.shot_dodge_angle_wide):
         keys = _dodge_keys(angle)
@@ -82,16 +87,39 @@ def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, P
     return out
 
 
+def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """Every candidate in order of preference."""
+    return _goal_candidates(ball, dims, p) + _dodge_candidates(ball, dims, p)
+
+
+_GOAL_KEYS = ("centre", "left_post", "right_post")
+
+
 def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previous: str | None,
                 params: TeamParams) -> tuple[str, Point]:
-    """(key, target) of the shot from `ball` (see the module docstring)."""
+    """(key, target) of the shot from `ball` (see the module docstring). The dodges are
+    worked out only when the choice gets to them (the order stays `candidates`')."""
     p = params
-    cands = candidates(ball, dims, p)
-    for k, t in cands:      # the previous choice while clearly not blocked
-        if k == previous and not _blocked(ball, t, opponents, p, p.shot_block_width - p.shot_switch_margin):
-            return k, t
+    goal = _goal_candidates(ball, dims, p)
+    dodges = None
+    if previous is not None:       # the previous choice while clearly not blocked
+        if previous in _GOAL_KEYS:
+            among = goal
+        else:
+            among = dodges = _dodge_candidates(ball, dims, p)
+        keep_width = p.shot_block_width - p.shot_switch_margin
+        for k, t in among:
+            if k == previous:
+                if not _blocked(ball, t, opponents, p, keep_width):
+                    return k, t
+                break
     for width in (p.shot_block_width + p.shot_switch_margin, p.shot_block_width):
-        for k, t in cands:
+        for k, t in goal:
             if not _blocked(ball, t, opponents, p, width):
                 return k, t
-    return cands[0]
+        if dodges is None:
+            dodges = _dodge_candidates(ball, dims, p)
+        for k, t in dodges:
+            if not _blocked(ball, t, opponents, p, width):
+                return k, t
+    return goal[0]

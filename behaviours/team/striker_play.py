@@ -74,13 +74,12 @@ class TeamStriker:
             self._align_since = now
         if action.sub_state not in ("align", "approach"):
             return action.motion, action.sub_state
-        dribble = self._dribble(board, target_team)
-        if dribble is None:
-            return action.motion, action.sub_state
-        pressed = self._opponent_near_ball(board)
+        # a dribble when waited too long or pressed, and the robot is placed for it
         waited = self._align_since is not None and now - self._align_since >= p.dribble_patience
-        if pressed or waited:
-            return dribble, "dribble"
+        if waited or self._opponent_near_ball(board):
+            dribble = self._dribble(board, target_team)
+            if dribble is not None:
+                return dribble, "dribble"
         return action.motion, action.sub_state
 
     def _hold_kick(self, board: Blackboard, target_team) -> bool:
@@ -120,6 +119,8 @@ class TeamStriker:
         ball = board.estimate.ball
         if ball.rel is None:
             return False
-        return any(t.side == "opponent" and t.age <= 1.0
-                   and math.dist(t.rel, ball.rel) < self.params.dribble_pressure
-                   for t in board.estimate.robots)
+        rel, pressure = ball.rel, self.params.dribble_pressure
+        for t in board.estimate.robots:
+            if t.side == "opponent" and t.age <= 1.0 and math.dist(t.rel, rel) < pressure:
+                return True
+        return False

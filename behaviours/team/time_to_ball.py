@@ -38,8 +38,9 @@ def time_to_ball(pose_team: Pose | None, ball_team: Point | None, target_team: P
     distance = math.hypot(dx, dy)
     approach = math.atan2(dy, dx)
     kick = math.atan2(target_team[1] - by, target_team[0] - bx)
-    bearing = abs(_wrap(approach - theta))
-    alpha = abs(_wrap(kick - approach))
+    # _wrap written out (called on every frame for every teammate)
+    bearing = abs((approach - theta + math.pi) % _TWO_PI - math.pi)
+    alpha = abs((kick - approach + math.pi) % _TWO_PI - math.pi)
     t = distance / p.walk_speed
     if distance > 0.3:
         t += p.ramp_time
@@ -53,5 +54,8 @@ def time_to_ball(pose_team: Pose | None, ball_team: Point | None, target_team: P
     return min(t, p.time_to_ball_cap)
 
 
+_TWO_PI = 2.0 * math.pi
+
+
 def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+    return (a + math.pi) % _TWO_PI - math.pi

@@ -93,8 +93,27 @@ def replay(stream, variant):
     return outputs
 
 
-def record(ticks: int, seed: int) -> list[dict]:
-    """Each field player's stream: [("board", Blackboard) | ("event", GameEvent)] in order."""
+def make_goalie():
+    from behaviours.goalie import Goalie, GoalieParams
+    from field.presets import preset
+    return Goalie(GoalieParams(), preset("current").field)
+
+
+def replay_goalie(stream):
+    """The outputs of a fresh goalie fed a goalie's recorded stream (the shared skills)."""
+    goalie = make_goalie()
+    outputs = []
+    for kind, item in stream["items"]:
+        if kind == "event":
+            goalie.on_event(item)
+        else:
+            outputs.append(goalie.decide(item))
+    return outputs
+
+
+def record(ticks: int, seed: int, goalies: bool = False) -> list[dict]:
+    """Each field player's (`goalies`: each goalie's) stream: [("board", Blackboard) |
+    ("event", GameEvent)] in order."""
     from behaviours.team.field_player import FieldPlayer
     from match import config as mc
     from gamecontroller import wire
@@ -112,7 +131,7 @@ def record(ticks: int, seed: int) -> list[dict]:
                            "--connect", "tcp/127.0.0.1:0", "--seed", str(seed), "--players", str(players)])
         rt = build_runtime(args, None)
         runtimes[rid] = rt
-        if isinstance(rt.behaviour, FieldPlayer):
+        if isinstance(rt.behaviour, FieldPlayer) != goalies:
             stream = {"team": rid.team, "number": rid.number, "items": []}
             streams.append(stream)
             beh, items = rt.behaviour, stream["items"]
@@ -162,8 +181,22 @@ def load() -> dict:
         return pickle.load(f)
 
 
+def write_goalies(ticks: int = 1200, seed: int = 1) -> None:
+    """Adds the goalies' streams and outputs to the recording."""
+    golden = load()
+    streams = record(ticks, seed, goalies=True)
+    golden["goalie_streams"] = streams
+    golden["goalie_outputs"] = [replay_goalie(s) for s in streams]
+    with gzip.open(GOLDEN, "wb", compresslevel=9) as f:
+        pickle.dump(golden, f, protocol=pickle.HIGHEST_PROTOCOL)
+    print(f"{GOLDEN}: {len(streams)} goalie streams, {sum(map(len, golden['goalie_outputs']))} outputs")
+
+
 if __name__ == "__main__":
-    if "--write" not in sys.argv:
+    if "--write" in sys.argv:
+        write()
+    elif "--write-goalies" in sys.argv:
+        write_goalies()
+    else:
         print(__doc__)
         sys.exit(2)
-    write()

@@ -34,3 +34,17 @@ def test_recorded_streams_are_varied():
     assert sum(1 for b in boards if len(b.teammates) == 4) > 0.9 * len(boards)
     subs = {o.decision.sub_state for outs in GOLDEN["outputs"]["playing"] for o in outs}
     assert {"strike", "support", "defend", "search", "fallen"} <= subs
+
+
+def test_goalie_outputs_equal_recorded():
+    """The goalie shares behaviours/skills/ (walkToPoint, Striker, head skills): its
+    recorded outputs stay equal too."""
+    streams, recorded = GOLDEN["goalie_streams"], GOLDEN["goalie_outputs"]
+    assert len(streams) == 2
+    for stream, want in zip(streams, recorded):
+        got = golden.replay_goalie(stream)
+        assert len(got) == len(want) >= 300
+        for i, (g, w) in enumerate(zip(got, want)):
+            assert g == w, f"goalie {stream['team']}/{stream['number']} call {i}:\n got {g}\nwant {w}"
+    subs = {o.decision.sub_state for outs in recorded for o in outs}
+    assert len(subs) >= 2
