@@ -253,8 +253,12 @@ class FieldPlayer:
             return []
         x, y, th = pose
         c, s = math.cos(th), math.sin(th)
-        return [(x + c * rx - s * ry, y + s * rx + c * ry)
-                for (rx, ry), side in ((r.rel, r.side) for r in robots) if side == "opponent"]
+        out = []
+        for r in robots:
+            if r.side == "opponent":
+                rx, ry = r.rel
+                out.append((x + c * rx - s * ry, y + s * rx + c * ry))
+        return out
 
     def _kick_target(self, ball, opponents) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
