@@ -100,11 +100,13 @@ class FieldPlayer:
         target = self._kick_target(ball, opponents)
         penalized = game.penalized
         ttb = time_to_ball(pose, ball, target, p, fallen=est.fallen, penalized=penalized, ball_seen=ball_seen)
-        errors: list[str] = []
-        mates = mate_views(board.teammates.values(), now, self.number, p, errors,
-                           ball_team=ball if ball_seen else None, target_team=target)
-        if errors:
-            self.extra_errors = errors[-4:]
+        mates = []
+        if board.teammates:
+            errors: list[str] = []
+            mates = mate_views(board.teammates.values(), now, self.number, p, errors,
+                               ball_team=ball if ball_seen else None, target_team=target)
+            if errors:
+                self.extra_errors = errors[-4:]
         state = game.state
         playing = state == GameState.PLAYING
         if playing:
@@ -138,13 +140,16 @@ class FieldPlayer:
                                        held=alloc.claim_held if alloc is not None else 0.0,
                                        kick_target_team=target if role == R.STRIKER else None,
                                        ball_in_own_goal_area=in_area))
-        values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
-        if alloc is not None:
-            values.update(striker=alloc.striker if alloc.striker is not None else 0,
-                          best=alloc.best if alloc.best is not None else 0,
-                          yielded_to=alloc.yielded_to if alloc.yielded_to is not None else 0,
-                          reason=alloc.reason, claim_held=round(alloc.claim_held, 2),
-                          claimants=" ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants]))
+        if alloc is None:
+            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
+        else:
+            striker, best, yielded_to = alloc.striker, alloc.best, alloc.yielded_to
+            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims,
+                      "striker": striker if striker is not None else 0,
+                      "best": best if best is not None else 0,
+                      "yielded_to": yielded_to if yielded_to is not None else 0,
+                      "reason": alloc.reason, "claim_held": round(alloc.claim_held, 2),
+                      "claimants": " ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants])}
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
