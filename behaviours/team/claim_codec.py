@@ -27,6 +27,7 @@ from robots.comm.team_message import MAX_EXTRA_BYTES
 TAG = b"T"
 VERSION = 1
 _LAYOUT = struct.Struct("<1sBBHHhh")
+_PACK = _LAYOUT.pack
 SIZE = _LAYOUT.size
 assert SIZE <= MAX_EXTRA_BYTES
 
@@ -59,15 +60,16 @@ def encode_claim(claim: TeamClaim) -> bytes:
     flags = (_FLAG_CLAIM if claim.claims_striker else 0) | \
         (_FLAG_BALL_IN_GOAL_AREA if claim.ball_in_own_goal_area else 0)
     tx = ty = 0
-    if claim.kick_target_team is not None:
-        x, y = claim.kick_target_team
-        for name, v in (("kick_target_team.x", x), ("kick_target_team.y", y)):
-            if not (-_TARGET_MAX <= v <= _TARGET_MAX):
-                raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
+    target = claim.kick_target_team
+    if target is not None:
+        x, y = target
+        if not (-_TARGET_MAX <= x <= _TARGET_MAX and -_TARGET_MAX <= y <= _TARGET_MAX):
+            name, v = ("kick_target_team.x", x) if not (-_TARGET_MAX <= x <= _TARGET_MAX) else ("kick_target_team.y", y)
+            raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
         flags |= _FLAG_TARGET
         tx, ty = round(x * _MM), round(y * _MM)
-    return _LAYOUT.pack(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
-                        _time_count("held", claim.held, False), tx, ty)
+    return _PACK(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
+                 _time_count("held", claim.held, False), tx, ty)
 
 
 def decode_claim(extra: bytes) -> TeamClaim:
@@ -91,14 +93,29 @@ def decode_claim(extra: bytes) -> TeamClaim:
                      ball_in_own_goal_area=bool(flags & _FLAG_BALL_IN_GOAL_AREA))
 
 
+_READ_CACHE: dict[bytes, tuple[TeamClaim | None, str]] = {}
+_READ_CACHE_SIZE = 64      # distinct extras kept: a team's latest messages, read every frame
+
+
 def read_claim(extra: bytes) -> tuple[TeamClaim | None, str]:
-    """A receiver's view: (claim, "") or (None, why). Empty extra: (None, "no extra")."""
+    """A receiver's view: (claim, "") or (None, why). Empty extra: (None, "no extra").
+    A pure function of the bytes: the answers for the latest few extras are kept (every
+    field player reads each teammate's message on every frame until the next arrives)."""
     if not extra:
         return None, "no extra"
+    if type(extra) is bytes:
+        known = _READ_CACHE.get(extra)
+        if known is not None:
+            return known
     try:
-        return decode_claim(extra), ""
+        answer = decode_claim(extra), ""
     except ClaimCodecError as exc:
-        return None, str(exc)
+        answer = None, str(exc)
+    if type(extra) is bytes:
+        if len(_READ_CACHE) >= _READ_CACHE_SIZE:
+            _READ_CACHE.clear()
+        _READ_CACHE[extra] = answer
+    return answer
 
 
 def _time_count(name: str, value: float, inf_ok: bool) -> int:

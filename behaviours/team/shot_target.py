@@ -51,34 +51,75 @@ def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamPara
     return False
 
 
-def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+_DODGE_KEYS: dict[float, tuple[str, str]] = {}    # angle -> the two dodges' keys
+
+
+def _dodge_keys(angle: float) -> tuple[str, str]:
+    keys = _DODGE_KEYS.get(angle)
+    if keys is None:
+        keys = _DODGE_KEYS[angle] = (f"dodge_left_{angle:.2f}", f"dodge_right_{angle:.2f}")
+    return keys
+
+
+def _goal_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """The goal centre and the two points inside the posts, the near post first (the
+    shorter turn from the line to the goal centre)."""
     gx = dims.half_length
     inner = max(0.0, dims.goal_inner_width / 2.0 - p.shot_post_inset)
-    out: list[tuple[str, Point]] = [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
-    # the near post first: the shorter turn from the line to the goal centre
     if ball[1] < 0.0:
-        out[1], out[2] = out[2], out[1]
-    base = math.atan2(-ball[1], gx - ball[0])
+        return [("centre", (gx, 0.0)), ("right_post", (gx, -inner)), ("left_post", (gx, inner))]
+    return [("centre", (gx, 0.0)), ("left_post", (gx, inner)), ("right_post", (gx, -inner))]
+
+
+def _dodge_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """The dodges: narrow then wide, left then right, those that roll inside the pitch."""
+    bx, by = ball
+    out: list[tuple[str, Point]] = []
+    base = math.atan2(-by, dims.half_length - bx)
+    roll_limit = dims.half_width - p.shot_dodge_margin
     for angle in (p.shot_dodge_angle, p.shot_dodge_angle_wide):
-        for sign, name in ((1.0, "dodge_left"), (-1.0, "dodge_right")):
+        keys = _dodge_keys(angle)
+        for sign, key in ((1.0, keys[0]), (-1.0, keys[1])):
             h = base + sign * angle
-            t = (ball[0] + DODGE_DISTANCE * math.cos(h), ball[1] + DODGE_DISTANCE * math.sin(h))
-            rolls_to = ball[1] + DODGE_ROLL * math.sin(h)
-            if abs(rolls_to) <= dims.half_width - p.shot_dodge_margin and math.cos(h) > 0.0:
-                out.append((f"{name}_{angle:.2f}", t))
+            c, s = math.cos(h), math.sin(h)
+            if abs(by + DODGE_ROLL * s) <= roll_limit and c > 0.0:
+                out.append((key, (bx + DODGE_DISTANCE * c, by + DODGE_DISTANCE * s)))
     return out
+
+
+def candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
+    """Every candidate in order of preference."""
+    return _goal_candidates(ball, dims, p) + _dodge_candidates(ball, dims, p)
+
+
+_GOAL_KEYS = ("centre", "left_post", "right_post")
 
 
 def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previous: str | None,
                 params: TeamParams) -> tuple[str, Point]:
-    """(key, target) of the shot from `ball` (see the module docstring)."""
+    """(key, target) of the shot from `ball` (see the module docstring). The dodges are
+    worked out only when the choice gets to them (the order stays `candidates`')."""
     p = params
-    cands = candidates(ball, dims, p)
-    for k, t in cands:      # the previous choice while clearly not blocked
-        if k == previous and not _blocked(ball, t, opponents, p, p.shot_block_width - p.shot_switch_margin):
-            return k, t
+    goal = _goal_candidates(ball, dims, p)
+    dodges = None
+    if previous is not None:       # the previous choice while clearly not blocked
+        if previous in _GOAL_KEYS:
+            among = goal
+        else:
+            among = dodges = _dodge_candidates(ball, dims, p)
+        keep_width = p.shot_block_width - p.shot_switch_margin
+        for k, t in among:
+            if k == previous:
+                if not _blocked(ball, t, opponents, p, keep_width):
+                    return k, t
+                break
     for width in (p.shot_block_width + p.shot_switch_margin, p.shot_block_width):
-        for k, t in cands:
+        for k, t in goal:
             if not _blocked(ball, t, opponents, p, width):
                 return k, t
-    return cands[0]
+        if dodges is None:
+            dodges = _dodge_candidates(ball, dims, p)
+        for k, t in dodges:
+            if not _blocked(ball, t, opponents, p, width):
+                return k, t
+    return goal[0]
