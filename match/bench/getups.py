@@ -134,8 +134,7 @@ def main(argv=None) -> int:
     t0 = time.time()
     res = run(cases, args.trials)
     res["bench_wall_s"] = round(time.time() - t0, 1)
-    res = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in res.items()}
-    print_result(res, args.json, 45)
+    print_result(res, args.json, 45, digits=4)
     return 0
 
 

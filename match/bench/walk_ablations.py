@@ -314,8 +314,7 @@ def main(argv=None) -> int:
     for e in only:
         res.update(fns[e](args.trials, rng))
     res["bench_wall_s"] = round(time.time() - t0, 1)
-    res = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in res.items()}
-    print_result(res, args.json, 55)
+    print_result(res, args.json, 55, digits=4)
     return 0
 
 
