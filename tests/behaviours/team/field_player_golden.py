@@ -1,14 +1,19 @@
 """Recorded field-player decisions: the inputs and the full BehaviourOutput of
 FieldPlayer.decide, to check that a change meant to be pure (speed) decides the same.
 
-`python tests/behaviours/team/field_player_golden.py --write` runs a short 5v5 in one
-process (as match/bench/stack.py, with the team messages delivered to the teammates on the
-next tick), records every field player's blackboard (a snapshot: body and sensor left out,
-the behaviour reads neither) and events in order, then replays each robot's sequence
-through fresh FieldPlayers under several game-state variants (READY, set plays, penalty
-kick, their kick-off, penalized, fallen, a fixed role) and stores every output
-(data/field_player_golden.pickle.gz). test_field_player_golden.py replays the same streams
-through the current code and compares.
+`build()` runs a short 5v5 in one process (as match/bench/stack.py, with the team messages
+delivered to the teammates on the next tick), records every field player's and goalie's
+blackboard (a snapshot: body and sensor left out, the behaviour reads neither) and events
+in order, then replays each robot's sequence through fresh behaviours under several
+game-state variants (READY, set plays, penalty kick, their kick-off, penalized, fallen, a
+fixed role) and keeps every output.
+
+Across two trees (a change meant not to alter decisions, e.g. for speed): on the tree
+before it `python tests/behaviours/team/field_player_golden.py --write FILE`, on the tree
+after it `... --check FILE` (prints JSON; exit 1 at the first output that differs). The
+recording is generated data (about 3 MB): it stays outside git (default under out/).
+test_field_player_golden.py builds one in the test run and checks that a replay through
+fresh behaviours gives the same outputs (no state leaks between instances or calls).
 """
 from __future__ import annotations
 
@@ -20,8 +25,8 @@ import sys
 import msgspec
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-GOLDEN = os.path.join(HERE, "data", "field_player_golden.pickle.gz")
 REPO = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+DEFAULT_FILE = os.path.join(REPO, "out", "golden", "field_player_golden.pickle.gz")
 if REPO not in sys.path:
     sys.path.insert(0, REPO)   # this checkout's code, also when run as a script
 
@@ -164,39 +169,59 @@ def record(ticks: int, seed: int, goalies: bool = False) -> list[dict]:
     return streams
 
 
-def write(ticks: int = 1200, seed: int = 1) -> None:
+def build(ticks: int = 1200, seed: int = 1) -> dict:
+    """The recorded streams and every output of the current code."""
     streams = record(ticks, seed)
     golden = {"streams": streams, "outputs": {}}
     for name, variant in variants().items():
         golden["outputs"][name] = [replay(s, variant) for s in streams]
-    os.makedirs(os.path.dirname(GOLDEN), exist_ok=True)
-    with gzip.open(GOLDEN, "wb", compresslevel=9) as f:
+    golden["goalie_streams"] = record(ticks, seed, goalies=True)
+    golden["goalie_outputs"] = [replay_goalie(s) for s in golden["goalie_streams"]]
+    return golden
+
+
+def save(golden: dict, path: str) -> None:
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with gzip.open(path, "wb", compresslevel=9) as f:
         pickle.dump(golden, f, protocol=pickle.HIGHEST_PROTOCOL)
-    calls = sum(len(o) for outs in golden["outputs"].values() for o in outs)
-    print(f"{GOLDEN}: {len(streams)} streams, {calls} recorded outputs, {os.path.getsize(GOLDEN)} bytes")
 
 
-def load() -> dict:
-    with gzip.open(GOLDEN, "rb") as f:
+def load(path: str) -> dict:
+    with gzip.open(path, "rb") as f:
         return pickle.load(f)
 
 
-def write_goalies(ticks: int = 1200, seed: int = 1) -> None:
-    """Adds the goalies' streams and outputs to the recording."""
-    golden = load()
-    streams = record(ticks, seed, goalies=True)
-    golden["goalie_streams"] = streams
-    golden["goalie_outputs"] = [replay_goalie(s) for s in streams]
-    with gzip.open(GOLDEN, "wb", compresslevel=9) as f:
-        pickle.dump(golden, f, protocol=pickle.HIGHEST_PROTOCOL)
-    print(f"{GOLDEN}: {len(streams)} goalie streams, {sum(map(len, golden['goalie_outputs']))} outputs")
+def check(golden: dict) -> dict:
+    """Replays every recorded stream through the current code; the first output that
+    differs raises AssertionError naming variant, robot and call."""
+    compared = 0
+    for name, variant in variants().items():
+        for stream, want in zip(golden["streams"], golden["outputs"][name]):
+            got = replay(stream, variant)
+            for i, (g, w) in enumerate(zip(got, want)):
+                assert g == w, f"{name} robot {stream['team']}/{stream['number']} call {i}:\n got {g}\nwant {w}"
+            compared += len(want)
+    for stream, want in zip(golden["goalie_streams"], golden["goalie_outputs"]):
+        got = replay_goalie(stream)
+        for i, (g, w) in enumerate(zip(got, want)):
+            assert g == w, f"goalie {stream['team']}/{stream['number']} call {i}:\n got {g}\nwant {w}"
+        compared += len(want)
+    return {"compared_outputs": compared, "equal": True}
 
 
 if __name__ == "__main__":
-    if "--write" in sys.argv:
-        write()
-    elif "--write-goalies" in sys.argv:
-        write_goalies()
+    import json
+    mode = sys.argv[1] if len(sys.argv) > 1 else ""
+    path = sys.argv[2] if len(sys.argv) > 2 else DEFAULT_FILE
+    if mode == "--write":
+        save(build(), path)
+        print(json.dumps({"file": path, "bytes": os.path.getsize(path)}))
+    elif mode == "--check":
+        try:
+            print(json.dumps(check(load(path))))
+        except AssertionError as exc:
+            print(json.dumps({"equal": False, "first_difference": str(exc)}))
+            sys.exit(1)
     else:
         print(__doc__)
         sys.exit(2)

@@ -1,6 +1,7 @@
 """FieldPlayer.decide returns exactly the recorded outputs (motion, head, intent with its
 extra bytes, decision with its values) on the recorded 5v5 blackboards under every game
-variant (field_player_golden.py records them; rewrite only for a meant change of decisions)."""
+variant, replayed through fresh behaviours after the recording's round trip through its
+file (field_player_golden.py; across two trees it is run by hand with --write / --check)."""
 import os
 import sys
 
@@ -10,11 +11,16 @@ sys.path.insert(0, os.path.dirname(__file__))   # field_player_golden.py
 
 import field_player_golden as golden
 
-GOLDEN = golden.load()
+
+@pytest.fixture(scope="module")
+def GOLDEN(tmp_path_factory):
+    path = str(tmp_path_factory.mktemp("golden") / "field_player_golden.pickle.gz")
+    golden.save(golden.build(), path)
+    return golden.load(path)
 
 
 @pytest.mark.parametrize("variant", sorted(golden.variants()))
-def test_field_player_outputs_equal_recorded(variant):
+def test_field_player_outputs_equal_recorded(variant, GOLDEN):
     spec = golden.variants()[variant]
     recorded = GOLDEN["outputs"][variant]
     assert len(recorded) == len(GOLDEN["streams"]) >= 8
@@ -28,7 +34,7 @@ def test_field_player_outputs_equal_recorded(variant):
     assert compared >= 2400
 
 
-def test_recorded_streams_are_varied():
+def test_recorded_streams_are_varied(GOLDEN):
     """The recording exercises teammates, every field role and the strike path."""
     boards = [item for s in GOLDEN["streams"] for kind, item in s["items"] if kind == "board"]
     assert sum(1 for b in boards if len(b.teammates) == 4) > 0.9 * len(boards)
@@ -36,7 +42,7 @@ def test_recorded_streams_are_varied():
     assert {"strike", "support", "defend", "search", "fallen"} <= subs
 
 
-def test_goalie_outputs_equal_recorded():
+def test_goalie_outputs_equal_recorded(GOLDEN):
     """The goalie shares behaviours/skills/ (walkToPoint, Striker, head skills): its
     recorded outputs stay equal too."""
     streams, recorded = GOLDEN["goalie_streams"], GOLDEN["goalie_outputs"]
