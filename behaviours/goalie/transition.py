@@ -37,22 +37,25 @@ def shared_transition(time_to_pass: float, is_lost: bool, clear: bool, aggressiv
     return RETURN_ORIGIN, "5.9.1.4:origin"
 
 
+def _enter_anticipate(shared: tuple[str, str], state: str, distance: float, heading_diff: float,
+                      params: GoalieParams, reason: str) -> tuple[str, str]:
+    """5.9.2's entry: in `state` and at its target (150 mm, 10 deg): Anticipate."""
+    if shared[0] == state and distance < params.anticipate_enter_distance \
+            and abs(heading_diff) < params.anticipate_enter_heading:
+        return ANTICIPATE, reason
+    return shared
+
+
 def transition_return_origin(shared: tuple[str, str], distance_to_goal: float, heading_diff: float,
                              params: GoalieParams) -> tuple[str, str]:
     """5.9.2, from ReturnOrigin: at the origin (150 mm, 10 deg): Anticipate."""
-    if shared[0] == RETURN_ORIGIN:
-        if distance_to_goal < params.anticipate_enter_distance and abs(heading_diff) < params.anticipate_enter_heading:
-            return ANTICIPATE, "5.9.2:origin_reached"
-    return shared
+    return _enter_anticipate(shared, RETURN_ORIGIN, distance_to_goal, heading_diff, params, "5.9.2:origin_reached")
 
 
 def transition_cover_goal(shared: tuple[str, str], distance_to_cover: float, heading_diff: float,
                           params: GoalieParams) -> tuple[str, str]:
     """5.9.2, from CoverGoal: at the cover point (150 mm, 10 deg): Anticipate."""
-    if shared[0] == COVER_GOAL:
-        if distance_to_cover < params.anticipate_enter_distance and abs(heading_diff) < params.anticipate_enter_heading:
-            return ANTICIPATE, "5.9.2:cover_reached"
-    return shared
+    return _enter_anticipate(shared, COVER_GOAL, distance_to_cover, heading_diff, params, "5.9.2:cover_reached")
 
 
 def transition_anticipate(shared: tuple[str, str], distance_to_cover: float, distance_to_goal: float,
