@@ -3,7 +3,8 @@
 last JSON line with "stages", robots/stage_clock.py's table) and written beside the match
 log as `<log>.stage_times.json` (without --record: `<match_id>.stage_times.json` in the
 current folder): every robot's table and, per stage, the median over the robots of their
-CPU ms per call and per tick. A robot the world declared dead and restarted appends a
+CPU ms per call (mean, and the median call from the robots' call histograms) and per tick,
+and each stage's median call over every robot's calls pooled. A robot the world declared dead and restarted appends a
 run to the same log; its runs are summed (a killed run prints nothing and is missing)."""
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ import json
 import os
 import statistics
 from pathlib import Path
+
+from robots.stage_timer import merge_hist, percentile_ms
 
 
 def robot_stage_lines(text: str) -> list[dict]:
@@ -39,27 +42,45 @@ def merge_runs(rows: list[dict]) -> dict | None:
     ticks = sum(r["ticks"] for r in rows)
     ms: dict[str, float] = {}
     calls: dict[str, int] = {}
+    hists: dict[str, list[dict]] = {}
     for r in rows:
         for label, cell in r["stages"].items():
             ms[label] = ms.get(label, 0.0) + cell["ms_per_call"] * cell["calls"]
             calls[label] = calls.get(label, 0) + cell["calls"]
-    stages = {label: {"ms_per_tick": round(ms[label] / ticks, 4),
-                      "ms_per_call": round(ms[label] / max(1, calls[label]), 4),
-                      "calls": calls[label]}
-              for label in sorted(ms, key=lambda k: -ms[k])}
+            hists.setdefault(label, []).append(cell.get("hist", {}))
+    stages = {}
+    for label in sorted(ms, key=lambda k: -ms[k]):
+        hist = merge_hist(hists[label])
+        stages[label] = {"ms_per_tick": round(ms[label] / ticks, 4),
+                         "ms_per_call": round(ms[label] / max(1, calls[label]), 4),
+                         "calls": calls[label]}
+        if hist:       # a table from before the histograms has none
+            stages[label].update(ms_per_call_p50=round(percentile_ms(hist, 0.5), 4),
+                                 ms_per_call_p90=round(percentile_ms(hist, 0.9), 4), hist=hist)
     return {"robot": rows[-1]["robot"], "ticks": ticks, "runs": len(rows), "stages": stages}
 
 
 def medians(robots: list[dict]) -> dict:
-    """Per stage label: the median over the robots of ms per call and ms per tick."""
+    """Per stage label: the median over the robots of ms per call (each robot's mean) and ms
+    per tick; with call histograms also the median over the robots of each robot's median
+    call, and the median and 90th percentile of all the robots' calls pooled."""
     labels: dict[str, list[dict]] = {}
     for row in robots:
         for label, cell in row["stages"].items():
             labels.setdefault(label, []).append(cell)
-    return {label: {"ms_per_call_median": round(statistics.median(c["ms_per_call"] for c in cells), 4),
-                    "ms_per_tick_median": round(statistics.median(c["ms_per_tick"] for c in cells), 4),
-                    "robots": len(cells)}
-            for label, cells in sorted(labels.items())}
+    out = {}
+    for label, cells in sorted(labels.items()):
+        out[label] = {"ms_per_call_median": round(statistics.median(c["ms_per_call"] for c in cells), 4),
+                      "ms_per_tick_median": round(statistics.median(c["ms_per_tick"] for c in cells), 4),
+                      "robots": len(cells)}
+        with_hist = [c for c in cells if c.get("hist")]
+        if with_hist:
+            pooled = merge_hist(c["hist"] for c in with_hist)
+            out[label].update(
+                p50_median=round(statistics.median(c["ms_per_call_p50"] for c in with_hist), 4),
+                pooled_p50=round(percentile_ms(pooled, 0.5), 4),
+                pooled_p90=round(percentile_ms(pooled, 0.9), 4))
+    return out
 
 
 def collect(log_paths: list[str]) -> dict:
@@ -86,8 +107,15 @@ def output_path(record: str, match_id: str) -> str:
 
 
 def headline(table: dict) -> str:
-    """One line for the terminal: the behaviour's and the whole tick's stages."""
+    """One line for the terminal: the behaviour's and the whole tick's stages (the mean call;
+    with histograms also the median call of all robots' calls)."""
     med = table["median"]
-    parts = [f"{label} {med[label]['ms_per_call_median']:.4f}" for label in ("behaviour", "sensing_total", "motion")
-             if label in med]
-    return f"stage times, ms per call (median of {len(table['robots'])} robots): " + ", ".join(parts)
+    parts = []
+    for label in ("behaviour", "sensing_total", "motion"):
+        if label in med:
+            part = f"{label} {med[label]['ms_per_call_median']:.4f}"
+            if "pooled_p50" in med[label]:
+                part += f" (median call {med[label]['pooled_p50']:.4f})"
+            parts.append(part)
+    return (f"stage times, ms per call (mean, median of {len(table['robots'])} robots): "
+            + ", ".join(parts))

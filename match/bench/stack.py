@@ -83,7 +83,8 @@ def run(players: int, ticks: int, seed: int, state: str = "initial", cold: bool 
         world.step(actuators)
         physics += time.thread_time() - t0
     robot_ticks = ticks * len(runtimes)
-    stages = timer.table(robot_ticks)
+    stages = {label: {k: v for k, v in row.items() if k != "hist"}     # the bench prints p50/p90
+              for label, row in timer.table(robot_ticks).items()}
     return {"players_per_team": players, "ticks": ticks, "state": state, "cold": cold,
             "robot_ms_per_tick": round(1000.0 * robot_total / robot_ticks, 4),
             "world_senses_ms_per_robot_tick": round(1000.0 * world_senses / robot_ticks, 4),

@@ -100,3 +100,23 @@ def test_a_robot_declared_dead_gets_to_print_its_table_first(tmp_path):
     table = stage_times.collect([str(log)])
     assert [r["robot"] for r in table["robots"]] == ["0/2"]
     assert table["median"]["behaviour"]["ms_per_call_median"] == 0.05
+
+
+def test_call_histograms_merge_over_runs_and_pool_over_robots():
+    from robots.stage_timer import bin_of
+
+    def line(robot, hist):
+        calls = sum(hist.values())
+        return {"robot": robot, "ticks": 3 * calls,
+                "stages": {"behaviour": {"ms_per_tick": 0.01, "ms_per_call": 0.2, "calls": calls,
+                                         "hist": {str(k): n for k, n in hist.items()}}}}
+    cheap, dear = bin_of(6e-5), bin_of(8e-4)
+    merged = stage_times.merge_runs([line("0/2", {cheap: 60}), line("0/2", {dear: 40})])
+    assert merged["stages"]["behaviour"]["hist"] == {cheap: 60, dear: 40}
+    assert abs(merged["stages"]["behaviour"]["ms_per_call_p50"] - 0.06) < 0.006
+    other = stage_times.merge_runs([line("0/3", {dear: 100})])
+    med = stage_times.medians([merged, other])["behaviour"]
+    assert abs(med["pooled_p50"] - 0.8) < 0.08          # 140 of 200 calls are dear
+    assert abs(med["p50_median"] - (0.06 + 0.8) / 2) < 0.05
+    assert "median call" in stage_times.headline({"robots": [merged, other],
+                                                  "median": stage_times.medians([merged, other])})
