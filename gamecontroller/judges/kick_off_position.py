@@ -1,5 +1,8 @@
 """Kick-off positions at SET: every robot on the field (or in its own goal) and in its own
-half, outside the centre circle unless it is the kicking team's one kick-off player."""
+half, outside the centre circle unless it is the kicking team's one kick-off player. A robot
+whose penalty ended on this tick still stands at its removal spot, off the field: the
+referee returns it to its re-entry point on the touch line at the end of the tick, so it is
+judged there (the rules' own place for it), not where it waited."""
 from __future__ import annotations
 
 import math
@@ -23,7 +26,11 @@ def judge(ref: Referee, robots: dict[str, RobotView]) -> None:
         team = parse_robot_key(key)[0]
         if ref.penalized(key):
             continue
-        p_team = point_field_to_team(robot.pose_field[:2], ref.own_sign(team) < 0)
+        xy = robot.pose_field[:2]
+        spot = ref.track(key).removal_spot
+        if spot is not None:     # unpenalized this tick: judged at its re-entry point
+            xy = (spot[0], math.copysign(dims.half_width, spot[1]))
+        p_team = point_field_to_team(xy, ref.own_sign(team) < 0)
         in_own_goal = (p_team[0] < -dims.half_length
                        and abs(p_team[1]) < dims.goal_inner_width / 2.0)
         if not (zones.in_field(dims, p_team) or in_own_goal):
@@ -33,7 +40,7 @@ def judge(ref: Referee, robots: dict[str, RobotView]) -> None:
             outside_own[team].append(key)
     for team, keys in outside_own.items():
         if team == kicking:   # one kick-off player inside the centre circle is legal
-            keys.sort(key=lambda k: math.hypot(*robots[k].pose_field[:2]))
+            keys.sort(key=lambda k: math.hypot(*robots[k].pose_field[:2]))   # (never a returning robot)
             if keys and zones.in_centre_circle(dims, robots[keys[0]].pose_field[:2]):
                 keys = keys[1:]
         for key in keys:

@@ -429,3 +429,32 @@ def test_a_robot_penalized_over_half_time_returns_on_its_new_halfs_touch_line():
     # the away team defends -x now: on the touch line of that half (not of its first one)
     assert last.pose_field[0] == pytest.approx(-(4.5 - 1.3))
     assert abs(last.pose_field[1]) == pytest.approx(3.0)
+
+
+def test_a_robot_whose_penalty_ends_as_set_begins_is_judged_at_its_re_entry_point():
+    """Match team_5v5_3min r001 (20 December): the goalie's 45 s ended on the first tick of
+    a kick-off's SET; it still stood at its removal spot, 0.5 m off the field, when the
+    kick-off positions were judged, and got ILLEGAL_POSITION_IN_SET for waiting where the
+    referee had put it."""
+    from gamecontroller import actions as a
+    m = two_teams(ScriptedMatch())
+    m.to_playing()
+    m.referee.penalize("0/1", Penalty.INACTIVE_PLAYER, "test: fallen")
+    m.tick()
+    assert m.robots["0/1"].pose[1] == pytest.approx(3.5)          # removed, off the field
+    m.move_ball(line((3.8, 0.3), (4.8, 0.3)), touch="0/3")        # a goal: READY for the kick-off
+    assert m.game.state == State.READY
+    m.game.teams[0].player(1).penalty_timer.remaining = 0.0    # its time ends ...
+    m.referee.apply(a.WaitForSetPlay(), "test: SET")            # ... as SET begins
+    m.tick()
+    assert m.game.state == State.SET
+    assert m.game.teams[0].player(1).penalty == Penalty.NONE      # no ILLEGAL_POSITION_IN_SET
+    assert m.robots["0/1"].pose[1] == pytest.approx(3.0)          # returned to the touch line
+
+
+def test_a_robot_left_off_the_field_at_set_is_still_penalized():
+    m = two_teams(ScriptedMatch())
+    m.robots["0/2"].pose = (-2.0, 3.4, 0.0)                     # beyond the touch line
+    m.run_until(lambda: m.game.state == State.SET)
+    m.tick()
+    assert m.game.teams[0].player(2).penalty == Penalty.ILLEGAL_POSITION_IN_SET
