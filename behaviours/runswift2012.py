@@ -26,7 +26,9 @@ def is_goalie(context: BehaviourContext) -> bool:
 @register("runswift2012")
 def build(context: BehaviourContext):
     if is_goalie(context):
-        return Goalie(context.section("goalie"), context.rules.field)
+        # 5.4.1 step 8 clears every ball the field players hold off: the same margin
+        return Goalie(context.section("goalie"), context.rules.field,
+                      striker_hold_margin=context.section("team").goal_area_margin)
     params = context.section("team")
     return FieldPlayer(context.player_number, params, context.rules, skills=SharedSkills(params),
                        head=SharedHead(), fixed_role=context.role)

@@ -24,6 +24,18 @@ def is_ball_in_goal_box(dims: FieldDims, ball_team: Point | None) -> bool:
     return zones.in_own_goal_area(dims, ball_team)
 
 
+def striker_stops_for(dims: FieldDims, ball_team: Point | None, margin: float) -> bool:
+    """The field players' isInGoalBox: the ball in the own goal area grown by `margin` (the
+    team's goal_area_margin), where a field player holds off rather than enter the area.
+    The goalie's 5.4.1 step 8 asks the same function with the same margin, so that the
+    goalie clears every ball the striker stops for (the seed's shared isInGoalBox). No
+    ball: False."""
+    if ball_team is None:
+        return False
+    return (ball_team[0] < -dims.half_length + dims.goal_area_length + margin
+            and abs(ball_team[1]) < dims.goal_area_width / 2.0 + margin)
+
+
 def in_box_in_front_of_own_goal(dims: FieldDims, point_team: Point, depth: float, half_width: float) -> bool:
     """`point_team` lies in the rectangle from behind the own goal line (its width included)
     to `depth` in front of it, within `half_width` of the goal's centre line."""

@@ -52,12 +52,17 @@ def head_action_params(p: GoalieParams) -> HeadActionParams:
 class Goalie:
     """Goalie(params, dims).decide(board) -> BehaviourOutput; on_event(event)."""
 
-    def __init__(self, params: GoalieParams = GoalieParams(), dims: FieldDims | None = None) -> None:
+    def __init__(self, params: GoalieParams = GoalieParams(), dims: FieldDims | None = None,
+                 striker_hold_margin: float = 0.0) -> None:
+        """`striker_hold_margin`: how far outside the goal area the team's field players
+        hold off a ball (5.4.1 step 8 clears what they hold off; runswift2012 passes the
+        team's goal_area_margin)."""
         if dims is None:
             from field.presets import preset
             dims = preset("current").field
         self.params = params
         self.dims = dims
+        self.striker_hold_margin = striker_hold_margin
         self.state = tr.RETURN_ORIGIN
         self.head_meter = HeadActionMeter(head_action_params(params))
         self.dive: DiveSequence | None = None
@@ -134,7 +139,7 @@ class Goalie:
         values["dive_check"] = check.label
         if not math.isnan(check.dest_y):
             values["dest_y"] = check.dest_y
-        clear, clear_label = should_clear(sit, p, dims)
+        clear, clear_label = should_clear(sit, p, dims, striker_hold_margin=self.striker_hold_margin)
         aggressive, aggressive_label = should_be_aggressive(sit, p, dims)
         values["should_clear"] = clear_label
         values["should_be_aggressive"] = aggressive_label
@@ -184,7 +189,8 @@ class Goalie:
             values["dist_to_cover"] = d_cover
             return tr.transition_anticipate(shared, d_cover, d_goal, hd_cover, hd_origin, check.raw_time, p)
         if state == tr.INTERCEPT:
-            clear_out, clear_out_label = should_clear(sit, p, dims, transition_out=True)
+            clear_out, clear_out_label = should_clear(sit, p, dims, transition_out=True,
+                                                            striker_hold_margin=self.striker_hold_margin)
             aggressive_out, aggressive_out_label = should_be_aggressive(sit, p, dims, transition_out=True)
             values["should_clear_out"] = clear_out_label
             values["should_be_aggressive_out"] = aggressive_out_label

@@ -51,7 +51,9 @@ def find_striker(sit: Situation, params: GoalieParams) -> TeamMessage | None:
 
 
 def should_clear(sit: Situation, params: GoalieParams, dims: FieldDims,
-                 transition_out: bool = False) -> tuple[bool, str]:
+                 transition_out: bool = False, striker_hold_margin: float = 0.0) -> tuple[bool, str]:
+    """Seed 5.4.1. `striker_hold_margin`: how far outside the goal area the team's field
+    players hold off a ball (step 8 clears every ball they stop for; 0: the area itself)."""
     p = params
     if not p.should_clear:
         return False, "5.4.1:off"
@@ -83,8 +85,9 @@ def should_clear(sit: Situation, params: GoalieParams, dims: FieldDims,
     if sit.my_dist_to_ball > p.striker_near_distance and \
             striker_mate.distance_to_ball - (p.striker_margin - dist_buffer) > sit.my_dist_to_ball:
         return True, "5.4.1.7:True"
-    # 8: the striker stops because it thinks the ball is in the goal box: clear
-    if zones.is_ball_in_goal_box(dims, striker_mate.ball_team):
+    # 8: the striker stops because it thinks the ball is in the goal box: clear (the field
+    # players' own isInGoalBox, margin included, as the seed shares the function)
+    if zones.striker_stops_for(dims, striker_mate.ball_team, striker_hold_margin):
         return True, "5.4.1.8:True"
     return False, "5.4.1.8:False"
 

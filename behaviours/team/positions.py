@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from behaviours import zones as ball_zones
 from behaviours.team.params import TeamParams
 from field.markings import penalty_box_dims
 from field.presets import FieldDims
@@ -43,9 +44,9 @@ def out_of_own_goal_area(point: Point, dims: FieldDims, margin: float) -> Point:
 
 def near_own_goal_area(point: Point, dims: FieldDims, margin: float) -> bool:
     """Inside the own goal area grown by `margin`: a field player cannot reach a ball here
-    without entering the area (the goalie's, seed 5.2: the striker holds off)."""
-    return (point[0] < -dims.half_length + dims.goal_area_length + margin
-            and abs(point[1]) < dims.goal_area_width / 2.0 + margin)
+    without entering the area (the goalie's, seed 5.2: the striker holds off). The same
+    function answers the goalie's 5.4.1 step 8 (behaviours/zones.py)."""
+    return ball_zones.striker_stops_for(dims, point, margin)
 
 
 def legal_target(point: Point, dims: FieldDims, params: TeamParams) -> Point:

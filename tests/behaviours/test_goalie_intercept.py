@@ -198,3 +198,33 @@ def test_intercept_never_kicks_facing_its_own_goal():
     b = board(pose=facing_goal, ball=ball)
     action = intercept(b, situation(b, P, DIMS), P, DIMS)
     assert action.motion.kind != "kick"
+
+
+def test_step8_clears_every_ball_the_field_players_hold_off():
+    """The seed shares isInGoalBox between striker and goalie; the team's striker holds off
+    within goal_area_margin of the area, so step 8 asks the same function with that margin
+    (a check match deadlocked 60 s: the striker held a ball 0.11 m outside the area for the
+    goalie, and the goalie left it to the striker)."""
+    from behaviours.team import positions
+    from behaviours.team.params import TeamParams
+    margin = TeamParams().goal_area_margin
+    ball = (GOAL_X + 0.6 + 0.11, -0.98)                      # outside the area, inside the margin
+    striker = teammate(3, pose=(ball[0] + 0.2, ball[1], 3.0), ball=ball)
+    sit = situation(board(ball=ball, teammates=[striker]), P, DIMS)
+    assert should_clear(sit, P, DIMS) == (False, "5.4.1.8:False")          # the area alone
+    assert should_clear(sit, P, DIMS, striker_hold_margin=margin) == (True, "5.4.1.8:True")
+    # the invariant over the zone: wherever the striker holds off, the goalie clears
+    for dx in (0.05, 0.3, 0.6, 0.8, 0.89):
+        for y in (-1.35, -0.6, 0.0, 0.9, 1.35):
+            b = (GOAL_X + dx, y)
+            mate = teammate(3, pose=(b[0] + 0.2, b[1], 3.0), ball=b)
+            s = situation(board(ball=b, teammates=[mate]), P, DIMS)
+            holds = positions.near_own_goal_area(b, DIMS, margin)
+            cleared = should_clear(s, P, DIMS, striker_hold_margin=margin)[0]
+            assert cleared or not holds, (b, should_clear(s, P, DIMS, striker_hold_margin=margin))
+
+
+def test_the_default_team_builds_its_goalie_with_the_teams_margin():
+    from behaviours.registry import BehaviourContext, build
+    goalie = build("runswift2012", BehaviourContext(player_number=1, params={"team": {"goal_area_margin": 0.45}}))
+    assert goalie.striker_hold_margin == 0.45
