@@ -38,7 +38,7 @@ import msgspec
 from behaviours.team import roles as R
 from behaviours.team.claim_codec import read_claim
 from behaviours.team.params import TeamParams
-from behaviours.team.time_to_ball import time_to_ball
+from behaviours.team.time_to_ball import time_to_ball_along
 from robots.representations import Teammate
 
 
@@ -116,6 +116,9 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
     own_ball = ball_team is not None and target_team is not None
+    if own_ball:      # the kick line is the same for every teammate
+        kick = math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0])
+        age_limit = params.ball_age_limit
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
@@ -138,9 +141,9 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
             held = claim.held + age
             target = claim.kick_target_team
         pose = msg.pose_team
-        if own_ball:
-            ttb = time_to_ball(pose, ball_team, target_team, params, fallen=fallen, penalized=penalized,
-                               ball_seen=msg.ball_valid and msg.ball_age <= params.ball_age_limit)
+        if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
+            ttb = math.inf if penalized else time_to_ball_along(
+                pose, ball_team, kick, params, fallen, msg.ball_valid and msg.ball_age <= age_limit)
         if fallen:
             ttb = max(ttb, params.fallen_penalty)
         out.append(MateView(number, ttb, pose[0], pose[1], role, claims, claimed, held, fallen,

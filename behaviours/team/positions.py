@@ -24,7 +24,16 @@ Pose = tuple[float, float, float]
 def clip_to_pitch(point: Point, dims: FieldDims, margin: float) -> Point:
     """The nearest point at least `margin` inside the field lines."""
     lx, ly = dims.half_length - margin, dims.half_width - margin
-    return (max(-lx, min(lx, point[0])), max(-ly, min(ly, point[1])))
+    return _clip(point, lx, ly)
+
+
+def _clip(point: Point, lx: float, ly: float) -> Point:
+    """(max(-lx, min(lx, x)), max(-ly, min(ly, y))) written out (the same values, NaN and
+    -0.0 included: a builtin min/max keeps its first argument unless the other is beyond)."""
+    x, y = point
+    x = x if x < lx else lx
+    y = y if y < ly else ly
+    return (x if x > -lx else -lx, y if y > -ly else -ly)
 
 
 def out_of_own_goal_area(point: Point, dims: FieldDims, margin: float) -> Point:
@@ -49,9 +58,26 @@ def near_own_goal_area(point: Point, dims: FieldDims, margin: float) -> bool:
 
 
 def legal_target(point: Point, dims: FieldDims, params: TeamParams) -> Point:
-    """On the pitch (inside its lines by the margin) and outside the own goal area."""
-    return out_of_own_goal_area(clip_to_pitch(point, dims, params.pitch_margin), dims,
-                                params.goal_area_margin)
+    """On the pitch (inside its lines by the margin) and outside the own goal area:
+    out_of_own_goal_area(clip_to_pitch(point, dims, params.pitch_margin), dims,
+    params.goal_area_margin), with the limits worked out once for a (dims, params) pair
+    (called a few times on every frame)."""
+    limits = _LEGAL_LIMITS
+    if limits[0] is not dims or limits[1] is not params:
+        margin, area = params.pitch_margin, params.goal_area_margin
+        limits[:] = [dims, params, dims.half_length - margin, dims.half_width - margin,
+                     -dims.half_length + dims.goal_area_length + area, dims.goal_area_width / 2.0 + area]
+    _, _, lx, ly, front, side = limits
+    point = _clip(point, lx, ly)
+    x, y = point
+    if x >= front or abs(y) >= side:
+        return point
+    if front - x <= side - abs(y):
+        return (front, y)
+    return (x, math.copysign(side, y if y != 0.0 else 1.0))
+
+
+_LEGAL_LIMITS: list = [None, None, 0.0, 0.0, 0.0, 0.0]   # dims, params, then legal_target's limits
 
 
 def facing(point: Point, look_at: Point) -> float:

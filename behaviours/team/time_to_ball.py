@@ -29,15 +29,24 @@ def time_to_ball(pose_team: Pose | None, ball_team: Point | None, target_team: P
     (finite values only: the message field is finite)."""
     if penalized:
         return math.inf
-    p = params
     if pose_team is None or ball_team is None:
-        return p.ball_unknown_time
+        return params.ball_unknown_time
+    return time_to_ball_along(pose_team, ball_team,
+                              math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0]),
+                              params, fallen, ball_seen)
+
+
+def time_to_ball_along(pose_team: Pose, ball_team: Point, kick: float, params: TeamParams,
+                       fallen: bool = False, ball_seen: bool = True) -> float:
+    """time_to_ball of a robot that is not penalized, with a pose and a ball, and the kick
+    line's direction `kick` (rad, team frame: ball to target) given: the same kick line
+    for every teammate of one frame is worked out once."""
+    p = params
     x, y, theta = pose_team
     bx, by = ball_team
     dx, dy = bx - x, by - y
     distance = math.hypot(dx, dy)
     approach = math.atan2(dy, dx)
-    kick = math.atan2(target_team[1] - by, target_team[0] - bx)
     # _wrap written out (called on every frame for every teammate)
     bearing = abs((approach - theta + math.pi) % _TWO_PI - math.pi)
     alpha = abs((kick - approach + math.pi) % _TWO_PI - math.pi)
@@ -51,7 +60,8 @@ def time_to_ball(pose_team: Pose | None, ball_team: Point | None, target_team: P
         t += p.fallen_penalty
     if not ball_seen:
         t += p.ball_unseen_penalty
-    return min(t, p.time_to_ball_cap)
+    cap = p.time_to_ball_cap
+    return cap if cap < t else t
 
 
 _TWO_PI = 2.0 * math.pi
