@@ -283,16 +283,22 @@ class RoleAllocator:
         """Every active field player's role: the striker, then defenders furthest back."""
         if me.penalized:
             return {self.number: R.NONE}
-        active = [(m.number, m.x, m.role) for m in mates if not m.penalized]
-        active.append((self.number, me.x, self.role))
-        roles: dict[int, str] = {}
-        if striker is not None and any(a[0] == striker for a in active):
-            roles[striker] = R.STRIKER
+        # each active player's sort key (x, a defender counted `role_x_margin` further back;
+        # then the jersey): the jerseys are distinct, so sorting the keys is sorting the players
+        margin = self.params.role_x_margin
+        defender = R.DEFENDER
+        active = [(m.x - (margin if m.role == defender else 0.0), m.number) for m in mates if not m.penalized]
+        active.append((me.x - (margin if self.role == defender else 0.0), self.number))
         n_def = _defender_count(len(active))
-        others = [a for a in active if a[0] not in roles] if roles else active
-        if len(others) > 1:
-            margin = self.params.role_x_margin
-            others.sort(key=lambda a: (a[1] - (margin if a[2] == R.DEFENDER else 0.0), a[0]))
-        for i, (number, _, _) in enumerate(others):
-            roles[number] = R.DEFENDER if i < n_def else R.SUPPORTER
+        roles: dict[int, str] = {}
+        if striker is not None:
+            for a in active:
+                if a[1] == striker:
+                    roles[striker] = R.STRIKER
+                    active.remove(a)
+                    break
+        if len(active) > 1:
+            active.sort()
+        for i, (_, number) in enumerate(active):
+            roles[number] = defender if i < n_def else R.SUPPORTER
         return roles

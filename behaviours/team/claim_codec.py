@@ -57,19 +57,25 @@ class TeamClaim(msgspec.Struct, frozen=True):
 def encode_claim(claim: TeamClaim) -> bytes:
     """The extra bytes of `claim`; ClaimCodecError for a value the layout cannot carry
     (NaN, a target off any pitch). Strength and held saturate at 655.34 s."""
-    flags = (_FLAG_CLAIM if claim.claims_striker else 0) | \
-        (_FLAG_BALL_IN_GOAL_AREA if claim.ball_in_own_goal_area else 0)
+    return encode_claim_fields(claim.claims_striker, claim.strength, claim.held, claim.kick_target_team,
+                               claim.ball_in_own_goal_area)
+
+
+def encode_claim_fields(claims_striker: bool, strength: float, held: float,
+                        kick_target_team: tuple[float, float] | None, ball_in_own_goal_area: bool) -> bytes:
+    """encode_claim(TeamClaim(...)) from the fields themselves (a sender encodes one on
+    every frame: no Struct made for it)."""
+    flags = (_FLAG_CLAIM if claims_striker else 0) | (_FLAG_BALL_IN_GOAL_AREA if ball_in_own_goal_area else 0)
     tx = ty = 0
-    target = claim.kick_target_team
-    if target is not None:
-        x, y = target
+    if kick_target_team is not None:
+        x, y = kick_target_team
         if not (-_TARGET_MAX <= x <= _TARGET_MAX and -_TARGET_MAX <= y <= _TARGET_MAX):
             name, v = ("kick_target_team.x", x) if not (-_TARGET_MAX <= x <= _TARGET_MAX) else ("kick_target_team.y", y)
             raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
         flags |= _FLAG_TARGET
         tx, ty = round(x * _MM), round(y * _MM)
-    return _PACK(TAG, VERSION, flags, _time_count("strength", claim.strength, True),
-                 _time_count("held", claim.held, False), tx, ty)
+    return _PACK(TAG, VERSION, flags, _time_count("strength", strength, True),
+                 _time_count("held", held, False), tx, ty)
 
 
 def decode_claim(extra: bytes) -> TeamClaim:

@@ -34,7 +34,7 @@ from itertools import chain
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
-from behaviours.team.claim_codec import TeamClaim, encode_claim
+from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.shot_target import shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
@@ -136,10 +136,8 @@ class FieldPlayer:
             self._conflict_sent = now                # tell it again, so it yields
         finite_ttb = min(ttb, p.time_to_ball_cap)
         in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
-        extra = encode_claim(TeamClaim(claims_striker=claims, strength=finite_ttb,
-                                       held=alloc.claim_held if alloc is not None else 0.0,
-                                       kick_target_team=target if role == R.STRIKER else None,
-                                       ball_in_own_goal_area=in_area))
+        extra = encode_claim_fields(claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
+                                    target if role == R.STRIKER else None, in_area)
         if alloc is None:
             values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
         else:

@@ -25,7 +25,7 @@ class SharedSkills:
         filter's tracks."""
         mates: tuple = ()
         if use_avoidance and board.teammates:
-            mates = tuple([tuple(t.message.pose_team[:2]) for t in board.present_teammates()])
+            mates = tuple([t.message.pose_team[:2] for t in board.present_teammates()])   # a tuple's slice is a tuple
         return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
                              keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
 
