@@ -13,6 +13,7 @@ import math
 from behaviours import zones
 from behaviours.goalie.params import GoalieParams
 from behaviours.goalie.situation import Situation
+from behaviours.skills.kick_guard import forward_target, push_safe, refused_kick_params
 from behaviours.skills.search import search_for_ball
 from behaviours.skills.striker import STRIKER, StrikerAction, striker
 from field.presets import FieldDims
@@ -137,4 +138,11 @@ def intercept(board: Blackboard, sit: Situation, params: GoalieParams, dims: Fie
     the goalie searches for it (towards the team ball: 5.4.1 step 2)."""
     if not sit.my_ball_seen or sit.ball_team is None:
         return StrikerAction(search_for_ball(board, sit.ball_team), "search")
-    return striker(board, clear_target(sit.ball_team, dims, params), GOALIE_STRIKER)
+    target = forward_target(sit.ball_team, clear_target(sit.ball_team, dims, params))
+    action = striker(board, target, GOALIE_STRIKER)
+    pose = board.estimate.pose
+    if action.sub_state == "kick" and not push_safe(pose.pose_team, pose.std[2], sit.ball_team, lost=pose.is_lost):
+        # the own-goal guard (behaviours/skills/kick_guard.py): its heading, widened by its
+        # uncertainty, could send the clearance back: line up instead
+        action = striker(board, target, refused_kick_params(GOALIE_STRIKER))
+    return action

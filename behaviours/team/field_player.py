@@ -36,6 +36,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.skills.kick_guard import forward_target
 from behaviours.team.shot_target import shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
@@ -266,7 +267,8 @@ class FieldPlayer:
     def _kick_target(self, ball, opponents) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
         side at the halfway line (clear it away from the goal); else the shot: a point in the
-        opponent goal, or past an opponent, with a clear path (shot_target.py)."""
+        opponent goal, or past an opponent, with a clear path (shot_target.py). From the own
+        half the line to the target is at most 60 deg off +x (kick_guard.forward_target)."""
         dims, p = self.dims, self.params
         if ball is None:
             return pos.opponent_goal(dims)
@@ -275,9 +277,10 @@ class FieldPlayer:
             pressure = p.wing_clear_pressure
             for ox, oy in opponents:
                 if math.hypot(ox - bx, oy - by) < pressure:
-                    return (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
+                    wing = (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
+                    return forward_target(ball, wing)      # the own-goal guard: kick_guard.py
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
-        return target
+        return forward_target(ball, target) if bx < 0.0 else target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
         est = board.estimate

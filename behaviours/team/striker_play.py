@@ -32,6 +32,7 @@ import math
 from dataclasses import replace
 
 from behaviours.skills.geometry import clamp, wrap_angle
+from behaviours.skills.kick_guard import KICK_GUARD, KickGuardParams, push_safe, refused_kick_params
 from behaviours.skills.striker import STRIKER, StrikerParams, striker
 from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
@@ -49,9 +50,11 @@ KICK_HOLD = (0.155, 0.245, -0.02, 0.11)
 
 
 class TeamStriker:
-    def __init__(self, params: TeamParams = TeamParams(), striker_params: StrikerParams = FIELD_STRIKER) -> None:
+    def __init__(self, params: TeamParams = TeamParams(), striker_params: StrikerParams = FIELD_STRIKER,
+                 guard: KickGuardParams = KICK_GUARD) -> None:
         self.params = params
         self.striker_params = striker_params
+        self.guard = guard
         self._align_since: float | None = None
         self._kick_foot: str | None = None      # the kick asked for last frame
         self._kicked = False                    # ... and its kick motion has run
@@ -60,6 +63,9 @@ class TeamStriker:
         p = self.params
         now = board.sim_time
         action = striker(board, tuple(target_team), self.striker_params)
+        if action.sub_state == "kick" and not self._push_safe(board):
+            # the own-goal guard (kick_guard.py): the skill lines up instead of kicking
+            action = striker(board, tuple(target_team), refused_kick_params(self.striker_params))
         if board.active_motion.startswith("kick"):
             self._kicked = True                  # this request's kick has run: no holding after it
         if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked \
@@ -95,7 +101,13 @@ class TeamStriker:
         kick_heading = math.atan2(target_team[1] - ball.team[1], target_team[0] - ball.team[0])
         return (x_min <= bx <= x_max and out_min <= out <= out_max
                 and abs(wrap_angle(kick_heading - pose[2])) < self.params.kick_hold_heading
-                and abs(wrap_angle(pose[2])) <= self.striker_params.max_kick_heading_team)
+                and abs(wrap_angle(pose[2])) <= self.striker_params.max_kick_heading_team
+                and self._push_safe(board))
+
+    def _push_safe(self, board: Blackboard) -> bool:
+        """The own-goal guard for a kick or dribble from here (kick_guard.push_safe)."""
+        pose = board.estimate.pose
+        return push_safe(pose.pose_team, pose.std[2], board.estimate.ball.team, self.guard, pose.is_lost)
 
     def _dribble(self, board: Blackboard, target_team) -> MotionRequest | None:
         """The walk that pushes the ball towards the target, or None when the robot is not
@@ -109,7 +121,7 @@ class TeamStriker:
         kick_heading = math.atan2(target_team[1] - ball.team[1], target_team[0] - ball.team[0])
         heading_error = wrap_angle(kick_heading - pose[2])
         if not (0.05 < bx < p.dribble_reach and abs(by) < p.dribble_width
-                and abs(heading_error) < p.dribble_heading):
+                and abs(heading_error) < p.dribble_heading) or not self._push_safe(board):
             return None
         forward = p.dribble_speed if abs(heading_error) < 0.5 * p.dribble_heading else 0.5 * p.dribble_speed
         return MotionRequest(kind="walk", walk=(forward, clamp(1.5 * by, 0.12), clamp(1.5 * heading_error, 1.0)),

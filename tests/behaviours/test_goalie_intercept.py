@@ -198,3 +198,26 @@ def test_intercept_never_kicks_facing_its_own_goal():
     b = board(pose=facing_goal, ball=ball)
     action = intercept(b, situation(b, P, DIMS), P, DIMS)
     assert action.motion.kind != "kick"
+
+
+def test_intercept_no_clearance_when_the_heading_is_too_uncertain():
+    # lined up on its clearance with the goalie's heading 70 deg off +x (within its 80 deg):
+    # with a heading sigma of 0.1 rad the ball may leave beyond 80 deg
+    import math
+
+    import msgspec
+    ball = (GOAL_X + 0.5, 0.0)
+    tx, ty = clear_target(ball, DIMS, P)
+    heading = math.radians(70.0)
+    assert abs(heading - math.atan2(ty - ball[1], tx - ball[0])) < 0.25
+    c, s = math.cos(heading), math.sin(heading)
+    pose = (ball[0] - (c * 0.17 - s * 0.05), ball[1] - (s * 0.17 + c * 0.05), heading)
+
+    def with_std(std):
+        b = board(pose=pose, ball=ball)
+        b.estimate = msgspec.structs.replace(
+            b.estimate, pose=msgspec.structs.replace(b.estimate.pose, std=(0.05, 0.05, std)))
+        return intercept(b, situation(b, P, DIMS), P, DIMS)
+    assert with_std(0.02).motion.kind == "kick"
+    action = with_std(0.10)
+    assert action.motion.kind != "kick" and action.sub_state != "kick"

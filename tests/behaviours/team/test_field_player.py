@@ -166,3 +166,15 @@ def test_their_kick_off_keeps_out_of_the_centre_circle_until_the_ball_is_free():
     assert math.hypot(*wall[:2]) > RULES.field.centre_circle_diameter / 2
     free = FieldPlayer(2, rules=RULES).decide(board(2, (-1.0, 0.3, 0.0), (0.0, 0.0), our_kick_off=False))
     assert free.decision.sub_state == "strike"
+
+
+def test_a_wing_clearance_from_near_the_halfway_line_is_turned_forward():
+    # the wing point (0, 2.5) from a ball at (-0.3, 0.1) is 83 deg off +x: with the kick's
+    # 0.25 rad tolerance the ball could leave towards the own goal
+    b = board(2, (-0.6, 0.1, 0.0), (-0.3, 0.1))
+    b.estimate = msgspec.structs.replace(b.estimate, robots=(RobotObstacle(rel=(0.6, 0.2), side="opponent"),))
+    out = FieldPlayer(2, rules=RULES).decide(b)
+    tx, ty = decode_claim(out.intent.extra).kick_target_team
+    angle = math.atan2(ty - 0.1, tx + 0.3)
+    assert 0.0 < angle <= math.radians(60.0) + 1e-3
+    assert tx > 0.5                                    # forward, still towards the wing

@@ -87,3 +87,63 @@ def test_no_kick_with_the_ball_at_the_toes():
     assert motion.kind == "walk" and motion.walk[0] < 0.0
     motion, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), (0.20, 0.05)), GOAL)
     assert motion.kind == "kick"
+
+
+# ---- the own-goal guard (behaviours/skills/kick_guard.py) ------------------------------
+
+def _with_heading_std(b, std):
+    import msgspec
+    pose = msgspec.structs.replace(b.estimate.pose, std=(0.1, 0.1, std))
+    b.estimate = msgspec.structs.replace(b.estimate, pose=pose)
+    return b
+
+
+def _lined_up(heading, ball=(-1.0, 0.0), ball_rel=(0.20, 0.05)):
+    """The robot with the ball in its kick window, facing `heading` (team frame)."""
+    c, s = math.cos(heading), math.sin(heading)
+    pose = (ball[0] - (c * ball_rel[0] - s * ball_rel[1]), ball[1] - (s * ball_rel[0] + c * ball_rel[1]), heading)
+    target = (ball[0] + 3.0 * c, ball[1] + 3.0 * s)           # straight along its heading
+    return pose, target
+
+
+def test_no_kick_from_the_own_half_towards_the_own_goal():
+    # lined up on a target sideways-back (100 deg off +x): the skill would kick
+    pose, target = _lined_up(math.radians(100.0))
+    motion, sub = TeamStriker().strike(_with_heading_std(board(pose, (0.20, 0.05)), 0.02), target)
+    assert motion.kind != "kick" and sub != "kick"
+    # the same kick in the opponent half is allowed (the ball cannot roll back to the goal)
+    pose, target = _lined_up(math.radians(100.0), ball=(1.0, 0.0))
+    motion, sub = TeamStriker().strike(_with_heading_std(board(pose, (0.20, 0.05)), 0.02), target)
+    assert motion.kind == "kick"
+
+
+def test_no_kick_from_the_own_half_when_the_heading_is_too_uncertain():
+    pose, target = _lined_up(math.radians(72.0))
+    motion, _ = TeamStriker().strike(_with_heading_std(board(pose, (0.20, 0.05)), 0.02), target)
+    assert motion.kind == "kick"                              # 72 + 5 deg: within 80
+    motion, _ = TeamStriker().strike(_with_heading_std(board(pose, (0.20, 0.05)), 0.10), target)
+    assert motion.kind != "kick"                              # 72 + 11.5 deg: the ball may go back
+
+
+def test_no_dribble_from_the_own_half_towards_the_own_goal():
+    heading = math.radians(100.0)
+    pose, target = _lined_up(heading, ball_rel=(0.30, 0.02))
+    opp_rel = (0.75, 0.1)                                     # an opponent near the ball: dribble
+    opp = RobotObstacle(rel=opp_rel, side="opponent", age=0.1)
+    _, sub = TeamStriker().strike(_with_heading_std(board(pose, (0.30, 0.02), robots=[opp]), 0.02), target)
+    assert sub != "dribble"
+    pose, target = _lined_up(heading, ball=(1.0, 0.0), ball_rel=(0.30, 0.02))
+    _, sub = TeamStriker().strike(_with_heading_std(board(pose, (0.30, 0.02), robots=[opp]), 0.02), target)
+    assert sub == "dribble"
+
+
+def test_a_requested_kick_is_not_held_once_the_heading_is_too_uncertain():
+    pose, target = _lined_up(math.radians(70.0))
+    s = TeamStriker()
+    motion, _ = s.strike(_with_heading_std(board(pose, (0.20, 0.05)), 0.02), target)
+    assert motion.kind == "kick"
+    # outside the window but in the kick's reach: held while safe, given up when not
+    motion, _ = s.strike(_with_heading_std(board(pose, (0.235, 0.10), now=10.03), 0.02), target)
+    assert motion.kind == "kick"
+    motion, _ = s.strike(_with_heading_std(board(pose, (0.235, 0.10), now=10.06), 0.15), target)
+    assert motion.kind != "kick"
