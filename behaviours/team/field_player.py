@@ -37,7 +37,7 @@ from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.skills.kick_guard import forward_target
-from behaviours.team.shot_target import shot_target
+from behaviours.team.shot_target import is_dribble, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
@@ -80,6 +80,7 @@ class FieldPlayer:
         self.allocator = RoleAllocator(number, params)
         self._sent_claim = False
         self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
+        self._dribble_shot = False             # ... and it is a dodge to dribble, not to kick
         self._conflict_sent = -math.inf
         self.extra_errors: list[str] = []
 
@@ -208,7 +209,7 @@ class FieldPlayer:
             if keep_out > 0.0:
                 goal = pos.set_play_wall_position(ball, dims, p, keep_out - p.set_play_extra_distance)
                 return "set_play_wall", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
-            return "strike", self.skills.strike(board, target), "kick"
+            return "strike", self.skills.strike(board, target, self._dribble_shot), "kick"
         ball_or_centre = ball if ball is not None else (0.0, 0.0)
         if role == R.DEFENDER:
             defenders = sorted([m.number for m in mates if alloc is not None and alloc.roles.get(m.number) == R.DEFENDER]
@@ -270,6 +271,7 @@ class FieldPlayer:
         opponent goal, or past an opponent, with a clear path (shot_target.py). From the own
         half the line to the target is at most 60 deg off +x (kick_guard.forward_target)."""
         dims, p = self.dims, self.params
+        self._dribble_shot = False
         if ball is None:
             return pos.opponent_goal(dims)
         bx, by = ball
@@ -280,6 +282,7 @@ class FieldPlayer:
                     wing = (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
                     return forward_target(ball, wing)      # the own-goal guard: kick_guard.py
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
+        self._dribble_shot = is_dribble(self._shot_key)
         return forward_target(ball, target) if bx < 0.0 else target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:

@@ -56,7 +56,8 @@ class LocalSkills:
         forward = _WALK_SPEED * max(0.0, math.cos(bearing)) if abs(bearing) < 0.8 else 0.0
         return MotionRequest(kind="walk", walk=(forward, 0.0, _clip(_TURN_GAIN * bearing, _MAX_TURN)), speed=speed)
 
-    def strike(self, board: Blackboard, target_team) -> MotionRequest:
+    def strike(self, board: Blackboard, target_team, dribble: bool = False) -> MotionRequest:
+        """`dribble` is ignored: the minimal skill only kicks."""
         ball = board.estimate.ball
         pose = board.estimate.pose.pose_team
         if ball.rel is not None and ball.valid:

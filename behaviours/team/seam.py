@@ -25,9 +25,10 @@ class Skills(Protocol):
         robot filter and its teammates' messages, behaviours.team.positions.obstacles_team)."""
         ...
 
-    def strike(self, board: Blackboard, target_team: tuple[float, float]) -> MotionRequest:
+    def strike(self, board: Blackboard, target_team: tuple[float, float], dribble: bool = False) -> MotionRequest:
         """Play the ball towards `target_team`: approach from behind on the line to the
-        target, align, kick with the foot on the ball's side (or dribble)."""
+        target, align, kick with the foot on the ball's side (or dribble; `dribble`: walk
+        the ball there, no kick)."""
         ...
 
     def search(self, board: Blackboard) -> MotionRequest:

@@ -29,8 +29,8 @@ class SharedSkills:
         return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
                              keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
 
-    def strike(self, board: Blackboard, target_team) -> MotionRequest:
-        motion, self.last_strike_sub = self.striker.strike(board, target_team)
+    def strike(self, board: Blackboard, target_team, dribble: bool = False) -> MotionRequest:
+        motion, self.last_strike_sub = self.striker.strike(board, target_team, dribble)
         return motion
 
     def search(self, board: Blackboard) -> MotionRequest:

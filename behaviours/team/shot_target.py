@@ -19,7 +19,9 @@ The opponents' tracks are noisy (0.1-0.2 m at 1-1.5 m), so the choice has hyster
 previous choice (its key) is kept until blocked within `shot_block_width -
 shot_switch_margin`; a new one is the first clear by `shot_block_width +
 shot_switch_margin`, else the first clear by `shot_block_width`; with every candidate
-blocked the goal centre is the target. Tracks nearer than `shot_block_near` along the line
+blocked the goal centre is the target. A dodge whose 5 m roll would leave over the goal line
+beside the goal is dribbled instead of kicked (`is_dribble`), and a dribble ends as soon as
+a shot at the goal is clear by the wider width. Tracks nearer than `shot_block_near` along the line
 are left out: the robot filter reports robots at the ball that are not there
 (collision_guard.py), and they turned every candidate but the widest dodge into a block.
 """
@@ -51,14 +53,21 @@ def _blocked(ball: Point, target: Point, opponents: Sequence[Point], p: TeamPara
     return False
 
 
-_DODGE_KEYS: dict[float, tuple[str, str]] = {}    # angle -> the two dodges' keys
+_DODGE_KEYS: dict[float, tuple[str, str, str, str]] = {}    # angle -> the dodges' keys (kick, dribble)
+DRIBBLE_PREFIX = "dribble_"
 
 
-def _dodge_keys(angle: float) -> tuple[str, str]:
+def _dodge_keys(angle: float) -> tuple[str, str, str, str]:
     keys = _DODGE_KEYS.get(angle)
     if keys is None:
-        keys = _DODGE_KEYS[angle] = (f"dodge_left_{angle:.2f}", f"dodge_right_{angle:.2f}")
+        keys = _DODGE_KEYS[angle] = (f"dodge_left_{angle:.2f}", f"dodge_right_{angle:.2f}",
+                                     f"{DRIBBLE_PREFIX}left_{angle:.2f}", f"{DRIBBLE_PREFIX}right_{angle:.2f}")
     return keys
+
+
+def is_dribble(key: str | None) -> bool:
+    """Whether the shot target `key` is a dodge to dribble, not to kick."""
+    return key is not None and key.startswith(DRIBBLE_PREFIX)
 
 
 def _goal_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
@@ -72,17 +81,24 @@ def _goal_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[
 
 
 def _dodge_candidates(ball: Point, dims: FieldDims, p: TeamParams) -> list[tuple[str, Point]]:
-    """The dodges: narrow then wide, left then right, those that roll inside the pitch."""
+    """The dodges: narrow then wide, left then right, those that roll inside the touchlines.
+    A dodge whose kick would roll over the goal line beside the goal (a goal kick for the
+    opponent) is a dodge to dribble (its key `is_dribble`): the ball walked past the
+    opponent until a shot at the goal is clear."""
     bx, by = ball
     out: list[tuple[str, Point]] = []
-    base = math.atan2(-by, dims.half_length - bx)
+    gx = dims.half_length
+    base = math.atan2(-by, gx - bx)
     roll_limit = dims.half_width - p.shot_dodge_margin
+    goal_half = dims.goal_inner_width / 2.0
     for angle in (p.shot_dodge_angle, p.shot_dodge_angle_wide):
         keys = _dodge_keys(angle)
-        for sign, key in ((1.0, keys[0]), (-1.0, keys[1])):
+        for sign, key, dribble_key in ((1.0, keys[0], keys[2]), (-1.0, keys[1], keys[3])):
             h = base + sign * angle
             c, s = math.cos(h), math.sin(h)
             if abs(by + DODGE_ROLL * s) <= roll_limit and c > 0.0:
+                if bx + DODGE_ROLL * c > gx and abs(by + (gx - bx) * s / c) > goal_half:
+                    key = dribble_key          # out over the goal line
                 out.append((key, (bx + DODGE_DISTANCE * c, by + DODGE_DISTANCE * s)))
     return out
 
@@ -103,6 +119,11 @@ def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previo
     goal = _goal_candidates(ball, dims, p)
     dodges = None
     if previous is not None:       # the previous choice while clearly not blocked
+        if is_dribble(previous):   # ... but a clear shot ends a dribble past an opponent
+            wide = p.shot_block_width + p.shot_switch_margin
+            for k, t in goal:
+                if not _blocked(ball, t, opponents, p, wide):
+                    return k, t
         if previous in _GOAL_KEYS:
             among = goal
         else:

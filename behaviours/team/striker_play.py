@@ -59,16 +59,18 @@ class TeamStriker:
         self._kick_foot: str | None = None      # the kick asked for last frame
         self._kicked = False                    # ... and its kick motion has run
 
-    def strike(self, board: Blackboard, target_team) -> tuple[MotionRequest, str]:
+    def strike(self, board: Blackboard, target_team, dribble: bool = False) -> tuple[MotionRequest, str]:
+        """`dribble`: walk the ball towards the target instead of kicking it (a dodge past an
+        opponent whose kick would roll out, shot_target.is_dribble)."""
         p = self.params
         now = board.sim_time
         action = striker(board, tuple(target_team), self.striker_params)
-        if action.sub_state == "kick" and not self._push_safe(board):
-            # the own-goal guard (kick_guard.py): the skill lines up instead of kicking
+        if action.sub_state == "kick" and (dribble or not self._push_safe(board)):
+            # a dribble, or the own-goal guard (kick_guard.py): the skill lines up instead
             action = striker(board, tuple(target_team), refused_kick_params(self.striker_params))
         if board.active_motion.startswith("kick"):
             self._kicked = True                  # this request's kick has run: no holding after it
-        if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked \
+        if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked and not dribble \
                 and self._hold_kick(board, target_team):
             action = type(action)(MotionRequest(kind="kick", kick_foot=self._kick_foot), "kick")
         self._kick_foot = action.motion.kick_foot if action.sub_state == "kick" else None
@@ -82,7 +84,7 @@ class TeamStriker:
             return action.motion, action.sub_state
         # a dribble when waited too long or pressed, and the robot is placed for it
         waited = self._align_since is not None and now - self._align_since >= p.dribble_patience
-        if waited or self._opponent_near_ball(board):
+        if dribble or waited or self._opponent_near_ball(board):
             dribble = self._dribble(board, target_team)
             if dribble is not None:
                 return dribble, "dribble"

@@ -4,7 +4,7 @@ import math
 
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.params import TeamParams
-from behaviours.team.shot_target import shot_target
+from behaviours.team.shot_target import is_dribble, shot_target
 from field.presets import preset
 from gamecontroller.wire import GameState
 from robots.representations import (BallModel, Blackboard, Estimate, GameInfo, PoseModel, RobotObstacle,
@@ -37,9 +37,11 @@ def test_a_post_when_the_goalie_stands_in_the_centre():
 
 
 def test_past_the_opposing_striker_lined_up_on_the_other_side_of_the_ball():
-    ball, opp = (0.5, 0.0), (1.1, 0.0)                 # coming to the ball, 0.6 m ahead, on the line
+    # coming to the ball, 0.6 m ahead, on the line; far enough back for the dodge kick's
+    # 5 m roll to stay on the pitch
+    ball, opp = (-1.5, 0.0), (-0.9, 0.0)
     key, target = shot_target(ball, [opp], DIMS, None, P)
-    assert key.startswith("dodge")
+    assert key.startswith("dodge") and not is_dribble(key)
     assert _clear(ball, target, opp)
     assert target[0] > ball[0] and abs(target[1]) <= DIMS.half_width - P.shot_dodge_margin
 
@@ -66,13 +68,53 @@ def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
     fp = FieldPlayer(2, P, preset("current"), skills=SharedSkills(P))
     b = Blackboard(2, 7)
     b.sim_time = 10.0
-    b.estimate = Estimate(pose=PoseModel(pose_team=(0.0, 0.0, 0.0), std=(0.1, 0.1, 0.1), is_lost=False),
-                          ball=BallModel(valid=True, seen=True, rel=(0.5, 0.0), team=(0.5, 0.0), age=0.0),
-                          team_ball=TeamBallModel(team=(0.5, 0.0), balls_visible_to_team=1),
-                          robots=(RobotObstacle(rel=(1.1, 0.0), side="opponent", age=0.1),))
+    # the opponent 1.0 m on (beyond the wing clearance's 0.9 m), the ball in the own half
+    b.estimate = Estimate(pose=PoseModel(pose_team=(-2.0, 0.0, 0.0), std=(0.1, 0.1, 0.1), is_lost=False),
+                          ball=BallModel(valid=True, seen=True, rel=(0.5, 0.0), team=(-1.5, 0.0), age=0.0),
+                          team_ball=TeamBallModel(team=(-1.5, 0.0), balls_visible_to_team=1),
+                          robots=(RobotObstacle(rel=(1.5, 0.0), side="opponent", age=0.1),))
     b.game = GameInfo(state=GameState.PLAYING)
     out = fp.decide(b)
     assert out.decision.values["shot"].startswith("dodge")
+
+
+def test_a_dodge_that_would_roll_out_over_the_goal_line_is_dribbled():
+    # striker_scores_past_opponent_on_the_line: the ball 3 m out, an opponent 0.9 m on, on
+    # the line; every clear dodge kick rolls over the goal line beside the goal
+    ball, opp = (1.5, 0.0), (2.4, 0.0)
+    key, target = shot_target(ball, [opp], DIMS, None, P)
+    assert is_dribble(key) and _clear(ball, target, opp)
+    # dribbled on: once a shot at the goal is clear, the dribble ends
+    key2, target2 = shot_target((2.1, 0.35), [opp], DIMS, key, P)
+    assert key2 in ("centre", "left_post", "right_post") and target2[0] == DIMS.half_length
+    # while no shot is clear the dribble goes on
+    key3, _ = shot_target((1.7, 0.1), [opp], DIMS, key, P)
+    assert is_dribble(key3)
+
+
+def test_the_field_player_dribbles_a_dodge_that_would_roll_out():
+    from behaviours.team.shared_skills import SharedSkills
+    fp = FieldPlayer(2, P, preset("current"), skills=SharedSkills(P))
+    b = Blackboard(2, 7)
+    b.sim_time = 10.0
+    # lined up behind the ball on the dodge line, the ball in the kick window
+    ball = (1.5, 0.0)
+    _, target = shot_target(ball, [(2.4, 0.0)], DIMS, None, P)
+    h = math.atan2(target[1] - ball[1], target[0] - ball[0])
+    c, s = math.cos(h), math.sin(h)
+    rel = (0.20, 0.05)
+    pose = (ball[0] - (c * rel[0] - s * rel[1]), ball[1] - (s * rel[0] + c * rel[1]), h)
+    ox, oy = 2.4 - pose[0], 0.0 - pose[1]
+    opp_rel = (c * ox + s * oy, -s * ox + c * oy)
+    b.estimate = Estimate(pose=PoseModel(pose_team=pose, std=(0.1, 0.1, 0.05), is_lost=False),
+                          ball=BallModel(valid=True, seen=True, rel=rel, team=ball, age=0.0),
+                          team_ball=TeamBallModel(team=ball, balls_visible_to_team=1),
+                          robots=(RobotObstacle(rel=opp_rel, side="opponent", age=0.1),))
+    b.game = GameInfo(state=GameState.PLAYING)
+    out = fp.decide(b)
+    assert is_dribble(out.decision.values["shot"])
+    assert out.motion.kind == "walk" and out.decision.values["skill"] == "dribble"
+    assert out.motion.walk[0] > 0.1                    # walks the ball on
 
 
 def test_no_dodge_that_rolls_the_ball_over_the_touchline():
