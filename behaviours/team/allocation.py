@@ -104,7 +104,8 @@ def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
 def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
                params: TeamParams, errors: list[str] | None = None,
                ball_team: tuple[float, float] | None = None,
-               target_team: tuple[float, float] | None = None) -> list[MateView]:
+               target_team: tuple[float, float] | None = None,
+               kick_angle: float | None = None) -> list[MateView]:
     """The field-player teammates heard from within `teammate_timeout`, their claims read
     from `extra` (a malformed extra counts as no claim; its reason goes to `errors`).
 
@@ -112,19 +113,22 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     `ball_team` (this robot's own, freshly seen ball) and `target_team` it is instead
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
-    seconds old while its pose has moved little."""
+    seconds old while its pose has moved little. `kick_angle`: the direction (rad) from
+    `ball_team` to `target_team` when the caller has it already."""
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
+    goalie_role, goalie_number, no_role, inf = R.GOALIE, R.GOALIE_NUMBER, R.NONE, math.inf
     own_ball = ball_team is not None and target_team is not None
     if own_ball:      # the kick line is the same for every teammate
-        kick = math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0])
+        kick = kick_angle if kick_angle is not None else \
+            math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0])
         age_limit = params.ball_age_limit
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
         number, role = msg.player_number, msg.role
-        if number == own_number or age > timeout or role == R.GOALIE \
-                or (number == R.GOALIE_NUMBER and role == R.NONE):
+        if number == own_number or age > timeout or role == goalie_role \
+                or (number == goalie_number and role == no_role):
             continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
         claim, why = read_claim(msg.extra)
         if why and errors is not None and msg.extra:
@@ -134,7 +138,7 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         claims = claimed = False
         held, target = 0.0, None
         if claim is not None:
-            if claim.strength != math.inf:
+            if claim.strength != inf:
                 ttb = claim.strength
             claimed = claim.claims_striker
             claims = claimed and age <= claim_timeout and not fallen and not penalized
@@ -142,7 +146,7 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
             target = claim.kick_target_team
         pose = msg.pose_team
         if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
-            ttb = math.inf if penalized else time_to_ball_along(
+            ttb = inf if penalized else time_to_ball_along(
                 pose, ball_team, kick, params, fallen, msg.ball_valid and msg.ball_age <= age_limit)
         if fallen:
             ttb = max(ttb, params.fallen_penalty)

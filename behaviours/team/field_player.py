@@ -37,12 +37,12 @@ from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.skills.kick_guard import forward_target
-from behaviours.team.shot_target import is_dribble, shot_target
+from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
 from behaviours.team.params import TeamParams
 from behaviours.team.seam import HeadPolicy, Skills
-from behaviours.team.time_to_ball import time_to_ball
+from behaviours.team.time_to_ball import time_to_ball_along
 from field.presets import RulePreset, preset as rule_preset
 from gamecontroller.wire import GameState, SetPlay
 from robots.motion.request import MotionRequest
@@ -101,12 +101,19 @@ class FieldPlayer:
         opponents = self._opponents(pose, est.robots)
         target = self._kick_target(ball, opponents)
         penalized = game.penalized
-        ttb = time_to_ball(pose, ball, target, p, fallen=est.fallen, penalized=penalized, ball_seen=ball_seen)
+        # time_to_ball.time_to_ball, with the kick line's direction shared with the teammates'
+        kick = math.atan2(target[1] - ball[1], target[0] - ball[0]) if ball is not None else 0.0
+        if penalized:
+            ttb = math.inf
+        elif pose is None or ball is None:
+            ttb = p.ball_unknown_time
+        else:
+            ttb = time_to_ball_along(pose, ball, kick, p, est.fallen, ball_seen)
         mates = []
         if board.teammates:
             errors: list[str] = []
             mates = mate_views(board.teammates.values(), now, self.number, p, errors,
-                               ball_team=ball if ball_seen else None, target_team=target)
+                               ball_team=ball if ball_seen else None, target_team=target, kick_angle=kick)
             if errors:
                 self.extra_errors = errors[-4:]
         state = game.state
@@ -212,15 +219,15 @@ class FieldPlayer:
             return "strike", self.skills.strike(board, target, self._dribble_shot), "kick"
         ball_or_centre = ball if ball is not None else (0.0, 0.0)
         if role == R.DEFENDER:
-            defenders = sorted([m.number for m in mates if alloc is not None and alloc.roles.get(m.number) == R.DEFENDER]
-                               + [self.number])
+            roles = alloc.roles if alloc is not None else {}
+            defenders = sorted([m.number for m in mates if roles.get(m.number) == R.DEFENDER] + [self.number])
             goal = pos.defender_position(ball_or_centre, dims, p, defenders.index(self.number), len(defenders))
             sub, intention = "defend", "defend"
         else:
             striker_xy = self._striker_xy(alloc, mates, pose)
             goal = pos.supporter_position(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
             sub, intention = "support", "walk"
-        others = [m.pose_xy for m in mates]
+        others = [(m.x, m.y) for m in mates]          # MateView.pose_xy
         spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
         if ball is not None and keep_out == 0.0:
             spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
@@ -282,7 +289,7 @@ class FieldPlayer:
                     wing = (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
                     return forward_target(ball, wing)      # the own-goal guard: kick_guard.py
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
-        self._dribble_shot = is_dribble(self._shot_key)
+        self._dribble_shot = self._shot_key.startswith(DRIBBLE_PREFIX)   # shot_target.is_dribble
         return forward_target(ball, target) if bx < 0.0 else target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
@@ -290,7 +297,7 @@ class FieldPlayer:
         enemy = math.inf
         if ball is not None and opponents:
             bx, by = ball
-            enemy = min(math.hypot(ox - bx, oy - by) for ox, oy in opponents)
+            enemy = min([math.hypot(ox - bx, oy - by) for ox, oy in opponents])
         near = False
         ball_rel = est.ball.rel
         if role == R.STRIKER and ball_rel is not None:

@@ -119,7 +119,7 @@ def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previo
     goal = _goal_candidates(ball, dims, p)
     dodges = None
     if previous is not None:       # the previous choice while clearly not blocked
-        if is_dribble(previous):   # ... but a clear shot ends a dribble past an opponent
+        if previous.startswith(DRIBBLE_PREFIX):   # ... but a clear shot ends a dribble past an opponent
             wide = p.shot_block_width + p.shot_switch_margin
             for k, t in goal:
                 if not _blocked(ball, t, opponents, p, wide):
