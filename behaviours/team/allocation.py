@@ -38,7 +38,7 @@ import msgspec
 from behaviours.team import roles as R
 from behaviours.team.claim_codec import read_claim
 from behaviours.team.params import TeamParams
-from behaviours.team.time_to_ball import time_to_ball
+from behaviours.team.time_to_ball import time_to_ball_along
 from robots.representations import Teammate
 
 
@@ -104,7 +104,8 @@ def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
 def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
                params: TeamParams, errors: list[str] | None = None,
                ball_team: tuple[float, float] | None = None,
-               target_team: tuple[float, float] | None = None) -> list[MateView]:
+               target_team: tuple[float, float] | None = None,
+               kick_angle: float | None = None) -> list[MateView]:
     """The field-player teammates heard from within `teammate_timeout`, their claims read
     from `extra` (a malformed extra counts as no claim; its reason goes to `errors`).
 
@@ -112,16 +113,22 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     `ball_team` (this robot's own, freshly seen ball) and `target_team` it is instead
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
-    seconds old while its pose has moved little."""
+    seconds old while its pose has moved little. `kick_angle`: the direction (rad) from
+    `ball_team` to `target_team` when the caller has it already."""
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
+    goalie_role, goalie_number, no_role, inf = R.GOALIE, R.GOALIE_NUMBER, R.NONE, math.inf
     own_ball = ball_team is not None and target_team is not None
+    if own_ball:      # the kick line is the same for every teammate
+        kick = kick_angle if kick_angle is not None else \
+            math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0])
+        age_limit = params.ball_age_limit
     for mate in teammates:
         msg = mate.message
         age = now - mate.received_time
         number, role = msg.player_number, msg.role
-        if number == own_number or age > timeout or role == R.GOALIE \
-                or (number == R.GOALIE_NUMBER and role == R.NONE):
+        if number == own_number or age > timeout or role == goalie_role \
+                or (number == goalie_number and role == no_role):
             continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
         claim, why = read_claim(msg.extra)
         if why and errors is not None and msg.extra:
@@ -131,16 +138,16 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         claims = claimed = False
         held, target = 0.0, None
         if claim is not None:
-            if claim.strength != math.inf:
+            if claim.strength != inf:
                 ttb = claim.strength
             claimed = claim.claims_striker
             claims = claimed and age <= claim_timeout and not fallen and not penalized
             held = claim.held + age
             target = claim.kick_target_team
         pose = msg.pose_team
-        if own_ball:
-            ttb = time_to_ball(pose, ball_team, target_team, params, fallen=fallen, penalized=penalized,
-                               ball_seen=msg.ball_valid and msg.ball_age <= params.ball_age_limit)
+        if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
+            ttb = inf if penalized else time_to_ball_along(
+                pose, ball_team, kick, params, fallen, msg.ball_valid and msg.ball_age <= age_limit)
         if fallen:
             ttb = max(ttb, params.fallen_penalty)
         out.append(MateView(number, ttb, pose[0], pose[1], role, claims, claimed, held, fallen,
@@ -280,16 +287,22 @@ class RoleAllocator:
         """Every active field player's role: the striker, then defenders furthest back."""
         if me.penalized:
             return {self.number: R.NONE}
-        active = [(m.number, m.x, m.role) for m in mates if not m.penalized]
-        active.append((self.number, me.x, self.role))
-        roles: dict[int, str] = {}
-        if striker is not None and any(a[0] == striker for a in active):
-            roles[striker] = R.STRIKER
+        # each active player's sort key (x, a defender counted `role_x_margin` further back;
+        # then the jersey): the jerseys are distinct, so sorting the keys is sorting the players
+        margin = self.params.role_x_margin
+        defender = R.DEFENDER
+        active = [(m.x - (margin if m.role == defender else 0.0), m.number) for m in mates if not m.penalized]
+        active.append((me.x - (margin if self.role == defender else 0.0), self.number))
         n_def = _defender_count(len(active))
-        others = [a for a in active if a[0] not in roles] if roles else active
-        if len(others) > 1:
-            margin = self.params.role_x_margin
-            others.sort(key=lambda a: (a[1] - (margin if a[2] == R.DEFENDER else 0.0), a[0]))
-        for i, (number, _, _) in enumerate(others):
-            roles[number] = R.DEFENDER if i < n_def else R.SUPPORTER
+        roles: dict[int, str] = {}
+        if striker is not None:
+            for a in active:
+                if a[1] == striker:
+                    roles[striker] = R.STRIKER
+                    active.remove(a)
+                    break
+        if len(active) > 1:
+            active.sort()
+        for i, (_, number) in enumerate(active):
+            roles[number] = defender if i < n_def else R.SUPPORTER
         return roles
