@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 LOCALISE = "localise"
 TRACK_BALL = "track_ball"
+LOCALISE_WINDOW = "5.8.3:window"      # the step label of step 3's localise window
 
 
 @dataclass(frozen=True)
@@ -69,5 +70,5 @@ class HeadActionMeter:
         if self.meter > p.period:
             self.meter = 0.0
         if p.localise_start < self.meter <= p.localise_start + interval:
-            return LOCALISE, "5.8.3:window"
+            return LOCALISE, LOCALISE_WINDOW
         return TRACK_BALL, "5.8.3:track"

@@ -18,7 +18,8 @@ from behaviours.goalie.intercept import intercept, should_be_aggressive, should_
 from behaviours.goalie.params import GoalieParams
 from behaviours.goalie.return_origin import my_distance_to_goal, return_heading, return_origin
 from behaviours.goalie.situation import Situation, situation
-from behaviours.head_action import LOCALISE, HeadActionMeter, HeadActionParams
+from behaviours.goalie.ball_memory import BallMemory
+from behaviours.head_action import LOCALISE, LOCALISE_WINDOW, HeadActionMeter, HeadActionParams
 from behaviours.skills import head as head_skills
 from behaviours.skills.geometry import wrap_angle
 from behaviours.skills.lost_scan import lost_scan_skill
@@ -60,6 +61,8 @@ class Goalie:
         self.dims = dims
         self.state = tr.RETURN_ORIGIN
         self.head_meter = HeadActionMeter(head_action_params(params))
+        self.ball_memory = BallMemory()     # 5.8 step 3: the window does not age the own ball
+        self._ball_age: float | None = None
         self.dive: DiveSequence | None = None
         self.dive_heading_update = 0.0      # rad, + left: the last side dive's heading change (5.7.2)
         self._state_since = 0.0
@@ -80,6 +83,7 @@ class Goalie:
         self.state = tr.RETURN_ORIGIN
         self._state_since = now
         self.head_meter.reset()
+        self.ball_memory.reset()
         self._localise_since = None
         self._reset = False
 
@@ -117,14 +121,20 @@ class Goalie:
         now = board.sim_time
         if self._reset:
             self._restart(now)
-        sit = situation(board, p, dims)
+        ball = board.estimate.ball
+        self.ball_memory.update(now, ball.age)
+        self._ball_age = self.ball_memory.effective_age(ball.age, ball.moving)
+        sit = situation(board, p, dims, self._ball_age)
         values: dict = {"ball_source": sit.ball_source}
+        if self.ball_memory.look_away > 0.0:
+            values["ball_look_away"] = self.ball_memory.look_away
 
         # 5.8: getHeadAction first, every cycle
         enemy_d = [sit.dist_to_ball(e) for e in sit.enemies_rel]
         head_action, head_label = self.head_meter.get_head_action(
             sit.is_lost, sit.my_ball_seen, sit.balls_visible_to_team, enemy_d,
             is_ball_on_our_side(sit.ball_team), now)
+        self.ball_memory.localising = head_label == LOCALISE_WINDOW
         values["head"] = head_label
 
         # 5.7.1 and 5.4: the conditions every transition may read
@@ -261,4 +271,4 @@ class Goalie:
                 self._localise_since = now
             return head_skills.localise(now - self._localise_since)
         self._localise_since = None
-        return head_skills.track_ball(board)
+        return head_skills.track_ball(board, ball_age=self._ball_age)

@@ -55,7 +55,10 @@ def goal_post_y(dims: FieldDims) -> float:
     return dims.goal_inner_width / 2.0 + dims.post_diameter / 2.0
 
 
-def situation(board: Blackboard, params: GoalieParams, dims: FieldDims) -> Situation:
+def situation(board: Blackboard, params: GoalieParams, dims: FieldDims,
+              ball_age: float | None = None) -> Situation:
+    """`ball_age`: the own ball's age for isMyBallSeen (behaviours.goalie.ball_memory: the
+    localise window does not age it); None: the ball filter's."""
     s = Situation()
     est = board.estimate
     s.now = board.sim_time
@@ -66,7 +69,8 @@ def situation(board: Blackboard, params: GoalieParams, dims: FieldDims) -> Situa
     s.is_lost = est.pose.is_lost
     s.fallen = est.fallen
     ball = est.ball
-    s.my_ball_seen = ball.valid and ball.rel is not None and ball.age < params.my_ball_seen_age
+    age = ball.age if ball_age is None else ball_age
+    s.my_ball_seen = ball.valid and ball.rel is not None and age < params.my_ball_seen_age
     s.ball_vel_rel = ball.velocity_rel
     s.ball_vel_team = ball.velocity_team
     s.ball_moving = ball.moving and s.my_ball_seen

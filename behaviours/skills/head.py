@@ -97,10 +97,14 @@ def sweep(elapsed: float, amplitude: float, pitch: float, speed: float,
     return HeadRequest(yaw=yaw, pitch=_clip(pitch, params.pitch_min, params.pitch_max), speed=speed)
 
 
-def track_ball(board: Blackboard, params: HeadSkillParams = HEAD) -> HeadRequest:
-    """trackBall: centre the own ball; else the team ball; else sweep for a ball."""
+def track_ball(board: Blackboard, params: HeadSkillParams = HEAD,
+               ball_age: float | None = None) -> HeadRequest:
+    """trackBall: centre the own ball; else the team ball; else sweep for a ball.
+    `ball_age`: the own ball's age as the caller counts it (the goalie's does not count
+    its localise window, behaviours.goalie.ball_memory); None: the ball filter's."""
     ball = board.estimate.ball
-    if ball.valid and ball.rel is not None and ball.age < params.ball_age:
+    age = ball.age if ball_age is None else ball_age
+    if ball.valid and ball.rel is not None and age < params.ball_age:
         return look_at_rel(ball.rel, params)
     pose, team_ball = board.estimate.pose.pose_team, board.estimate.team_ball.team
     if pose is not None and team_ball is not None:
