@@ -15,6 +15,7 @@ from behaviours.skills.geometry import rel_to_team, team_to_rel
 from field.presets import FieldDims
 from robots.comm.team_message import TeamMessage
 from robots.representations import Blackboard
+from robots.sensing.team_ball import TEAM_BALL_SEEN_RECENTLY
 
 
 class Situation:
@@ -75,6 +76,12 @@ def situation(board: Blackboard, params: GoalieParams, dims: FieldDims,
     s.ball_vel_team = ball.velocity_team
     s.ball_moving = ball.moving and s.my_ball_seen
     s.balls_visible_to_team = est.team_ball.balls_visible_to_team
+    if ball_age is not None:
+        # ballsVisibleToTeam counts this robot by its ball filter's age (robots/sensing/
+        # team_ball.py); here by the same isMyBallSeen as the rest of 5.8
+        own_counted = ball.valid and ball.age < TEAM_BALL_SEEN_RECENTLY
+        others = max(0, s.balls_visible_to_team - (1 if own_counted else 0))
+        s.balls_visible_to_team = others + (1 if s.my_ball_seen else 0)
     if s.my_ball_seen:
         s.ball_rel = ball.rel
         s.ball_team = ball.team if ball.team is not None else (

@@ -60,7 +60,10 @@ def _run(goalie, seconds, ball, moving=False):
         seen = t >= away_until
         if seen:
             last_seen = t
-        b = board(ball=ball, now=t, visible=3, ball_age=t - last_seen, ball_moving=moving)
+        # a teammate sees the ball; the goalie counts in ballsVisibleToTeam while its
+        # filter's ball is younger than 1 s (robots/sensing/team_ball.py)
+        visible = 1 + (1 if t - last_seen < 1.0 else 0)
+        b = board(ball=ball, now=t, visible=visible, ball_age=t - last_seen, ball_moving=moving)
         action = goalie.decide(b).decision.head_action
         if action == "localise":
             away_until = t + FRAME + TURN_BACK
