@@ -63,6 +63,7 @@ class Goalie:
         self.head_meter = HeadActionMeter(head_action_params(params))
         self.ball_memory = BallMemory()     # 5.8 step 3: the window does not age the own ball
         self._ball_age: float | None = None
+        self._ball_seen_since: float | None = None   # the own ball seen without a break since
         self.dive: DiveSequence | None = None
         self.dive_heading_update = 0.0      # rad, + left: the last side dive's heading change (5.7.2)
         self._state_since = 0.0
@@ -84,6 +85,7 @@ class Goalie:
         self._state_since = now
         self.head_meter.reset()
         self.ball_memory.reset()
+        self._ball_seen_since = None
         self._localise_since = None
         self._reset = False
 
@@ -125,6 +127,11 @@ class Goalie:
         self.ball_memory.update(now, ball.age)
         self._ball_age = self.ball_memory.effective_age(ball.age, ball.moving)
         sit = situation(board, p, dims, self._ball_age)
+        if not sit.my_ball_seen:
+            self._ball_seen_since = None
+        elif self._ball_seen_since is None:
+            self._ball_seen_since = now
+        sit.ball_seen_for = 0.0 if self._ball_seen_since is None else now - self._ball_seen_since
         values: dict = {"ball_source": sit.ball_source}
         if self.ball_memory.look_away > 0.0:
             values["ball_look_away"] = self.ball_memory.look_away

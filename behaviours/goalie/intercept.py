@@ -72,6 +72,8 @@ def should_clear(sit: Situation, params: GoalieParams, dims: FieldDims,
         return False, "5.4.1.4:False"
     # 5: far from the ball with an enemy at it: the cover would be open too long
     if sit.my_dist_to_ball > p.clear_enemy_my_distance + dist_buffer:
+        if not transition_out and not robots_confirmed(sit, p):
+            return False, "5.4.1.5:robots_unconfirmed"
         for enemy in sit.enemies_rel:
             if sit.dist_to_ball(enemy) < p.clear_enemy_ball_distance:
                 return False, "5.4.1.5:False"
@@ -87,6 +89,13 @@ def should_clear(sit: Situation, params: GoalieParams, dims: FieldDims,
     if zones.is_ball_in_goal_box(dims, striker_mate.ball_team):
         return True, "5.4.1.8:True"
     return False, "5.4.1.8:False"
+
+
+def robots_confirmed(sit: Situation, params: GoalieParams) -> bool:
+    """Has the own ball been seen long enough for the robot filter to report the robots
+    beside it (`robots_confirm_time`, its confirm window)? Before, no track near the ball
+    is no evidence that nobody is there (a goalie already in Intercept is not asked)."""
+    return sit.ball_seen_for >= params.robots_confirm_time
 
 
 def nearest_to_ball(sit: Situation) -> float:
@@ -118,6 +127,8 @@ def should_be_aggressive(sit: Situation, params: GoalieParams, dims: FieldDims,
     if not sit.my_ball_seen or not in_zone:
         return False, "5.4.2.1:False"
     # 2: the one safe case: nobody within 500 mm of the ball, and nobody nearer than the goalie
+    if not transition_out and not robots_confirmed(sit, p):
+        return False, "5.4.2.2:robots_unconfirmed"
     closest = nearest_to_ball(sit)
     if closest > p.aggressive_closest_distance - dist_buffer and closest + dist_buffer > sit.my_dist_to_ball:
         return True, "5.4.2.2:True"

@@ -55,6 +55,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from robots.sensing.robot_filter import RobotFilterParams
+
+ROBOT_CONFIRM_WINDOW = RobotFilterParams().confirm_window   # s (0.5)
+
 DEG = math.pi / 180.0
 
 
@@ -93,6 +97,11 @@ class GoalieParams:
     aggro_zone_depth: float = field(default=2.0, metadata=_r(0.0, 9.0))         # m from the goal line; Fig. 5.1 (chosen)
     aggro_zone_half_width: float = field(default=1.5, metadata=_r(0.0, 6.0))    # m; Fig. 5.1 (chosen)
     aggressive_closest_distance: float = field(default=0.5, metadata=_r(0.0, 10.0))  # m; step 2: 500 mm
+    # Not the seed's: the robot filter reports a robot after 4 detections, within its 0.5 s
+    # confirm window (robots/sensing/robot_filter.py); a ball seen for less than that may
+    # have a robot beside it that is not reported yet, so "nobody near the ball" (5.4.1
+    # step 5, 5.4.2 step 2) is not concluded before.
+    robots_confirm_time: float = field(default=ROBOT_CONFIRM_WINDOW, metadata=_r(0.0, 5.0))  # s
 
     # ---- 5.4 Intercept: the striker skill's goalie exceptions ----------------------
     clear_forward: float = field(default=1.5, metadata=_r(0.1, 9.0))           # m ahead of the ball the clearance aims

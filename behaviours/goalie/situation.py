@@ -21,7 +21,8 @@ from robots.sensing.team_ball import TEAM_BALL_SEEN_RECENTLY
 class Situation:
     __slots__ = ("now", "pose", "is_lost", "fallen", "my_ball_seen", "ball_team", "ball_rel",
                  "ball_source", "ball_vel_rel", "ball_vel_team", "ball_moving", "balls_visible_to_team",
-                 "my_dist_to_ball", "enemies_rel", "robots_rel", "teammates", "goal_x", "goal_post_y")
+                 "my_dist_to_ball", "enemies_rel", "robots_rel", "teammates", "goal_x", "goal_post_y",
+                 "ball_seen_for")
 
     def __init__(self) -> None:
         self.now = 0.0
@@ -42,6 +43,9 @@ class Situation:
         self.teammates: list[TeamMessage] = []               # present, not this robot
         self.goal_x = 0.0
         self.goal_post_y = 0.0
+        # s the own ball has been seen without a break (isMyBallSeen); the goalie sets it,
+        # inf: long enough for the robot filter to report the robots beside it
+        self.ball_seen_for = math.inf
 
     def dist_to_ball(self, point_rel: tuple[float, float]) -> float:
         """A robot-frame point's distance to the ball (inf without a ball)."""

@@ -119,6 +119,7 @@ def test_machine_anticipate_does_not_stand_up_to_intercept_a_ball_rolling_in():
 def test_machine_intercept_commits_with_transition_out_buffers():
     g = Goalie(P, DIMS)
     pose = (GOAL_X + 0.25, 0.0, 0.0)
+    g.decide(board(pose=pose, ball=(GOAL_X + 0.95, 0.0), now=9.4))   # first sight: robots unconfirmed
     out = g.decide(board(pose=pose, ball=(GOAL_X + 0.95, 0.0)))
     assert out.decision.state == tr.INTERCEPT
     out = g.decide(board(pose=pose, ball=(GOAL_X + 1.15, 0.0)))  # outside the zone, inside its buffer
