@@ -11,7 +11,12 @@ figures judge the filter and not the localisation. Per observing robot:
 - duplicate samples: samples with two tracks within MATCH_DIST of one real robot (a split);
 - false samples by the phantom's side: "unknown" (no team votes: false detections alone)
   or a team (the track had real detections with team colour: a real robot's track that
-  moved onto false detections).
+  moved onto false detections);
+- track error: for each real robot near the ball and within SEE_RANGE, the nearest track
+  within MATCH_DIST minus the robot's true foot point (between its soles), split into
+  the observer's radial (+: the track farther than the robot) and lateral (+: to the
+  observer's left) parts, and its distance to the ball against the true one (mean and
+  median over the samples, m).
 
 `python -m match.recording.robot_filter_figures LOG...` prints one JSON object.
 """
@@ -54,7 +59,7 @@ def figures(path: str | Path) -> dict:
         tracks = [frames.point_rel_to_field((x, y), me.pose_field) for x, y, _side, _age in d.robots_rel]
         f = per_robot.setdefault(f"{d.team}/{d.number}", {
             "samples": 0, "false_samples": 0, "near_samples": 0, "miss_samples": 0,
-            "duplicate_samples": 0, "false_by_side": {}, "false_tracks": []})
+            "duplicate_samples": 0, "false_by_side": {}, "false_tracks": [], "_err": []})
         if any(sum(math.dist(t, o) < MATCH_DIST for t in tracks) >= 2 for o in others):
             f["duplicate_samples"] += 1
         f["samples"] += 1
@@ -75,10 +80,35 @@ def figures(path: str | Path) -> dict:
                 f["near_samples"] += 1
                 if all(math.dist(t, o) >= MATCH_DIST for t in tracks):
                     f["miss_samples"] += 1
+                else:
+                    f["_err"].append(_track_error(min(tracks, key=lambda t: math.dist(t, o)), o,
+                                                  me.pose_field[:2], ball))
     for f in per_robot.values():
         f["false_share"] = round(f["false_samples"] / max(1, f["samples"]), 3)
         f["miss_share"] = round(f["miss_samples"] / max(1, f["near_samples"]), 3)
+        f["track_error"] = _error_figures(f.pop("_err"))
     return per_robot
+
+
+def _track_error(track, robot, observer, ball) -> tuple[float, float, float, float]:
+    """(radial, lateral, |error|, track-to-ball minus robot-to-ball), m."""
+    ex, ey = track[0] - robot[0], track[1] - robot[1]
+    ux, uy = robot[0] - observer[0], robot[1] - observer[1]
+    n = math.hypot(ux, uy) or 1.0
+    ux, uy = ux / n, uy / n
+    return (ex * ux + ey * uy, -ex * uy + ey * ux, math.hypot(ex, ey),
+            math.dist(track, ball) - math.dist(robot, ball))
+
+
+def _error_figures(errors: list[tuple[float, float, float, float]]) -> dict:
+    if not errors:
+        return {"samples": 0}
+    out: dict = {"samples": len(errors)}
+    for k, name in enumerate(("radial", "lateral", "abs", "to_ball")):
+        values = sorted(e[k] for e in errors)
+        out[f"{name}_mean_m"] = round(sum(values) / len(values), 3)
+        out[f"{name}_median_m"] = round(values[len(values) // 2], 3)
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
