@@ -15,12 +15,14 @@ from behaviours.skills.geometry import rel_to_team, team_to_rel
 from field.presets import FieldDims
 from robots.comm.team_message import TeamMessage
 from robots.representations import Blackboard
+from robots.sensing.team_ball import TEAM_BALL_SEEN_RECENTLY
 
 
 class Situation:
     __slots__ = ("now", "pose", "is_lost", "fallen", "my_ball_seen", "ball_team", "ball_rel",
                  "ball_source", "ball_vel_rel", "ball_vel_team", "ball_moving", "balls_visible_to_team",
-                 "my_dist_to_ball", "enemies_rel", "robots_rel", "teammates", "goal_x", "goal_post_y")
+                 "my_dist_to_ball", "enemies_rel", "robots_rel", "teammates", "goal_x", "goal_post_y",
+                 "ball_seen_for")
 
     def __init__(self) -> None:
         self.now = 0.0
@@ -41,6 +43,9 @@ class Situation:
         self.teammates: list[TeamMessage] = []               # present, not this robot
         self.goal_x = 0.0
         self.goal_post_y = 0.0
+        # s the own ball has been seen without a break (isMyBallSeen); the goalie sets it,
+        # inf: long enough for the robot filter to report the robots beside it
+        self.ball_seen_for = math.inf
 
     def dist_to_ball(self, point_rel: tuple[float, float]) -> float:
         """A robot-frame point's distance to the ball (inf without a ball)."""
@@ -55,7 +60,10 @@ def goal_post_y(dims: FieldDims) -> float:
     return dims.goal_inner_width / 2.0 + dims.post_diameter / 2.0
 
 
-def situation(board: Blackboard, params: GoalieParams, dims: FieldDims) -> Situation:
+def situation(board: Blackboard, params: GoalieParams, dims: FieldDims,
+              ball_age: float | None = None) -> Situation:
+    """`ball_age`: the own ball's age for isMyBallSeen (behaviours.goalie.ball_memory: the
+    localise window does not age it); None: the ball filter's."""
     s = Situation()
     est = board.estimate
     s.now = board.sim_time
@@ -66,11 +74,18 @@ def situation(board: Blackboard, params: GoalieParams, dims: FieldDims) -> Situa
     s.is_lost = est.pose.is_lost
     s.fallen = est.fallen
     ball = est.ball
-    s.my_ball_seen = ball.valid and ball.rel is not None and ball.age < params.my_ball_seen_age
+    age = ball.age if ball_age is None else ball_age
+    s.my_ball_seen = ball.valid and ball.rel is not None and age < params.my_ball_seen_age
     s.ball_vel_rel = ball.velocity_rel
     s.ball_vel_team = ball.velocity_team
     s.ball_moving = ball.moving and s.my_ball_seen
     s.balls_visible_to_team = est.team_ball.balls_visible_to_team
+    if ball_age is not None:
+        # ballsVisibleToTeam counts this robot by its ball filter's age (robots/sensing/
+        # team_ball.py); here by the same isMyBallSeen as the rest of 5.8
+        own_counted = ball.valid and ball.age < TEAM_BALL_SEEN_RECENTLY
+        others = max(0, s.balls_visible_to_team - (1 if own_counted else 0))
+        s.balls_visible_to_team = others + (1 if s.my_ball_seen else 0)
     if s.my_ball_seen:
         s.ball_rel = ball.rel
         s.ball_team = ball.team if ball.team is not None else (
