@@ -15,9 +15,23 @@ rule (gamecontroller/referee.py fallen_timeout) and is still standing 1 s later.
   runtime applies it, only while the motion leaves the head free (MotionOutput.head_free);
 - `head_scan_always`: the same request applied on every tick, as the runtime did before the
   get-ups owned the head (the matches' failure);
-- `robot_beside`, `robot_at_feet`: a lying robot (a 0.45 x 0.30 x 0.12 m box) beside the
-  robot's side or beyond its feet, `gap` m from it (robots lying on each other after a
-  collision: 30 of the 47 removed robots of six matches had another within 0.3 m).
+- `robot_beside`, `robot_at_feet`: a lying robot (a 0.45 x 0.30 x 0.12 m box fixed to the
+  ground) beside the robot's left side or beyond its feet, `gap` m from it (robots lying on
+  each other after a collision: 30 of the 47 removed robots of six matches had another
+  within 0.3 m);
+- `nao_lying_left`, `nao_lying_right`, `nao_lying_feet`: a second Nao, limp, lying against
+  the robot: on the same side and parallel to it beside its left or right arm (torsos
+  0.33 m apart, the arms touch), or across beyond its feet on its back (torso 0.45 m from
+  the robot's torso);
+- `nao_standing_left`, `nao_standing_right`, `nao_standing_feet`: a second Nao standing in
+  the walk's stance with its motors holding it (no balance), facing the robot, its torso
+  0.27 m beside the robot's torso axis (its toes at the robot's arm) or 0.45 m beyond the
+  robot's torso at its feet.
+
+Each trial gives two times from the start: `t_up`, standing in the walk's stance (the bench's
+success); and `t_world_up`, the start of the first 2 s the world no longer counts the robot
+fallen (match/world/truth.py is_fallen: torso 0.18 m up and within 50 deg): the referee's
+20 s rule and the match figures' episodes (docs/motion.md, Get-ups in matches) use it.
 """
 from __future__ import annotations
 
@@ -34,6 +48,10 @@ from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness
 from match.bench.output import print_result
+from match.world.truth import is_fallen
+from robots.nao import kinematics as kin
+from robots.nao.joints import JOINT_NAMES
+from robots.nao.model import nao_spec
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025        # s, the world's physics step (docs/architecture.md, Time)
@@ -43,7 +61,12 @@ SCAN_YAW = math.radians(70.0)
 SCAN_PERIOD = 2.7              # s
 LYING_ROBOT = (0.45, 0.30, 0.12)   # m, a lying Nao's footprint and height
 GAP = 0.05                     # m between the lying robot and the obstacle robot
-CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robot_at_feet")
+NAO_CASES = tuple(f"nao_{pose}_{where}" for pose in ("lying", "standing") for where in ("left", "right", "feet"))
+CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robot_at_feet") + NAO_CASES
+LYING_BESIDE = 0.33      # m between the torsos of two robots lying side by side (arms touching)
+STANDING_BESIDE = 0.27   # m from the lying robot's torso axis to a standing robot's torso
+AT_FEET = 0.45           # m from the lying robot's torso to the other's, beyond its feet
+WORLD_UP_HOLD = 2.0      # s not fallen that end an episode (docs/motion.md, Get-ups in matches)
 
 
 def _obstacle(case: str, side: str, yaw: float):
@@ -69,19 +92,63 @@ def _obstacle(case: str, side: str, yaw: float):
     return add
 
 
+def _add_nao(world: mujoco.MjSpec) -> None:
+    world.attach(nao_spec(), frame=world.worldbody.add_frame(pos=(0.0, 0.0, 0.0)), prefix="o/")
+
+
+def _place_nao(h: SimHarness, case: str, side: str, yaw: float, stance: np.ndarray) -> None:
+    """Puts the second Nao of a `nao_*` case where the case says (see the module doc),
+    limp when lying, holding the stance when standing."""
+    _, pose, where = case.split("_")
+    feet = np.array([math.cos(yaw), math.sin(yaw)]) * (1.0 if side == "back" else -1.0)
+    left = np.array([-math.sin(yaw), math.cos(yaw)])
+    m, d = h.model, h.data
+    act = np.array([m.actuator(f"o/{n}").id for n in JOINT_NAMES])
+    qadr = np.array([m.jnt_qposadr[m.joint(f"o/{n}").id] for n in JOINT_NAMES])
+    if pose == "lying":
+        xy = {"left": LYING_BESIDE * left, "right": -LYING_BESIDE * left, "feet": AT_FEET * feet}[where]
+        other_side = side if where != "feet" else "back"
+        other_yaw = yaw if where != "feet" else yaw + math.pi / 2
+        joints = np.zeros(len(JOINT_NAMES))
+        z = 0.07
+        pitch = math.pi / 2 if other_side == "front" else -math.pi / 2
+        quat = np.zeros(4)
+        mujoco.mju_mulQuat(quat, np.array([math.cos(other_yaw / 2), 0.0, 0.0, math.sin(other_yaw / 2)]),
+                           np.array([math.cos(pitch / 2), 0.0, math.sin(pitch / 2), 0.0]))
+        m.actuator_forcerange[act, :] = 0.0      # limp
+    else:
+        toward = {"left": -left, "right": left, "feet": -feet}[where]   # facing the lying robot
+        xy = -STANDING_BESIDE * toward if where != "feet" else AT_FEET * feet
+        joints = np.asarray(stance, float)
+        z = kin.torso_height_above_soles(joints) + 0.002
+        heading = math.atan2(toward[1], toward[0])
+        quat = np.array([math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2)])
+    d.qpos[qadr] = joints
+    d.qpos[m.jnt_qposadr[m.joint("o/RHipYawPitch").id]] = joints[JOINT_NAMES.index("LHipYawPitch")]
+    root = m.jnt_qposadr[m.joint("o/root").id]
+    d.qpos[root:root + 3] = (xy[0], xy[1], z)
+    d.qpos[root + 3:root + 7] = quat
+    d.ctrl[act] = joints
+    mujoco.mj_forward(m, d)
+
+
 def trial(case: str, side: str, rng: np.random.Generator) -> dict:
     stance = MotionEngine().stance()
     # the heading matters: the carpet's pyramidal friction cone is not round
     yaw = float(rng.uniform(-math.pi, math.pi))
+    nao = case in NAO_CASES
     h = SimHarness(pose=stance, lying=side, yaw=yaw, timestep=WORLD_TIMESTEP,
-                   extra_bodies=_obstacle(case, side, yaw))
+                   extra_bodies=_add_nao if nao else _obstacle(case, side, yaw))
+    if nao:
+        _place_nao(h, case, side, yaw, stance)
     pose = stance + rng.normal(0.0, 0.05, len(stance))
     for _ in range(100):
         h.step_tick(pose, np.zeros(len(pose)))     # limp: settle as it fell
     r = EngineRunner(h)
     phase = float(rng.uniform(0.0, SCAN_PERIOD))
     getups, t_up, prev = 0, None, None
-    for i in range(int((FALLEN_TIMEOUT + 1.0) / DT)):
+    t_world, up_since = None, None
+    for i in range(int((FALLEN_TIMEOUT + WORLD_UP_HOLD + 1.0) / DT)):
         sf = h.sensor_frame()
         body = r.estimator.step(sf, DT)
         out = r.engine.step(MotionRequest("stand"), sf, body, DT)
@@ -93,14 +160,24 @@ def trial(case: str, side: str, rng: np.random.Generator) -> dict:
         if out.active_motion.startswith("getup") and out.active_motion != prev:
             getups += 1
         prev = out.active_motion
-        if h.upright() and out.active_motion == "stand" and getups:
-            t_up = (i + 1) * DT
+        t = (i + 1) * DT
+        if is_fallen(h.tilt(), float(h.torso_pos[2])):
+            up_since = None
+        elif up_since is None:
+            up_since = t
+        if t_world is None and up_since is not None and t - up_since >= WORLD_UP_HOLD - 1e-9:
+            t_world = up_since
+        if t_up is None and h.upright() and out.active_motion == "stand" and getups:
+            t_up = t
+        if t_up is not None and t_world is not None:
             break
     ok = t_up is not None and t_up <= FALLEN_TIMEOUT
     if ok:
         r.run(MotionRequest("stand"), 1.0)
         ok = h.upright()
-    return {"ok": ok, "t_up": t_up, "getups": getups, "aborted": r.engine.getups_aborted, "yaw": yaw}
+    world_ok = t_world is not None and t_world <= FALLEN_TIMEOUT
+    return {"ok": ok, "t_up": t_up, "world_ok": world_ok, "t_world_up": t_world, "getups": getups,
+            "aborted": r.engine.getups_aborted, "yaw": yaw}
 
 
 def run(cases: tuple[str, ...], trials: int, seed: int = 1) -> dict:
@@ -112,6 +189,9 @@ def run(cases: tuple[str, ...], trials: int, seed: int = 1) -> dict:
             times = [r["t_up"] for r in rows if r["ok"]]
             key = f"getup_{case}_{side}"
             out[f"{key}_success_20s"] = sum(r["ok"] for r in rows) / trials
+            out[f"{key}_world_up_20s"] = sum(r["world_ok"] for r in rows) / trials
+            world = [r["t_world_up"] for r in rows if r["world_ok"]]
+            out[f"{key}_world_up_time_s_mean"] = float(np.mean(world)) if world else None
             out[f"{key}_time_s_mean"] = float(np.mean(times)) if times else None
             out[f"{key}_time_s_sd"] = float(np.std(times)) if len(times) > 1 else None
             out[f"{key}_attempts_mean"] = float(np.mean([r["getups"] for r in rows]))

@@ -19,7 +19,7 @@ import numpy as np
 
 from field.units import DEG
 from robots.interface import SensorFrame
-from robots.motion.keyframes import Frame, KeyframeMotion, KeyframePlayer, load_motion
+from robots.motion.keyframes import Frame, KeyframeMotion, KeyframePlayer, load_motion, mirrored
 from robots.motion.output import MotionOutput
 from robots.motion.request import MotionRequest
 from robots.motion.safety import SafetyParameters, SafetySkill
@@ -53,7 +53,20 @@ KICKS = {"kick_left", "kick_right"}
 KICK_SETTLE_RATE = 0.3   # rad/s
 KICK_SETTLE_TIME = 0.25  # s
 KICK_MAX_WAIT = 1.0      # s
-GETTING_UP = {"getup_front", "getup_back"}   # the safety skill stands aside
+# A get-up that has fallen back takes another way at the next attempt (docs/motion.md,
+# Get-ups against another robot). A robot lying against another one fails the same way
+# every time: on its back the other robot blocks the hands pushing beside the hips or the
+# feet (the hips cannot come up over them); on its front it blocks the roll onto the back,
+# which goes over the right shoulder. After a failed back get-up the robot tips over its
+# legs onto its front (`getup_back_over`, no get-up of its own: the front get-up follows,
+# and its roll carries the robot 0.3 m sideways and 0.3 m towards the head, away from the
+# spot where it failed); after a failed front get-up the front get-up is mirrored (the roll
+# goes over the left shoulder). The attempts alternate while they keep failing.
+GETUP_FRONT_MIRRORED = "getup_front_mirrored"
+GETUP_BACK_OVER = "getup_back_over"
+GETTING_UP = {"getup_front", "getup_back", GETUP_FRONT_MIRRORED}   # the safety skill stands aside
+GETUP_SIDE = {"getup_front": "front", GETUP_FRONT_MIRRORED: "front", "getup_back": "back",
+              GETUP_BACK_OVER: "back"}
 # A get-up that has failed is given up at once instead of played to its end: from
 # GETUP_COMMITTED s into the motion (the back get-up has sat up by 2.5 s, the front one has
 # rolled onto its back and sat up by 3.5 s) a successful get-up never leans more than
@@ -61,13 +74,13 @@ GETTING_UP = {"getup_front", "getup_back"}   # the safety skill stands aside
 # matches); a torso back beyond GETUP_ABORT_TILT for GETUP_ABORT_TIME has fallen back, and
 # the safety skill settles and starts the matching get-up again. Played to its end a failed
 # back get-up costs 5 s more, so the retry no longer fits the referee's 20 s.
-GETUP_COMMITTED = {"getup_back": 2.5, "getup_front": 3.5}   # s into the motion
+GETUP_COMMITTED = {"getup_back": 2.5, "getup_front": 3.5, GETUP_FRONT_MIRRORED: 3.5}   # s into the motion
 GETUP_ABORT_TILT = 70.0 * DEG
 GETUP_ABORT_TIME = 0.2   # s
 # a held motion that does not end on the feet is left through a motion that ends lying (on
 # the front), from where the get-up takes over
 EXIT = {"DiveCentre": "DiveCentre_exit"}
-ENDS_LYING = DIVES | set(EXIT.values())
+ENDS_LYING = DIVES | set(EXIT.values()) | {GETUP_BACK_OVER}
 # active motions that leave the head to a behaviour's head request: the walk, the stance and
 # the kicks (which track the ball). Every other motion (get-ups, dives, falling, fallen, limp)
 # owns the head joints: the get-ups are balanced with the head at their own angles, and a
@@ -98,13 +111,29 @@ class MotionEngine:
         self._kick_wait = 0.0      # s a kick has waited for the body to settle
         self._kick_quiet = 0.0     # s of that the torso has been still
         self._getup_lying = 0.0    # s a committed get-up has lain beyond GETUP_ABORT_TILT
+        self._getups_failed = {"front": 0, "back": 0}   # failed attempts since last standing
         self.getups_aborted = 0
         self.dives = 0
 
     def motion(self, name: str) -> KeyframeMotion:
         if name not in self._motions:
-            self._motions[name] = load_motion(name)
+            if name == GETUP_FRONT_MIRRORED:
+                self._motions[name] = mirrored(self.motion("getup_front"), name)
+            else:
+                self._motions[name] = load_motion(name)
         return self._motions[name]
+
+    def _getup(self, name: str) -> KeyframeMotion:
+        """The get-up to play for the safety skill's `name` (getup_front / getup_back): the
+        next way after a failed one (GETUP_FRONT_MIRRORED, GETUP_BACK_OVER)."""
+        side = GETUP_SIDE[name]
+        if self._getups_failed[side] % 2 == 1:
+            name = GETUP_FRONT_MIRRORED if side == "front" else GETUP_BACK_OVER
+        return self.motion(name)
+
+    def _getup_failed_once(self, name: str) -> None:
+        if name in GETUP_SIDE:
+            self._getups_failed[GETUP_SIDE[name]] += 1
 
     def stance(self) -> np.ndarray:
         """The walk engine's standing pose (where every upright motion hands over)."""
@@ -134,7 +163,7 @@ class MotionEngine:
         intended = (playing in ENDS_LYING or playing == "DiveCentre" or self._finished in ENDS_LYING
                     or request.kind == "limp" or request.kind.startswith("dive"))
         decision = self.safety.step(roll, pitch, sensor.gyro, dt,
-                                    getup_running=playing in GETTING_UP,
+                                    getup_running=playing in GETTING_UP or playing == GETUP_BACK_OVER,
                                     intended_fall=intended)
         odo = (0.0, 0.0, 0.0)
         support = "double"
@@ -146,13 +175,13 @@ class MotionEngine:
             stiff = np.zeros(NUM_JOINTS)
             active = decision.state
             if decision.getup is not None:
-                self._start(self.motion(decision.getup), sensor)
+                self._start(self._getup(decision.getup), sensor)
                 targets, stiff = self.player.step(dt)
-                active = decision.getup
+                active = self.player.motion.name
             return self._out(targets, stiff, odo, active, support)
         if decision.getup is not None:   # after an intended fall (dive) the robot gets up too, once asked to move
             if request.kind not in ("dive_left", "dive_right", "limp"):
-                self._start(self.motion(decision.getup), sensor)
+                self._start(self._getup(decision.getup), sensor)
 
         kind = request.kind
         if self.mode == "start":
@@ -187,6 +216,7 @@ class MotionEngine:
             busy = not self.player.done
             if busy and name in GETTING_UP and self._getup_failed(name, roll, pitch, dt):
                 self.getups_aborted += 1
+                self._getup_failed_once(name)
                 self.mode = "safety"    # fallen back: settle and start again
                 self.player = None
                 self.safety.state = "fallen"
@@ -210,6 +240,8 @@ class MotionEngine:
                 targets, stiff = self.player.step(dt)
                 return self._out(targets, stiff, odo, EXIT[name], support)
             if name in ENDS_LYING or (name in GETTING_UP and self.safety.tilt(roll, pitch) > self.safety.p.lying_angle):
+                if name in GETTING_UP or (name == GETUP_BACK_OVER and self.safety.side(roll, pitch) == "back"):
+                    self._getup_failed_once(name)   # still lying (GETUP_BACK_OVER: still on the back)
                 self.mode = "safety"    # lying: the safety skill settles and gets up
                 self.player = None
                 self.safety.state = "fallen"
@@ -224,6 +256,7 @@ class MotionEngine:
                 targets, stiff = self.player.step(dt)
                 return self._out(targets, stiff, odo, "to_stance", support)
             # stance reached: the walk takes over
+            self._getups_failed = {"front": 0, "back": 0}
             self.mode = "walk"
             self.walk.reset()
             self.player = None

@@ -154,3 +154,37 @@ class KeyframePlayer:
             self._angles = f.values.copy()
         else:
             self._stiff = f.values.copy()
+
+
+# joints whose angle changes sign in the left-right mirror image (their axis is along x or z)
+_MIRROR_NEGATED = ("HeadYaw", "ShoulderRoll", "ElbowYaw", "ElbowRoll", "WristYaw", "HipRoll", "AnkleRoll")
+
+
+def _mirror_index() -> tuple[list[int], np.ndarray]:
+    """For each joint, the joint whose value it takes in the mirror image, and the sign."""
+    index = {n: i for i, n in enumerate(JOINT_NAMES)}
+    source, sign = [], np.ones(NUM_JOINTS)
+    for i, name in enumerate(JOINT_NAMES):
+        other = name
+        if name[0] in "LR" and name != "LHipYawPitch":   # LHipYawPitch drives both hips
+            other = ("R" if name[0] == "L" else "L") + name[1:]
+        source.append(index[other])
+        if any(name.endswith(k) for k in _MIRROR_NEGATED):
+            sign[i] = -1.0
+    return source, sign
+
+
+def mirrored(motion: KeyframeMotion, name: str | None = None) -> KeyframeMotion:
+    """The motion's left-right mirror image (the left arm does what the right arm did, roll
+    and yaw angles change sign; stiffness frames swap sides). The Nao's left and right
+    ranges are mirror images to within a degree (AnklePitch): angles are clamped to them."""
+    source, sign = _mirror_index()
+    lower = np.array([j.lower for j in JOINTS])
+    upper = np.array([j.upper for j in JOINTS])
+    frames = []
+    for f in motion.frames:
+        values = f.values[source] * (sign if f.kind == "angles" else 1.0)
+        if f.kind == "angles":
+            values = np.clip(values, lower, upper)
+        frames.append(Frame(f.kind, values, f.duration, f.line))
+    return KeyframeMotion(name or f"{motion.name}_mirrored", tuple(frames))

@@ -75,7 +75,9 @@ class SafetySkill:
                 self.state = "ok"
         if self.state in ("falling", "fallen"):
             self.fall_side = self.side(roll, pitch)
-            if tilt > p.lying_angle:
+            # once lying, a robot propped up between upright and lying (folded forward over its
+            # legs, leaning on another robot) gets up from there too, instead of waiting for ever
+            if tilt > p.lying_angle or (self.state == "fallen" and tilt > p.upright_angle):
                 self.state = "fallen"
                 self._still = self._still + dt if spin < p.settle_rate else 0.0
                 if self._still >= p.settle_time:
@@ -84,8 +86,8 @@ class SafetySkill:
                         ("getup_front" if pitch > 0 else "getup_back"))
                     self.state = "getup"
                     self._still = 0.0
-            elif self.state == "falling" and tilt < p.upright_angle and spin < p.settle_rate:
-                self.state = "ok"                # caught itself after all
+            elif tilt < p.upright_angle and spin < p.settle_rate:
+                self.state = "ok"                # caught itself, or a motion ended upright after all
         if self.state == "ok":
             return _OK       # the usual tick: one shared (frozen) decision, not a new one
         return SafetyDecision(self.state, self.fall_side, getup)

@@ -1,0 +1,149 @@
+"""A get-up that has failed takes another way at the next attempt (robots/motion/engine.py,
+docs/motion.md, Get-ups against another robot): after a failed back get-up the robot tips
+over its legs onto its front (getup_back_over) for the front get-up; after a failed front
+get-up the front get-up is mirrored. The engine is stepped by hand with synthetic sensor
+frames and a body-state stub; one physics trial shows the way out working against a robot
+lying beside."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robots.interface import CONTROL_DT, SensorFrame
+from robots.motion import engine as motion_engine
+from robots.motion.engine import GETUP_BACK_OVER, GETUP_FRONT_MIRRORED, MotionEngine
+from robots.motion.keyframes import load_motion, mirrored
+from robots.motion.request import MotionRequest
+from robots.nao.joints import JOINT_NAMES
+
+STAND = MotionRequest("stand")
+BACK, FRONT = -math.pi / 2, math.radians(80)
+
+
+@dataclass
+class _Body:
+    roll: float = 0.0
+    pitch: float = 0.0
+
+
+def _frame(tick: int, joints) -> SensorFrame:
+    return SensorFrame(tick=tick, sim_time=tick * CONTROL_DT, joint_position=list(joints),
+                       joint_stiffness=[1.0] * 25, gyro=(0.0, 0.0, 0.0), accelerometer=(0.0, 0.0, 9.81),
+                       fsr_left=(0.0,) * 4, fsr_right=(0.0,) * 4)
+
+
+class _Robot:
+    def __init__(self, pitch: float) -> None:
+        self.engine = MotionEngine()
+        self.joints = list(self.engine.stance())
+        self.body = _Body(pitch=pitch)
+        self.tick = 0
+
+    def step(self):
+        out = self.engine.step(STAND, _frame(self.tick, self.joints), self.body, CONTROL_DT)
+        self.tick += 1
+        return out
+
+    def until(self, motion: str, limit_s: float = 3.0):
+        for _ in range(int(limit_s / CONTROL_DT)):
+            out = self.step()
+            if out.active_motion == motion:
+                return out
+        raise AssertionError(f"{motion} not reached within {limit_s} s")
+
+    def fall_back(self, motion: str, lying: float) -> None:
+        """Play `motion` past its committed time sitting up, then fall back to `lying`."""
+        self.body.pitch = 0.0
+        for _ in range(int(motion_engine.GETUP_COMMITTED[motion] / CONTROL_DT) + 5):
+            assert self.step().active_motion == motion
+        self.body.pitch = lying
+        for _ in range(100):
+            if self.step().active_motion != motion:
+                return
+        raise AssertionError(f"{motion} was not given up")
+
+
+def test_the_mirrored_dive_left_is_the_dive_right():
+    left, right = load_motion("DiveLeft"), load_motion("DiveRight")
+    image = mirrored(left)
+    assert [f.kind for f in image.frames] == [f.kind for f in right.frames]
+    for a, b in zip(image.frames, right.frames):
+        np.testing.assert_allclose(a.values, b.values, atol=1e-9)
+        assert a.duration == b.duration
+
+
+def test_the_mirror_swaps_the_arms_and_negates_the_rolls():
+    front = load_motion("getup_front")
+    image = mirrored(front)
+    i = {n: k for k, n in enumerate(JOINT_NAMES)}
+    for a, b in zip(front.frames, image.frames):
+        if a.kind != "angles":
+            continue
+        assert b.values[i["RShoulderPitch"]] == a.values[i["LShoulderPitch"]]
+        assert b.values[i["RShoulderRoll"]] == -a.values[i["LShoulderRoll"]]
+        assert b.values[i["LHipRoll"]] == -a.values[i["RHipRoll"]]
+        assert b.values[i["LHipYawPitch"]] == a.values[i["LHipYawPitch"]]
+    # twice mirrored is the motion again
+    for a, b in zip(front.frames, mirrored(image).frames):
+        np.testing.assert_allclose(a.values, b.values, atol=math.radians(1.0))
+
+
+def test_after_a_failed_back_getup_the_robot_tips_onto_its_front_for_the_front_getup():
+    robot = _Robot(BACK)
+    robot.until("getup_back")
+    robot.fall_back("getup_back", BACK)
+    out = robot.until(GETUP_BACK_OVER, limit_s=2.0)
+    assert out.head_free is False
+    over = robot.engine.motion(GETUP_BACK_OVER).duration
+    robot.body.pitch = FRONT             # it has tipped over onto its front
+    robot.until("getup_front", limit_s=over + 2.0)
+
+
+def test_after_a_failed_front_getup_the_next_one_is_mirrored_then_the_plain_one_again():
+    robot = _Robot(FRONT)
+    robot.until("getup_front")
+    robot.fall_back("getup_front", FRONT)
+    robot.until(GETUP_FRONT_MIRRORED, limit_s=2.0)
+    robot.fall_back(GETUP_FRONT_MIRRORED, FRONT)
+    robot.until("getup_front", limit_s=2.0)
+
+
+def test_a_robot_that_stood_up_starts_with_the_plain_getup_again():
+    robot = _Robot(BACK)
+    robot.until("getup_back")
+    robot.fall_back("getup_back", BACK)
+    robot.until(GETUP_BACK_OVER, limit_s=2.0)
+    robot.body.pitch = 0.0               # up after all: the engine hands over to the walk
+    for _ in range(int(10.0 / CONTROL_DT)):
+        if robot.step().active_motion == "stand":
+            break
+    else:
+        raise AssertionError("never handed over to the walk")
+    robot.body.pitch = BACK              # fallen again, on the back
+    robot.until("getup_back", limit_s=3.0)
+
+
+def test_the_way_over_tips_a_robot_lying_on_its_back_onto_its_front():
+    """Physics at the world's 2.5 ms step, with a second robot lying against it (the getups
+    bench's nao_lying_left case): getup_back_over ends with the robot lying on its front,
+    where the safety skill starts the front get-up."""
+    from match.bench import getups
+    from robots.motion.keyframes import KeyframePlayer
+    from robots.motion.safety import SafetySkill
+    from robots.motion.sim_harness import SimHarness
+    stance = MotionEngine().stance()
+    for yaw in (0.3, 2.0):
+        h = SimHarness(pose=stance, lying="back", yaw=yaw, timestep=getups.WORLD_TIMESTEP,
+                       extra_bodies=getups._add_nao)
+        getups._place_nao(h, "nao_lying_left", "back", yaw, stance)
+        for _ in range(100):
+            h.step_tick(stance, np.zeros(len(stance)))
+        player = KeyframePlayer(MotionEngine().motion(GETUP_BACK_OVER), h.sensor_frame().joint_position,
+                                np.zeros(len(stance)))
+        while not player.done:
+            h.step_tick(*player.step(CONTROL_DT))
+        roll, pitch, _ = h.torso_rpy()
+        assert SafetySkill.side(roll, pitch) == "front", (yaw, math.degrees(pitch))
+        assert h.tilt() > math.radians(40.0), yaw
