@@ -99,8 +99,9 @@ class WalkParameters:
     arm_limp_time: float = 1.5          # s the arms stay limp after a detected collision
     leg_stiffness: float = 1.0
     head_stiffness: float = 0.6
-    # measured slip at full speed (bench: travelled / commanded): forward 0.78, sideways 0.86, turn 0.70
-    odometry_scale: tuple[float, float, float] = (0.78, 0.86, 0.70)
+    # measured slip at full speed (travelled / the support foot's motion: forward over the
+    # motion bench's 22.5 s walk, sideways and turning over 12.5 s each way; docs/motion.md)
+    odometry_scale: tuple[float, float, float] = (0.83, 0.87, 0.755)
 
     def with_set(self, name: str) -> "WalkParameters":
         return replace(self, **PARAMETER_SETS[name])
