@@ -72,7 +72,7 @@ GETUP_SIDE = {"getup_front": "front", GETUP_FRONT_MIRRORED: "front", "getup_back
 # rolled onto its back and sat up by 3.5 s) a successful get-up never leans more than
 # about 64 deg (measured on robots/motion/sim_harness.py, docs/motion.md, Get-ups in
 # matches); a torso back beyond GETUP_ABORT_TILT for GETUP_ABORT_TIME has fallen back, and
-# the safety skill settles and starts the matching get-up again. Played to its end a failed
+# the safety skill settles and starts the next attempt (above). Played to its end a failed
 # back get-up costs 5 s more, so the retry no longer fits the referee's 20 s.
 GETUP_COMMITTED = {"getup_back": 2.5, "getup_front": 3.5, GETUP_FRONT_MIRRORED: 3.5}   # s into the motion
 GETUP_ABORT_TILT = 70.0 * DEG

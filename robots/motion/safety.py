@@ -3,7 +3,9 @@ robot lies on, and ask for the matching get-up once it has settled (docs/motion.
 
 Falling: the torso tilt passes `falling_angle`, or passes `tilt_rate_angle` while still
 tipping faster than `falling_rate`. Fallen side: the sign of the larger of pitch (front /
-back) and roll (left / right). Settled: gyro quiet for `settle_time`.
+back) and roll (left / right). Settled: gyro quiet for `settle_time`. Once judged lying, a
+robot that comes to rest propped up between `upright_angle` and `lying_angle` gets its
+get-up from there too, and one at rest upright is no longer fallen.
 """
 from __future__ import annotations
 

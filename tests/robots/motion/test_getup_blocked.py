@@ -147,3 +147,40 @@ def test_the_way_over_tips_a_robot_lying_on_its_back_onto_its_front():
         roll, pitch, _ = h.torso_rpy()
         assert SafetySkill.side(roll, pitch) == "front", (yaw, math.degrees(pitch))
         assert h.tilt() > math.radians(40.0), yaw
+
+
+def _settle(skill, pitch: float, seconds: float = 1.0):
+    out = []
+    for _ in range(int(seconds / CONTROL_DT)):
+        out.append(skill.step(0.0, pitch, (0.0, 0.0, 0.0), CONTROL_DT))
+    return out
+
+
+def test_a_fallen_robot_propped_up_between_upright_and_lying_gets_its_getup():
+    from robots.motion.safety import SafetySkill
+    skill = SafetySkill()
+    _settle(skill, math.radians(80.0), 0.1)           # lying on the front: fallen
+    assert skill.state == "fallen"
+    decisions = _settle(skill, math.radians(40.0))    # comes to rest folded over its legs
+    assert [d.getup for d in decisions if d.getup] == ["getup_front"]
+    skill = SafetySkill()
+    _settle(skill, -math.radians(80.0), 0.1)
+    decisions = _settle(skill, -math.radians(40.0))   # leaning back on another robot
+    assert [d.getup for d in decisions if d.getup] == ["getup_back"]
+
+
+def test_a_robot_tipping_through_the_band_is_not_fallen_before_it_lies():
+    from robots.motion.safety import SafetySkill
+    skill = SafetySkill()
+    decisions = _settle(skill, math.radians(40.0))    # leaning 40 deg, never lying
+    assert all(d.getup is None for d in decisions)
+    assert skill.state != "fallen"
+
+
+def test_a_fallen_robot_at_rest_upright_is_no_longer_fallen():
+    from robots.motion.safety import SafetySkill
+    skill = SafetySkill()
+    _settle(skill, math.radians(80.0), 0.1)
+    assert skill.state == "fallen"
+    _settle(skill, 0.0, 0.2)
+    assert skill.state == "ok"
