@@ -59,9 +59,10 @@ KICK_MAX_WAIT = 1.0      # s
 # feet (the hips cannot come up over them); on its front it blocks the roll onto the back,
 # which goes over the right shoulder. After a failed back get-up the robot tips over its
 # legs onto its front (`getup_back_over`, no get-up of its own: the front get-up follows,
-# and its roll carries the robot 0.3 m sideways and 0.3 m towards the head, away from the
-# spot where it failed); after a failed front get-up the front get-up is mirrored (the roll
-# goes over the left shoulder). The attempts alternate while they keep failing.
+# and its roll onto the back puts the robot elsewhere for the back part, from lying flat
+# 0.3 m sideways and 0.3 m towards the head); after a failed front get-up the front get-up
+# is mirrored (the roll goes over the left shoulder). The attempts alternate while they
+# keep failing.
 GETUP_FRONT_MIRRORED = "getup_front_mirrored"
 GETUP_BACK_OVER = "getup_back_over"
 GETTING_UP = {"getup_front", "getup_back", GETUP_FRONT_MIRRORED}   # the safety skill stands aside
