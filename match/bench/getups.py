@@ -1,7 +1,7 @@
 """Get-ups from the starting conditions that failed in matches, printed as JSON
 (docs/motion.md, Get-ups in matches).
 
-python -m match.bench getups --json [--trials N] [--cases a,b]
+python -m match.bench getups --json [--trials N] [--cases a,b] [--other-way]
 
 Single robot on a plane (robots/motion/sim_harness.py, the world's 2.5 ms physics step), the
 MotionEngine through the robot's own body-state estimate. Each trial starts lying (placed on
@@ -27,6 +27,10 @@ rule (gamecontroller/referee.py fallen_timeout) and is still standing 1 s later.
   the walk's stance with its motors holding it (no balance), facing the robot, its torso
   0.27 m beside the robot's torso axis (its toes at the robot's arm) or 0.45 m beyond the
   robot's torso at its feet.
+
+`--other-way`: a get-up that has fallen back takes another way at the next attempt
+(`MotionEngine(getup_other_way=True)`, robots/motion/engine.py); by default the same get-up
+runs again, as in a match.
 
 Each trial gives two times from the start: `t_up`, standing in the walk's stance (the bench's
 success); and `t_world_up`, the start of the first 2 s the world no longer counts the robot
@@ -132,7 +136,7 @@ def _place_nao(h: SimHarness, case: str, side: str, yaw: float, stance: np.ndarr
     mujoco.mj_forward(m, d)
 
 
-def trial(case: str, side: str, rng: np.random.Generator) -> dict:
+def trial(case: str, side: str, rng: np.random.Generator, other_way: bool = False) -> dict:
     stance = MotionEngine().stance()
     # the heading matters: the carpet's pyramidal friction cone is not round
     yaw = float(rng.uniform(-math.pi, math.pi))
@@ -144,7 +148,7 @@ def trial(case: str, side: str, rng: np.random.Generator) -> dict:
     pose = stance + rng.normal(0.0, 0.05, len(stance))
     for _ in range(100):
         h.step_tick(pose, np.zeros(len(pose)))     # limp: settle as it fell
-    r = EngineRunner(h)
+    r = EngineRunner(h, MotionEngine(getup_other_way=other_way))
     phase = float(rng.uniform(0.0, SCAN_PERIOD))
     getups, t_up, prev = 0, None, None
     t_world, up_since = None, None
@@ -180,12 +184,12 @@ def trial(case: str, side: str, rng: np.random.Generator) -> dict:
             "aborted": r.engine.getups_aborted, "yaw": yaw}
 
 
-def run(cases: tuple[str, ...], trials: int, seed: int = 1) -> dict:
+def run(cases: tuple[str, ...], trials: int, seed: int = 1, other_way: bool = False) -> dict:
     rng = np.random.default_rng(seed)
-    out: dict = {"getup_trials": trials}
+    out: dict = {"getup_trials": trials, "getup_other_way": other_way}
     for case in cases:
         for side in ("front", "back"):
-            rows = [trial(case, side, rng) for _ in range(trials)]
+            rows = [trial(case, side, rng, other_way) for _ in range(trials)]
             times = [r["t_up"] for r in rows if r["ok"]]
             key = f"getup_{case}_{side}"
             out[f"{key}_success_20s"] = sum(r["ok"] for r in rows) / trials
@@ -204,6 +208,8 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     ap.add_argument("--trials", type=int, default=5, help="trials per case and side (default 5)")
     ap.add_argument("--cases", default=",".join(CASES), help=f"comma-separated, of {', '.join(CASES)}")
+    ap.add_argument("--other-way", action="store_true",
+                    help="a failed get-up takes another way at the next attempt (MotionEngine getup_other_way)")
     args = ap.parse_args(argv)
     cases = tuple(c for c in args.cases.split(",") if c)
     bad = [c for c in cases if c not in CASES]
@@ -212,7 +218,7 @@ def main(argv=None) -> int:
     if args.trials < 1:
         ap.error(f"--trials: {args.trials}; allowed: an integer >= 1")
     t0 = time.time()
-    res = run(cases, args.trials)
+    res = run(cases, args.trials, other_way=args.other_way)
     res["bench_wall_s"] = round(time.time() - t0, 1)
     print_result(res, args.json, 45, digits=4)
     return 0

@@ -62,7 +62,10 @@ KICK_MAX_WAIT = 1.0      # s
 # and its roll onto the back puts the robot elsewhere for the back part, from lying flat
 # 0.3 m sideways and 0.3 m towards the head); after a failed front get-up the front get-up
 # is mirrored (the roll goes over the left shoulder). The attempts alternate while they
-# keep failing.
+# keep failing. Off by default (`MotionEngine(getup_other_way=False)`: the same get-up again):
+# on the harness against a still robot it gets the robot up where the same get-up never
+# does, but in the match stack, where the other robot gets up and leaves, the same get-up
+# again did better (docs/motion.md, Get-ups against another robot).
 GETUP_FRONT_MIRRORED = "getup_front_mirrored"
 GETUP_BACK_OVER = "getup_back_over"
 GETTING_UP = {"getup_front", "getup_back", GETUP_FRONT_MIRRORED}   # the safety skill stands aside
@@ -98,7 +101,9 @@ class BodyLike:
 
 class MotionEngine:
     def __init__(self, walk_params: WalkParameters | None = None,
-                 safety_params: SafetyParameters | None = None, motions: dict[str, KeyframeMotion] | None = None) -> None:
+                 safety_params: SafetyParameters | None = None, motions: dict[str, KeyframeMotion] | None = None,
+                 getup_other_way: bool = False) -> None:
+        self.getup_other_way = getup_other_way   # a failed get-up takes another way next (above)
         self.walk = WalkEngine(walk_params)
         self.safety = SafetySkill(safety_params)
         self._motions = motions or {}
@@ -128,7 +133,7 @@ class MotionEngine:
         """The get-up to play for the safety skill's `name` (getup_front / getup_back): the
         next way after a failed one (GETUP_FRONT_MIRRORED, GETUP_BACK_OVER)."""
         side = GETUP_SIDE[name]
-        if self._getups_failed[side] % 2 == 1:
+        if self.getup_other_way and self._getups_failed[side] % 2 == 1:
             name = GETUP_FRONT_MIRRORED if side == "front" else GETUP_BACK_OVER
         return self.motion(name)
 
@@ -241,8 +246,8 @@ class MotionEngine:
                 targets, stiff = self.player.step(dt)
                 return self._out(targets, stiff, odo, EXIT[name], support)
             if name in ENDS_LYING or (name in GETTING_UP and self.safety.tilt(roll, pitch) > self.safety.p.lying_angle):
-                if name in GETTING_UP or (name == GETUP_BACK_OVER and self.safety.side(roll, pitch) == "back"):
-                    self._getup_failed_once(name)   # still lying (GETUP_BACK_OVER: still on the back)
+                if name in GETTING_UP or (name == GETUP_BACK_OVER and self.safety.side(roll, pitch) != "front"):
+                    self._getup_failed_once(name)   # still lying (GETUP_BACK_OVER: not on the front)
                 self.mode = "safety"    # lying: the safety skill settles and gets up
                 self.player = None
                 self.safety.state = "fallen"

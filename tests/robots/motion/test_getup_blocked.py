@@ -35,8 +35,8 @@ def _frame(tick: int, joints) -> SensorFrame:
 
 
 class _Robot:
-    def __init__(self, pitch: float) -> None:
-        self.engine = MotionEngine()
+    def __init__(self, pitch: float, other_way: bool = True) -> None:
+        self.engine = MotionEngine(getup_other_way=other_way)
         self.joints = list(self.engine.stance())
         self.body = _Body(pitch=pitch)
         self.tick = 0
@@ -99,6 +99,27 @@ def test_after_a_failed_back_getup_the_robot_tips_onto_its_front_for_the_front_g
     over = robot.engine.motion(GETUP_BACK_OVER).duration
     robot.body.pitch = FRONT             # it has tipped over onto its front
     robot.until("getup_front", limit_s=over + 2.0)
+
+
+def test_by_default_a_failed_getup_is_followed_by_the_same_one():
+    robot = _Robot(BACK, other_way=False)
+    robot.until("getup_back")
+    robot.fall_back("getup_back", BACK)
+    robot.until("getup_back", limit_s=2.0)
+    robot = _Robot(FRONT, other_way=False)
+    robot.until("getup_front")
+    robot.fall_back("getup_front", FRONT)
+    robot.until("getup_front", limit_s=2.0)
+
+
+def test_the_way_over_that_ends_on_a_side_counts_as_failed():
+    robot = _Robot(BACK)
+    robot.until("getup_back")
+    robot.fall_back("getup_back", BACK)
+    robot.until(GETUP_BACK_OVER, limit_s=2.0)
+    robot.body.roll, robot.body.pitch = math.radians(85.0), -math.radians(10.0)   # on its side
+    over = robot.engine.motion(GETUP_BACK_OVER).duration
+    robot.until("getup_back", limit_s=over + 2.0)    # the plain back get-up, not the way over again
 
 
 def test_after_a_failed_front_getup_the_next_one_is_mirrored_then_the_plain_one_again():

@@ -76,9 +76,8 @@ def test_a_getup_that_falls_back_is_given_up_and_started_again():
         assert ticks < 100
     assert ticks == round(motion_engine.GETUP_ABORT_TIME / CONTROL_DT) - 1
     assert robot.engine.getups_aborted == 1
-    # settles lying and starts the next attempt (the way over the front, test_getup_blocked.py),
-    # long before the failed one would have ended
-    robot.until(motion_engine.GETUP_BACK_OVER, limit_s=2.0)
+    # settles lying and starts the back get-up again, long before the failed one would have ended
+    robot.until("getup_back", limit_s=2.0)
     assert robot.engine.player.elapsed < 0.05
 
 
