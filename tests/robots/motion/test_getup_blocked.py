@@ -7,42 +7,32 @@ lying beside."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-from robots.interface import CONTROL_DT, SensorFrame
+from robots.interface import CONTROL_DT
 from robots.motion import engine as motion_engine
 from robots.motion.engine import GETUP_BACK_OVER, GETUP_FRONT_MIRRORED, MotionEngine
 from robots.motion.keyframes import load_motion, mirrored
 from robots.motion.request import MotionRequest
+from tests.helpers.motion_rig import RigBody, rig_frame
 from robots.nao.joints import JOINT_NAMES
 
 STAND = MotionRequest("stand")
 BACK, FRONT = -math.pi / 2, math.radians(80)
 
 
-@dataclass
-class _Body:
-    roll: float = 0.0
-    pitch: float = 0.0
-
-
-def _frame(tick: int, joints) -> SensorFrame:
-    return SensorFrame(tick=tick, sim_time=tick * CONTROL_DT, joint_position=list(joints),
-                       joint_stiffness=[1.0] * 25, gyro=(0.0, 0.0, 0.0), accelerometer=(0.0, 0.0, 9.81),
-                       fsr_left=(0.0,) * 4, fsr_right=(0.0,) * 4)
 
 
 class _Robot:
     def __init__(self, pitch: float, other_way: bool = True) -> None:
         self.engine = MotionEngine(getup_other_way=other_way)
         self.joints = list(self.engine.stance())
-        self.body = _Body(pitch=pitch)
+        self.body = RigBody(pitch=pitch)
         self.tick = 0
 
     def step(self):
-        out = self.engine.step(STAND, _frame(self.tick, self.joints), self.body, CONTROL_DT)
+        out = self.engine.step(STAND, rig_frame(self.tick, self.joints), self.body, CONTROL_DT)
         self.tick += 1
         return out
 

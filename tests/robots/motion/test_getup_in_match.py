@@ -6,26 +6,16 @@ stepped by hand, tick by tick."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-from robots.interface import CONTROL_DT, SensorFrame
+from robots.interface import CONTROL_DT
 from robots.motion import engine as motion_engine
 from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
+from tests.helpers.motion_rig import RigBody, rig_frame
 
 STAND = MotionRequest("stand")
 
 
-@dataclass
-class _Body:
-    roll: float = 0.0
-    pitch: float = 0.0
-
-
-def _frame(tick: int, joints) -> SensorFrame:
-    return SensorFrame(tick=tick, sim_time=tick * CONTROL_DT, joint_position=list(joints),
-                       joint_stiffness=[1.0] * 25, gyro=(0.0, 0.0, 0.0), accelerometer=(0.0, 0.0, 9.81),
-                       fsr_left=(0.0,) * 4, fsr_right=(0.0,) * 4)
 
 
 class _LyingRobot:
@@ -34,11 +24,11 @@ class _LyingRobot:
     def __init__(self) -> None:
         self.engine = MotionEngine()
         self.joints = list(self.engine.stance())
-        self.body = _Body(pitch=-math.pi / 2)
+        self.body = RigBody(pitch=-math.pi / 2)
         self.tick = 0
 
     def step(self, request: MotionRequest = STAND):
-        out = self.engine.step(request, _frame(self.tick, self.joints), self.body, CONTROL_DT)
+        out = self.engine.step(request, rig_frame(self.tick, self.joints), self.body, CONTROL_DT)
         self.tick += 1
         return out
 
@@ -57,7 +47,7 @@ def test_a_getup_owns_the_head_and_the_walk_leaves_it_to_the_behaviour():
     assert out.head_free is False
     walking = MotionEngine()
     stance = walking.stance()
-    outs = [walking.step(MotionRequest("walk", walk=(0.1, 0.0, 0.0)), _frame(k, stance), _Body(), CONTROL_DT)
+    outs = [walking.step(MotionRequest("walk", walk=(0.1, 0.0, 0.0)), rig_frame(k, stance), RigBody(), CONTROL_DT)
             for k in range(200)]
     assert outs[-1].active_motion == "walk" and outs[-1].head_free is True
 
