@@ -27,7 +27,7 @@ TARGETS = {                     # figure: (limit, "min" | "max", issue wording)
     "falls_per_robot_minute": (0.3, "max_excl", "under 0.3 falls per robot-minute"),
     "penalized_share": (0.10, "max_excl", "under 10 % of robot time penalized"),
     "goalie_forbidden_penalties": (0, "max", "goalie never off the field or illegally placed"),
-    "incomplete_matches": (0, "max", "no match crashes"),
+    "unfinished_matches": (0, "max", "every match played to FINISHED (no crash, none stopped)"),
 }
 
 
@@ -52,7 +52,7 @@ def match_row(summary: dict, stages: dict | None) -> dict:
     goalie_pens = [p for p in summary.get("penalties", [])
                    if p.get("number") == GOALIE_NUMBER and p.get("penalty") in GOALIE_FORBIDDEN]
     row = {"match": summary.get("match_id"), "score": summary.get("score"),
-           "complete": bool(summary.get("complete")),
+           "finished": summary.get("gc_state") == "FINISHED" and bool(summary.get("complete")),
            "goals": len(goals), "own_goals": sum(1 for g in goals if g.get("own_goal")),
            "penalties": [p.get("penalty") for p in summary.get("penalties", [])],
            "goalie_forbidden_penalties": len(goalie_pens),
@@ -80,7 +80,10 @@ def _call_figures(rows: list[dict]) -> dict:
     return out
 
 
-def aggregate(rows: list[dict]) -> dict:
+def aggregate(all_rows: list[dict]) -> dict:
+    """The figures over the finished matches (a match stopped or crashed before FINISHED
+    counts only as unfinished), and each target's verdict."""
+    rows = [r for r in all_rows if r["finished"]]
     teams = [t for r in rows for t in r["teams"]]
     goals = sum(r["goals"] for r in rows)
     own = sum(r["own_goals"] for r in rows)
@@ -93,7 +96,7 @@ def aggregate(rows: list[dict]) -> dict:
         "falls_per_robot_minute": round(statistics.fmean(t["falls_per_robot_minute"] or 0.0 for t in teams), 3) if teams else 0.0,
         "penalized_share": round(statistics.fmean(t["penalized_share"] or 0.0 for t in teams), 4) if teams else 0.0,
         "goalie_forbidden_penalties": sum(r["goalie_forbidden_penalties"] for r in rows),
-        "incomplete_matches": sum(1 for r in rows if not r["complete"]),
+        "unfinished_matches": sum(1 for r in all_rows if not r["finished"]),
         "dives": sum(t["dives"] or 0 for t in teams), "saves": sum(t["saves"] or 0 for t in teams),
         "false_dives": sum(t["false_dives"] or 0 for t in teams),
     }
@@ -119,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
     for r in rows:
         teams = "; ".join(f"t{t['team']} falls/min {t['falls_per_robot_minute']:.2f} pen {100 * t['penalized_share']:.1f} % "
                           f"2 strikers {100 * t['multi_striker_share']:.1f} %" for t in r["teams"])
+        if not r["finished"]:
+            print(f"{r['match']}: not finished (left out of the figures)")
+            continue
         print(f"{r['match']}: {r['score'][0]}:{r['score'][1]}, own goals {r['own_goals']}; {teams}")
     for key, v in result["targets"].items():
         print(f"{'ok  ' if v['ok'] else 'MISS'} {v['target']}: {v['value']}")

@@ -5,7 +5,8 @@ from match.sweep import team_check
 
 
 def _summary(match_id, goals, own, multi, falls=0.1, pen=0.0, complete=True, penalties=()):
-    return {"match_id": match_id, "score": [goals, 0], "complete": complete,
+    return {"match_id": match_id, "score": [goals, 0], "complete": True,
+            "gc_state": "FINISHED" if complete else "READY",
             "goals": [{"team": 0, "own_goal": i < own} for i in range(goals)],
             "penalties": [{"team": 0, "number": n, "penalty": kind} for n, kind in penalties],
             "behaviour": [{"team": t, "falls_per_robot_minute": falls, "penalized_share": pen,
@@ -34,11 +35,21 @@ def test_every_target_holds_on_good_matches(tmp_path, capsys):
 def test_each_target_can_fail(tmp_path):
     rows = [team_check.match_row(s, None) for s in (
         _summary("a", 1, 1, 0.06, falls=0.35, pen=0.12, penalties=[(1, "LEAVING_THE_FIELD"), (2, "PLAYER_PUSHING")]),
-        _summary("b", 0, 0, 0.0, falls=0.35, pen=0.12, complete=False))]
+        _summary("b", 0, 0, 0.0, falls=0.35, pen=0.12, complete=False),
+        _summary("c", 0, 0, 0.0, falls=0.35, pen=0.12))]
     verdicts = team_check.aggregate(rows)["targets"]
     assert not any(v["ok"] for v in verdicts.values())
     assert verdicts["goals_per_match"]["value"] == 0.5 and verdicts["own_goal_share"]["value"] == 1.0
     assert verdicts["goalie_forbidden_penalties"]["value"] == 1       # the field player's push does not count
+
+
+def test_an_unfinished_match_is_left_out_of_the_figures():
+    rows = [team_check.match_row(s, None) for s in (_summary("a", 2, 0, 0.0), _summary("stopped", 0, 0, 0.3, complete=False))]
+    out = team_check.aggregate(rows)
+    assert out["figures"]["matches"] == 1 and out["figures"]["goals_per_match"] == 2.0
+    assert out["figures"]["multi_striker_share_max"] == 0.0
+    assert out["targets"]["unfinished_matches"] == {"value": 1, "limit": 0, "ok": False,
+                                                    "target": team_check.TARGETS["unfinished_matches"][2]}
 
 
 def test_stage_times_beside_a_summary_give_the_field_players_call(tmp_path):
