@@ -14,34 +14,17 @@ from robots.interface import CONTROL_DT
 from robots.motion import engine as motion_engine
 from robots.motion.engine import GETUP_BACK_OVER, GETUP_FRONT_MIRRORED, MotionEngine
 from robots.motion.keyframes import load_motion, mirrored
-from robots.motion.request import MotionRequest
-from tests.helpers.motion_rig import RigBody, rig_frame
+from tests.helpers.motion_rig import RigRobot
 from robots.nao.joints import JOINT_NAMES
 
-STAND = MotionRequest("stand")
 BACK, FRONT = -math.pi / 2, math.radians(80)
 
 
 
 
-class _Robot:
+class _Robot(RigRobot):
     def __init__(self, pitch: float, other_way: bool = True) -> None:
-        self.engine = MotionEngine(getup_other_way=other_way)
-        self.joints = list(self.engine.stance())
-        self.body = RigBody(pitch=pitch)
-        self.tick = 0
-
-    def step(self):
-        out = self.engine.step(STAND, rig_frame(self.tick, self.joints), self.body, CONTROL_DT)
-        self.tick += 1
-        return out
-
-    def until(self, motion: str, limit_s: float = 3.0):
-        for _ in range(int(limit_s / CONTROL_DT)):
-            out = self.step()
-            if out.active_motion == motion:
-                return out
-        raise AssertionError(f"{motion} not reached within {limit_s} s")
+        super().__init__(MotionEngine(getup_other_way=other_way), pitch)
 
     def fall_back(self, motion: str, lying: float) -> None:
         """Play `motion` past its committed time sitting up, then fall back to `lying`."""

@@ -11,33 +11,18 @@ from robots.interface import CONTROL_DT
 from robots.motion import engine as motion_engine
 from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
-from tests.helpers.motion_rig import RigBody, rig_frame
+from tests.helpers.motion_rig import RigBody, RigRobot, rig_frame
 
 STAND = MotionRequest("stand")
 
 
 
 
-class _LyingRobot:
+class _LyingRobot(RigRobot):
     """An engine whose body lies on its back (pitch -90 deg) until told otherwise."""
 
     def __init__(self) -> None:
-        self.engine = MotionEngine()
-        self.joints = list(self.engine.stance())
-        self.body = RigBody(pitch=-math.pi / 2)
-        self.tick = 0
-
-    def step(self, request: MotionRequest = STAND):
-        out = self.engine.step(request, rig_frame(self.tick, self.joints), self.body, CONTROL_DT)
-        self.tick += 1
-        return out
-
-    def until(self, motion: str, limit_s: float = 3.0):
-        for _ in range(int(limit_s / CONTROL_DT)):
-            out = self.step()
-            if out.active_motion == motion:
-                return out
-        raise AssertionError(f"{motion} not reached within {limit_s} s")
+        super().__init__(MotionEngine(), -math.pi / 2)
 
 
 def test_a_getup_owns_the_head_and_the_walk_leaves_it_to_the_behaviour():
