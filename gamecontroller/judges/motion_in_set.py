@@ -1,6 +1,8 @@
 """Motion in SET: a robot that moves from where it stood when SET began is penalized in
-place and put back. On the first tick of a kick-off's SET the kick-off positions are
-judged (kick_off_position.py)."""
+place and put back. A fallen robot getting up is not walking (as in STANDBY,
+motion_in_standby.py): while it is down its reference pose follows it, and what counts is
+how far it moves once it stands. On the first tick of a kick-off's SET the kick-off
+positions are judged (kick_off_position.py)."""
 from __future__ import annotations
 
 import math
@@ -21,6 +23,9 @@ def judge(ref: Referee, robots: dict[str, RobotView]) -> None:
     for key, robot in robots.items():
         track = ref.track(key)
         if track.set_pose is None:
+            track.set_pose = robot.pose_field
+            continue
+        if robot.fallen:
             track.set_pose = robot.pose_field
             continue
         if ref.penalized(key):

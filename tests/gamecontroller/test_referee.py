@@ -257,6 +257,22 @@ def test_motion_in_set_is_penalized_in_place_and_moved_back():
     assert m.robots["1/2"].pose[:2] == pytest.approx((2.0, -1.0))   # put back, not removed
 
 
+def test_a_robot_getting_up_in_set_is_not_moving_in_set():
+    """A check match: the goalie fell in READY and its get-up in SET moved its torso 0.10 m."""
+    m = two_teams(ScriptedMatch())
+    m.run_until(lambda: m.game.state == State.SET)
+    m.tick()
+    m.robots["0/1"].fallen = True
+    m.robots["0/1"].pose = (-4.1, 0.1, 0.0)        # the get-up shifts it 0.22 m
+    m.tick()
+    m.robots["0/1"].fallen = False
+    m.tick()
+    assert m.game.teams[0].player(1).penalty == Penalty.NONE
+    m.robots["0/1"].pose = (-3.9, 0.1, 0.0)        # then it walks: 0.2 m from where it stood up
+    m.tick()
+    assert m.game.teams[0].player(1).penalty == Penalty.ILLEGAL_MOTION_IN_SET
+
+
 def test_illegal_kick_off_position_at_set():
     m = two_teams(ScriptedMatch())
     m.robots["1/3"].pose = (-0.5, 2.0, 0.0)        # away robot in the home half
