@@ -56,6 +56,7 @@ from match.world.truth import is_fallen
 from robots.nao import kinematics as kin
 from robots.nao.joints import JOINT_NAMES
 from robots.nao.model import nao_spec
+from match.bench.cli_args import at_least_one, comma_choices
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025        # s, the world's physics step (docs/architecture.md, Time)
@@ -211,12 +212,8 @@ def main(argv=None) -> int:
     ap.add_argument("--other-way", action="store_true",
                     help="a failed get-up takes another way at the next attempt (MotionEngine getup_other_way)")
     args = ap.parse_args(argv)
-    cases = tuple(c for c in args.cases.split(",") if c)
-    bad = [c for c in cases if c not in CASES]
-    if bad:
-        ap.error(f"--cases: {bad[0]!r}; allowed: {', '.join(CASES)}")
-    if args.trials < 1:
-        ap.error(f"--trials: {args.trials}; allowed: an integer >= 1")
+    cases = comma_choices(ap, "--cases", args.cases, CASES)
+    at_least_one(ap, "--trials", args.trials)
     t0 = time.time()
     res = run(cases, args.trials, other_way=args.other_way)
     res["bench_wall_s"] = round(time.time() - t0, 1)

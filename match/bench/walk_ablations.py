@@ -41,6 +41,7 @@ from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness
 from robots.motion.walk_engine import WalkParameters
+from match.bench.cli_args import at_least_one, comma_choices
 from match.bench.output import print_result
 
 DT = CONTROL_DT
@@ -301,12 +302,8 @@ def main(argv=None) -> int:
     ap.add_argument("--trials", type=int, default=4, help="trials per variant (default 4)")
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args(argv)
-    only = tuple(e for e in args.only.split(",") if e)
-    bad = [e for e in only if e not in ENTRIES]
-    if bad:
-        ap.error(f"--only: {bad[0]!r}; allowed: {', '.join(ENTRIES)}")
-    if args.trials < 1:
-        ap.error(f"--trials: {args.trials}; allowed: an integer >= 1")
+    only = comma_choices(ap, "--only", args.only, ENTRIES)
+    at_least_one(ap, "--trials", args.trials)
     rng = np.random.default_rng(args.seed)
     fns = {"accel": accel, "residual": residual, "arms": arms, "gyro": gyro, "rock": rock, "knee": knee}
     res: dict = {"trials": args.trials}
