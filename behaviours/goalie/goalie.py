@@ -14,7 +14,7 @@ import math
 from behaviours.goalie import transition as tr
 from behaviours.goalie.cover_goal import WalkPlan, cover_goal, get_goal_cover_pos, my_dist_to_cover_point
 from behaviours.goalie.dive import DiveSequence, choose_dive, dive_check
-from behaviours.goalie.intercept import intercept, should_be_aggressive, should_clear
+from behaviours.goalie.intercept import GOALIE_STRIKER, intercept, should_be_aggressive, should_clear
 from behaviours.goalie.params import GoalieParams
 from behaviours.goalie.return_origin import my_distance_to_goal, return_heading, return_origin
 from behaviours.goalie.situation import Situation, situation
@@ -22,6 +22,7 @@ from behaviours.goalie.ball_memory import BallMemory
 from behaviours.head_action import LOCALISE, LOCALISE_WINDOW, HeadActionMeter, HeadActionParams
 from behaviours.skills import head as head_skills
 from behaviours.skills.geometry import wrap_angle
+from behaviours.skills.kick_hold import KickHold
 from behaviours.skills.lost_scan import lost_scan_skill
 from behaviours.skills.walk import walk_to_point
 from behaviours.zones import is_ball_on_our_side
@@ -67,6 +68,7 @@ class Goalie:
         self.state = tr.RETURN_ORIGIN
         self.head_meter = HeadActionMeter(head_action_params(params))
         self.ball_memory = BallMemory()     # 5.8 step 3: the window does not age the own ball
+        self.kick_hold = KickHold(max_kick_heading_team=GOALIE_STRIKER.max_kick_heading_team)
         self._ball_age: float | None = None
         self._ball_seen_since: float | None = None   # the own ball seen without a break since
         self.dive: DiveSequence | None = None
@@ -270,7 +272,7 @@ class Goalie:
         if state == tr.ANTICIPATE:
             return anticipate(), head, "squat"
         if state == tr.INTERCEPT:
-            action = intercept(board, sit, p, dims)
+            action = intercept(board, sit, p, dims, self.kick_hold)
             return action.motion, head, action.sub_state
         return STAND, head, "stand"
 

@@ -14,6 +14,7 @@ from behaviours import zones
 from behaviours.goalie.params import GoalieParams
 from behaviours.goalie.situation import Situation
 from behaviours.skills.kick_guard import forward_target, push_safe, refused_kick_params
+from behaviours.skills.kick_hold import KickHold
 from behaviours.skills.search import search_for_ball
 from behaviours.skills.striker import STRIKER, StrikerAction, striker
 from field.presets import FieldDims
@@ -147,16 +148,21 @@ def clear_target(ball_team: tuple[float, float], dims: FieldDims, params: Goalie
     return (x, y)
 
 
-def intercept(board: Blackboard, sit: Situation, params: GoalieParams, dims: FieldDims) -> StrikerAction:
+def intercept(board: Blackboard, sit: Situation, params: GoalieParams, dims: FieldDims,
+              hold: KickHold | None = None) -> StrikerAction:
     """The Striker skill with the goalie's exceptions; without its own sight of the ball
-    the goalie searches for it (towards the team ball: 5.4.1 step 2)."""
+    the goalie searches for it (towards the team ball: 5.4.1 step 2). `hold`: the goalie's
+    KickHold (behaviours/skills/kick_hold.py), which keeps a kick asked for until it runs."""
     if not sit.my_ball_seen or sit.ball_team is None:
         return StrikerAction(search_for_ball(board, sit.ball_team), "search")
     target = forward_target(sit.ball_team, clear_target(sit.ball_team, dims, params))
     action = striker(board, target, GOALIE_STRIKER)
     pose = board.estimate.pose
-    if action.sub_state == "kick" and not push_safe(pose.pose_team, pose.std[2], sit.ball_team, lost=pose.is_lost):
+    safe = push_safe(pose.pose_team, pose.std[2], sit.ball_team, lost=pose.is_lost)
+    if action.sub_state == "kick" and not safe:
         # the own-goal guard (behaviours/skills/kick_guard.py): its heading, widened by its
         # uncertainty, could send the clearance back: line up instead
         action = striker(board, target, refused_kick_params(GOALIE_STRIKER))
+    if hold is not None:
+        action = hold.apply(board, action, target, allowed=safe)
     return action

@@ -39,10 +39,14 @@ class StrikerParams:
     behind_margin: float = 0.10           # m: the robot counts as behind the ball beyond this
     align_distance: float = 0.15          # m from the approach point: start aligning
     align_heading: float = 0.35           # rad of heading error: start aligning
-    kick_x: float = 0.16                  # m, ball ahead of the feet for the kick (motion bench)
-    kick_x_tolerance: float = 0.05        # m
+    # the kick window 0.165-0.235 m ahead: the kick drives the ball at 1.85-2.0 m/s from 0.15
+    # to 0.22 m and only taps it (0.2-0.35 m/s) from 0.10-0.14 m, where the foot already
+    # touches it (robots/motion kick, in the world; left foot, ball 5 cm out); the robot
+    # still steps in by 3-5 cm while the walk stops before the kick
+    kick_x: float = 0.20                  # m, ball ahead of the feet for the kick
+    kick_x_tolerance: float = 0.035       # m
     kick_y: float = 0.05                  # m, ball beside the robot's centre line, on the kicking foot
-    kick_y_tolerance: float = 0.04        # m
+    kick_y_tolerance: float = 0.05        # m
     kick_heading_tolerance: float = 0.25  # rad between the robot's heading and ball -> target
     align_gain: float = 1.2               # (m/s) per m of ball offset while aligning
     max_kick_heading_team: float = math.pi  # rad; the goalie: below pi/2 (never towards the own goal)

@@ -90,6 +90,10 @@ class LocalisationParams:
     quality_gate: float = 2.5           # sigmas: a feature is explained within this
     lost_quality: float = 0.6
     inject_quality: float = 0.45        # new particles only below this (a dip is not kidnapping)
+    lost_share_alpha: float = 0.02      # smoothing of the lost flag: ~1.7 s of frames
+    inject_lost_share: float = 0.5      # ... or when lost this much of the time with the slow
+                                        # quality under lost_quality (a kidnap whose wrong
+                                        # pose explains lines by chance, 0.5-0.6)
     confirm_quality: float = 0.75       # a pose counts as confirmed only this well explained ...
     confirm_cluster_weight: float = 0.6  # ... and this clearly the main cluster
     jump_distance: float = 0.7          # m: an estimate that jumps this far is unconfirmed
@@ -146,6 +150,7 @@ class Localisation:
         self._w_fast = None
         self.quality = 0.0
         self.slow_quality = 0.0
+        self.lost_share = 0.0
         self._confirmed = 0
         self._own_half_prior = False
         self._anchor: SideAnchor | None = None
@@ -209,6 +214,7 @@ class Localisation:
         self.p[:, 1] = self.rng.uniform(-hw - m, hw + m, n)
         self.p[:, 2] = self.rng.uniform(-np.pi, np.pi, n)
         self.quality = self.slow_quality = 0.0
+        self.lost_share = 0.0
         self._anchor = None
 
     def reset_own_half(self) -> None:
@@ -226,6 +232,7 @@ class Localisation:
         self._set_particles(base + self.rng.normal(0, 1, (n, 3)) * np.array([std_xy, std_xy, std_theta]))
         self.p[:, 2] = wrap_angle(self.p[:, 2])
         self.quality = self.slow_quality = 0.5
+        self.lost_share = 0.0
         self._confirmed = prm.confirm_frames  # a pose given by the rules is trusted
         # ... and so is the side it gives: one known pose is a sure pose, whose mirror
         # particles avoid (without it, a robot whose first frames explain little got
@@ -402,6 +409,7 @@ class Localisation:
         previous = self._estimate.pose_team
         self._estimate = self._compute_estimate(rot)
         if obs.count:
+            self.lost_share += prm.lost_share_alpha * (self._estimate.is_lost - self.lost_share)
             x, y, th = self._estimate.pose_team
             jumped = (math.dist((x, y), previous[:2]) > prm.jump_distance
                       or abs(math.remainder(th - previous[2], 2 * math.pi)) > prm.jump_angle)
@@ -471,7 +479,8 @@ class Localisation:
         target = self._target_particles()
         ess = 1.0 / float(self.w @ self.w)
         inject = 0.0
-        if self.slow_quality < prm.inject_quality:
+        if self.slow_quality < prm.inject_quality or (
+                self.lost_share > prm.inject_lost_share and self.slow_quality < prm.lost_quality):
             # Only a robot whose estimate has not explained what it sees for a while gets
             # new particles: injecting on every dip would seed wrong (mirrored) poses.
             inject = prm.inject_max_fraction * 0.5

@@ -251,3 +251,38 @@ def test_intercept_no_clearance_when_the_heading_is_too_uncertain():
     assert with_std(0.02).motion.kind == "kick"
     action = with_std(0.10)
     assert action.motion.kind != "kick" and action.sub_state != "kick"
+
+
+def _lined_up_behind(ball, rel):
+    """A goalie pose that sees `ball` (team frame) at `rel` while facing its clearance."""
+    import math
+    from behaviours.skills.kick_guard import forward_target
+    target = forward_target(ball, clear_target(ball, DIMS, P))
+    h = math.atan2(target[1] - ball[1], target[0] - ball[0])
+    c, s = math.cos(h), math.sin(h)
+    return (ball[0] - c * rel[0] + s * rel[1], ball[1] - s * rel[0] - c * rel[1], h)
+
+
+def _ball_at(pose, rel):
+    import math
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return (pose[0] + c * rel[0] - s * rel[1], pose[1] + s * rel[0] + c * rel[1])
+
+
+def test_intercept_holds_a_kick_asked_for_while_the_ball_stays_in_reach():
+    from behaviours.skills.kick_hold import KickHold
+    ball = (GOAL_X + 0.55, 0.2)
+    pose = _lined_up_behind(ball, (0.20, 0.05))
+    hold = KickHold()
+    b = board(pose=pose, ball=ball)
+    first = intercept(b, situation(b, P, DIMS), P, DIMS, hold)
+    assert (first.sub_state, first.motion.kick_foot) == ("kick", "left")
+    # the walk's last steps: the ball now 0.235 m ahead and 0.10 m out, past the window's
+    # edge, where the kick still drives it: held; a goalie without the request aligns
+    edge = board(pose=pose, ball=_ball_at(pose, (0.235, 0.10)), now=10.03)
+    assert intercept(edge, situation(edge, P, DIMS), P, DIMS, hold).motion.kind == "kick"
+    fresh = intercept(edge, situation(edge, P, DIMS), P, DIMS, KickHold())
+    assert fresh.sub_state == "align" and fresh.motion.kind == "walk"
+    # out of reach: given up
+    far = board(pose=pose, ball=_ball_at(pose, (0.32, 0.05)), now=10.06)
+    assert intercept(far, situation(far, P, DIMS), P, DIMS, hold).motion.kind != "kick"

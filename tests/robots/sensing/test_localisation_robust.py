@@ -170,3 +170,19 @@ def test_corner_directions_localise_from_the_own_half():
 def test_bad_particle_counts_are_rejected_naming_the_field():
     with pytest.raises(ValueError, match="particles_tracking: 400"):
         LocalisationParams(particles_tracking=400)
+
+
+@pytest.mark.parametrize("lost_share, recovers", [(0.8, True), (0.0, False)])
+def test_a_robot_lost_most_of_the_time_gets_new_particles_although_lines_half_fit(lost_share, recovers):
+    """A goalie carried to the centre circle: in the world its old pose still explained
+    0.5-0.6 of what it saw (lines fit by chance), above `inject_quality`, and it kept that
+    pose for 30 s (scenarios/goalie/lostscan_kidnapped.toml, seed 2). Being lost most of
+    the time with the slow quality under `lost_quality` also injects new particles. Here
+    the slow quality is pinned at 0.55 each frame, so only that second trigger can fire."""
+    rng = np.random.default_rng(3)
+    loc = Localisation(DIMS, np.random.default_rng(4), initial_poses=[(-4.25, 0.0, 0.0)])
+    truth = (-0.8, 0.0, math.pi / 2)
+    for k in range(90):
+        loc.slow_quality, loc.lost_share = 0.55, lost_share
+        est = loc.update(visible_ground_percepts(FEATURES, truth, 1.2 * math.sin(2 * math.pi * k / 90), rng))
+    assert (math.dist(est.pose_team[:2], truth[:2]) < 0.3) == recovers
