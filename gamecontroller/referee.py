@@ -58,6 +58,10 @@ class RefereeParams:
     still_speed: float = 0.05              # m/s below which a robot stands still
     place_for_second_half: bool = True     # the teams' hands at half-time: each robot on the
                                            # mirror of its first-half starting spot
+    shot_deceleration: float = 0.4         # m/s^2: how far a ball still rolls (the carpet's
+                                           # default, field/pitch.py), to tell a shot on target
+    deflection_window: float = 3.0         # s: a goal this soon after a defender deflected a
+                                           # shot on target is the shooter's, not an own goal
 
 
 @dataclass
@@ -94,6 +98,8 @@ class Referee:
         self.tracks: dict[str, RobotTrack] = {}
         self.prev_ball: tuple[float, float, float] | None = None
         self.last_touch: str | None = None
+        self.prev_ball_velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self.deflected_at: float | None = None   # when the last toucher deflected a shot on target
         self.set_play_ball: tuple[float, float] | None = None
         self.contact_since: dict[tuple[str, str], float] = {}
         self.still_since: float | None = None         # READY: since when all stand still
@@ -139,6 +145,7 @@ class Referee:
         if not self.game.clock_paused:
             self._judge(view, robots)
         self.prev_ball = view.ball_position
+        self.prev_ball_velocity = view.ball_velocity
         self._after_actions()
         decision = RefereeDecision(
             tick=view.tick, packet=self._packet_due(), penalties=self._penalties,
@@ -297,7 +304,7 @@ class Referee:
         if view.ball_contacts:
             self._world_reports_touches = True
         if active:
-            self.last_touch = active[0]
+            self._touched(active[0])
             return
         if self._world_reports_touches:
             return   # the world's contact list is the truth; no guessing from distance
@@ -310,7 +317,40 @@ class Referee:
             if d <= best_d:
                 best, best_d = key, d
         if best is not None:
-            self.last_touch = best
+            self._touched(best)
+
+    def _touched(self, key: str) -> None:
+        """`key` touches the ball. A defender's touch of a shot that was going into its own
+        goal (the ball before this tick on target, rolling far enough) is a deflection, and
+        so is a second defender's of the still-on-target deflected ball: a goal soon after
+        is not an own goal (football's convention: a shot on target deflected in by a
+        defender or parried in by the goalkeeper is the shooter's goal)."""
+        if key == self.last_touch:
+            return
+        previous = self.last_touch
+        self.last_touch = key
+        team = parse_robot_key(key)[0]
+        # the first defending touch of a shot on target, or another defender's while the
+        # deflected ball is still on target
+        deflecting = previous is not None and (parse_robot_key(previous)[0] != team or self.deflected_at is not None)
+        self.deflected_at = self.now if deflecting and self._on_target(team) else None
+
+    def _on_target(self, team: int) -> bool:
+        """Whether last tick's ball was rolling into `team`'s own goal: towards its goal
+        line, crossing it between the posts, with speed to get there."""
+        if self.prev_ball is None:
+            return False
+        dims = self.rules.field
+        sign = self.own_sign(team)
+        x, y = self.prev_ball[0], self.prev_ball[1]
+        vx, vy = self.prev_ball_velocity[0], self.prev_ball_velocity[1]
+        if vx * sign <= 0.0:
+            return False
+        t = (sign * dims.half_length - x) / vx
+        if t < 0.0 or abs(y + vy * t) >= dims.goal_inner_width / 2.0:
+            return False
+        speed2 = vx * vx + vy * vy
+        return speed2 / (2.0 * self.params.shot_deceleration) >= math.sqrt(speed2) * t
 
     # ------------------------------------------------------------ outputs
 

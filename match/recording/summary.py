@@ -32,6 +32,7 @@ class GoalEntry(msgspec.Struct, frozen=True):
     scorer: int | None
     team_name: str = ""
     own_goal: bool = False   # the other team put the ball into its own goal
+    deflected: bool = False  # a defender's touch deflected this shot on target in (no own goal)
 
 
 class PenaltyEntry(msgspec.Struct, frozen=True):
@@ -164,7 +165,8 @@ class SummaryBuilder:
                  if e.team is not None and e.number is not None else None)
         if e.kind == "goal" and e.team is not None:
             own_goal = "own goal" in e.reason
-            self.goals.append(GoalEntry(e.sim_time, e.team, e.number, self._team_name(e.team), own_goal))
+            self.goals.append(GoalEntry(e.sim_time, e.team, e.number, self._team_name(e.team), own_goal,
+                                        "deflected shot" in e.reason))
             self.behaviour.goal(e.sim_time, e.team, own_goal)
         elif e.kind == "penalty" and e.team is not None:
             self.penalties.append(PenaltyEntry(e.sim_time, e.team, e.number, e.penalty,

@@ -31,6 +31,7 @@ class ScriptedMatch:
     params: RefereeParams = field(default_factory=RefereeParams)
     robots: dict[str, ScriptedRobot] = field(default_factory=dict)
     ball: tuple[float, float, float] = (0.0, 0.0, 0.05)
+    ball_velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)   # m/s, of the scripted roll
     ball_contacts: list[str] = field(default_factory=list)
     contacts: list[tuple[str, str]] = field(default_factory=list)
     wifi: list[TeamWifi] = field(default_factory=list)
@@ -58,7 +59,7 @@ class ScriptedMatch:
         t = self.tick_count * DT
         head = 0.3 * math.sin(t)   # robots look around: active
         return RefereeView(
-            tick=self.tick_count, sim_time=t, ball_position=self.ball,
+            tick=self.tick_count, sim_time=t, ball_position=self.ball, ball_velocity=self.ball_velocity,
             robots=[RobotView(r.team, r.number, r.pose, r.velocity, r.fallen, r.alive,
                               0.0 if r.head_frozen else head)
                     for r in self.robots.values()],
@@ -97,9 +98,12 @@ class ScriptedMatch:
             self.tick()
             self.ball_contacts = []
         for x, y in path:
+            self.ball_velocity = ((x - self.ball[0]) / DT, (y - self.ball[1]) / DT, 0.0)
             self.ball = (x, y, self.dims.ball_radius)
             if any(p.robot == "" for p in self.tick().placements):
+                self.ball_velocity = (0.0, 0.0, 0.0)
                 return   # the referee picked the ball up: the roll is over
+        self.ball_velocity = (0.0, 0.0, 0.0)
 
     def events(self, kind: str) -> list:
         return [e for d in self.decisions for e in d.events if e.kind == kind]

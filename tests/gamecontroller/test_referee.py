@@ -57,6 +57,23 @@ def test_own_goal_counts_for_the_other_team():
     assert "own goal" in m.events("goal")[0].reason
 
 
+@pytest.mark.parametrize("end_y, deflected", [(0.1, True), (1.2, False)])
+def test_a_goalie_deflecting_a_shot_on_target_in_scores_no_own_goal(end_y, deflected):
+    """The away striker shoots at the home goal; the home goalie touches the ball on its
+    way, after a defender. Going in anyway (end_y 0.1 at the line): the shooter's goal.
+    Going wide (1.2 m out at the line, the defenders turn it in): an own goal."""
+    m = two_teams(ScriptedMatch())
+    m.to_playing()
+    m.run(10.5)
+    m.move_ball(line((-2.0, 0.0), (-4.0, end_y * 2.0 / 2.5)), touch="1/2")   # 2 m/tick x 20: 10 m/s
+    m.move_ball(line((-4.0, 0.1), (-4.2, 0.12), steps=5), touch="0/3")    # a defender first ...
+    m.move_ball(line((-4.2, 0.12), (-4.8, 0.2)), touch="0/1")             # ... then the goalie
+    goal = m.events("goal")[0]
+    assert m.game.teams[1].score == 1
+    assert ("deflected shot" in goal.reason) == deflected
+    assert ("own goal" in goal.reason) == (not deflected)
+
+
 def test_beside_the_post_by_the_attackers_is_a_goal_kick():
     m = two_teams(ScriptedMatch())
     m.to_playing()
