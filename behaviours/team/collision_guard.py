@@ -22,7 +22,9 @@ Known robots: the robot filter's tracks younger than `guard_track_age` (but not 
 ball: `guard_ball_ghost`; held back by it, a striker never reached the ball), and teammates'
 reported positions younger than `guard_mate_age` that no track already explains (the
 filter sees only what the camera sees; a teammate beside or behind is known from its
-messages). Plain floats, no numpy.
+messages). A teammate whose message says it is fallen lies on the carpet and reaches
+farther: its point (or the track that is it) carries `guard_lying_reach`, added to the
+stop and slow distances. Plain floats, no numpy.
 """
 from __future__ import annotations
 
@@ -33,7 +35,7 @@ from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
 from robots.representations import Blackboard
 
-Point = tuple[float, float]
+Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a lying robot
 _TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
 
@@ -64,11 +66,13 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
             continue
         mx, my = msg.pose_team[0] - x, msg.pose_team[1] - y
         rel = (c * mx + s * my, -s * mx + c * my)
-        for t in tracks:
+        for i, t in enumerate(tracks):
             if not dist(rel, t) > _SAME_ROBOT:     # the same robot as a track
+                if msg.fallen:
+                    out[i] = (t[0], t[1], p.guard_lying_reach)
                 break
         else:
-            out.append(rel)
+            out.append((rel[0], rel[1], p.guard_lying_reach) if msg.fallen else rel)
     return out
 
 
@@ -83,22 +87,26 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
     want_f, want_l = forward, left
     ball_d = math.hypot(*ball_rel) if ball_rel is not None else math.inf
     held = False
-    for ox, oy in robots_rel:
+    for robot in robots_rel:
+        ox, oy = robot[0], robot[1]
+        reach = robot[2] if len(robot) > 2 else 0.0
         d = math.hypot(ox, oy)
-        if d >= p.guard_slow_distance or d < 1e-6:
+        slow = p.guard_slow_distance + reach
+        if d >= slow or d < 1e-6:
             continue
         ux, uy = ox / d, oy / d
         stop = p.guard_stop_distance
         if ball_d < p.guard_ball_reach and d > ball_d and \
                 ux * ball_rel[0] + uy * ball_rel[1] > 0.7 * ball_d:   # the ball lies towards it
             stop = p.guard_ball_stop_distance
-        scale = max(0.0, min(1.0, (d - stop) / max(1e-6, p.guard_slow_distance - stop)))
+        stop += reach
+        scale = max(0.0, min(1.0, (d - stop) / max(1e-6, slow - stop)))
         closing = forward * ux + left * uy
         allowed = _TOP_SPEED * scale
         if closing > allowed:
             forward -= (closing - allowed) * ux
             left -= (closing - allowed) * uy
-            if d < p.guard_slow_distance and abs(math.atan2(oy, ox)) < math.radians(75.0):
+            if d < slow and abs(math.atan2(oy, ox)) < math.radians(75.0):
                 # round it, on the side the wanted walk leans to
                 nx, ny = -uy, ux
                 side = 1.0 if want_f * nx + want_l * ny >= 0.0 else -1.0

@@ -60,7 +60,7 @@ def _xy_text(points) -> str:
     fmt = _XY_FORMATS.get(n)
     if fmt is None:
         fmt = _XY_FORMATS[n] = " ".join(["%.2f,%.2f"] * n)
-    return fmt % tuple(chain.from_iterable(points))
+    return fmt % tuple(chain.from_iterable(pt[:2] for pt in points))
 
 
 class FieldPlayer:

@@ -62,6 +62,10 @@ class TeamParams:
     # matches, median 0.27 m): the guard stops short of contact and slows from 0.8 m
     guard_stop_distance: float = field(default=0.42, metadata=_r(0.0, 2.0))   # m: no walking towards a robot this near
     guard_slow_distance: float = field(default=0.80, metadata=_r(0.1, 3.0))   # m: walking towards a robot slows from here
+    # a lying Nao (0.57 m tall) reaches about 0.3 m from its torso where a standing one
+    # reaches 0.1: a teammate that reports itself fallen is kept this much farther off, so
+    # its get-up is not knocked (scenarios/motion/getups_in_play.toml, seed 1)
+    guard_lying_reach: float = field(default=0.25, metadata=_r(0.0, 1.0))    # m added for a fallen teammate
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
     guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from

@@ -66,7 +66,7 @@ def test_a_striker_at_the_ball_may_close_in_on_a_robot_beyond_it():
     assert closing(no_ball, robot) <= 1e-9
 
 
-def _board(pose, tracks=(), mates=(), now=10.0):
+def _board(pose, tracks=(), mates=(), now=10.0, fallen=()):
     b = Blackboard(2, 7)
     b.sim_time = now
     b.estimate = Estimate(pose=PoseModel(pose_team=pose, std=(0.1, 0.1, 0.1), is_lost=False),
@@ -74,7 +74,7 @@ def _board(pose, tracks=(), mates=(), now=10.0):
     b.game = GameInfo(state=GameState.PLAYING)
     for number, xy, received in mates:
         msg = TeamMessage(player_number=number, team_number=7, pose_team=(xy[0], xy[1], 0.0),
-                          ball_team=(0.0, 0.0), sim_time=received)
+                          ball_team=(0.0, 0.0), sim_time=received, fallen=number in fallen)
         b.teammates[number] = Teammate(msg, received)
     return b
 
@@ -90,6 +90,21 @@ def test_known_robots_are_tracks_and_fresh_teammates_no_track_explains():
     assert len(rel) == 2
     assert rel[0] == (0.5, 0.0)
     assert rel[1] == pytest.approx((0.0, 1.0), abs=1e-9)
+
+
+def test_a_fallen_teammate_is_kept_farther_off():
+    # the teammate seen 0.55 m ahead (beyond the stop distance of a standing robot) and
+    # heard from, reporting itself fallen: the track carries the lying reach
+    track = RobotObstacle(rel=(0.55, 0.0), side="team", age=0.1)
+    standing = known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[track], mates=[(3, (0.6, 0.0), 9.8)]), P)
+    lying = known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[track], mates=[(3, (0.6, 0.0), 9.8)],
+                                    fallen=(3,)), P)
+    assert standing == [(0.55, 0.0)] and lying == [(0.55, 0.0, P.guard_lying_reach)]
+    assert closing(guard_walk(walk(0.3), standing, P), standing[0][:2]) > 0.0
+    assert closing(guard_walk(walk(0.3), lying, P), lying[0][:2]) <= 1e-9
+    # unseen, known from its message only: the same
+    unseen = known_robots_rel(_board((0.0, 0.0, 0.0), mates=[(3, (0.6, 0.0), 9.8)], fallen=(3,)), P)
+    assert unseen == [pytest.approx((0.6, 0.0, P.guard_lying_reach))]
 
 
 def test_field_player_does_not_walk_into_a_teammate_on_its_way():
