@@ -54,13 +54,15 @@ def match_row(summary: dict, stages: dict | None) -> dict:
     row = {"match": summary.get("match_id"), "score": summary.get("score"),
            "finished": summary.get("gc_state") == "FINISHED" and bool(summary.get("complete")),
            "goals": len(goals), "own_goals": sum(1 for g in goals if g.get("own_goal")),
+           "deflected_goals": sum(1 for g in goals if g.get("deflected")),
            "penalties": [p.get("penalty") for p in summary.get("penalties", [])],
            "goalie_forbidden_penalties": len(goalie_pens),
            "teams": []}
     for b in behaviour:
         row["teams"].append({k: b.get(k) for k in (
             "team", "falls_per_robot_minute", "penalized_share", "multi_striker_share",
-            "no_striker_share", "handoffs", "dives", "saves", "false_dives", "goalie_state_share")})
+            "no_striker_share", "handoffs", "dives", "saves", "false_dives", "goalie_state_share",
+            "goalie_playing_s")})
     if stages:
         fp = [r for r in stages.get("robots", []) if not str(r["robot"]).endswith(f"/{GOALIE_NUMBER}")]
         gk = [r for r in stages.get("robots", []) if str(r["robot"]).endswith(f"/{GOALIE_NUMBER}")]
@@ -78,6 +80,18 @@ def _call_figures(rows: list[dict]) -> dict:
         out["p50_median_over_robots"] = round(statistics.median(p50), 4)
         out["p50_max_over_robots"] = round(max(p50), 4)
     return out
+
+
+def _pooled_states(teams: list[dict]) -> dict:
+    """The goalies' time share per state over all team-matches, weighted by PLAYING time."""
+    total: dict[str, float] = {}
+    weight = 0.0
+    for t in teams:
+        w = t.get("goalie_playing_s") or 0.0
+        weight += w
+        for state, share in (t.get("goalie_state_share") or {}).items():
+            total[state] = total.get(state, 0.0) + share * w
+    return {k: round(v / weight, 4) for k, v in sorted(total.items())} if weight else {}
 
 
 def aggregate(all_rows: list[dict]) -> dict:
@@ -99,6 +113,8 @@ def aggregate(all_rows: list[dict]) -> dict:
         "unfinished_matches": sum(1 for r in all_rows if not r["finished"]),
         "dives": sum(t["dives"] or 0 for t in teams), "saves": sum(t["saves"] or 0 for t in teams),
         "false_dives": sum(t["false_dives"] or 0 for t in teams),
+        "deflected_goals": sum(r["deflected_goals"] for r in rows),
+        "goalie_state_share": _pooled_states(teams),
     }
     verdicts = {}
     for key, (limit, kind, wording) in TARGETS.items():
@@ -126,6 +142,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{r['match']}: not finished (left out of the figures)")
             continue
         print(f"{r['match']}: {r['score'][0]}:{r['score'][1]}, own goals {r['own_goals']}; {teams}")
+    f = result["figures"]
+    states = ", ".join(f"{k} {100 * v:.1f} %" for k, v in sorted(f["goalie_state_share"].items(), key=lambda kv: -kv[1]))
+    print(f"goalies over {f['matches']} matches: {states}; dives {f['dives']}, saves {f['saves']}, "
+          f"false dives {f['false_dives']}; deflected shots scored {f['deflected_goals']}")
     for key, v in result["targets"].items():
         print(f"{'ok  ' if v['ok'] else 'MISS'} {v['target']}: {v['value']}")
     return 0

@@ -62,3 +62,14 @@ def test_stage_times_beside_a_summary_give_the_field_players_call(tmp_path):
     assert row["behaviour_call_ms"]["field_players"] == {"robots": 3, "mean_median_over_robots": 0.15,
                                                           "p50_median_over_robots": 0.12, "p50_max_over_robots": 0.16}
     assert row["behaviour_call_ms"]["goalies"]["robots"] == 1
+
+
+def test_goalie_state_shares_pool_by_playing_time_and_deflections_are_counted():
+    a = _summary("a", 1, 0, 0.0)
+    a["goals"][0]["deflected"] = True
+    for b, share, secs in zip(a["behaviour"], ({"Anticipate": 1.0}, {"Anticipate": 0.5, "Intercept": 0.5}),
+                              (100.0, 300.0)):
+        b["goalie_state_share"], b["goalie_playing_s"] = share, secs
+    f = team_check.aggregate([team_check.match_row(a, None)])["figures"]
+    assert f["goalie_state_share"] == {"Anticipate": 0.625, "Intercept": 0.375}
+    assert f["deflected_goals"] == 1 and f["own_goal_share"] == 0.0
