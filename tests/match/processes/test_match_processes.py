@@ -125,7 +125,9 @@ def test_killed_robot_goes_limp_the_others_play_on_and_it_is_restarted(tmp_path)
         obs.close()
     assert victim.restarts == 1 and victim.proc.pid != old_pid
     while_dead = [s for s in obs.states if dead.tick < s.tick < tick_revived]
-    assert len(while_dead) >= 3  # the match went on while the robot was dead
+    # the match went on while the robot was dead: the world stepped on, and was seen doing
+    # so (how many states fall in the gap depends on how fast the conductor restarts it)
+    assert tick_revived - dead.tick >= 2 and while_dead
     mine = [next(x for x in s.robots if (x.team, x.number) == (0, 2)) for s in while_dead]
     others = [[x for x in s.robots if (x.team, x.number) != (0, 2)] for s in while_dead]
     assert all(m.limp and not m.alive for m in mine)
@@ -134,12 +136,15 @@ def test_killed_robot_goes_limp_the_others_play_on_and_it_is_restarted(tmp_path)
     from match.world.server import build_world
     model = build_world(conf).model
     z = model.jnt_qposadr[model.body("t0p2/torso").jntadr[0]] + 2
-    heights = [s.qpos[z] for s in while_dead]
-    # how far it sinks depends on how long it lay dead, which is how fast the conductor
-    # restarted it (wall time; 0.23 s of simulated time on a quiet 2-core machine, 0.023 m):
-    # it always sinks, and a second dead is enough to collapse
+    # from the last state before it died to the first after it was revived (whose motion
+    # has not lifted it yet), the torso sank: how far depends on how long it lay dead, which
+    # is how fast the conductor restarted it (wall time; 0.23 s of simulated time on a
+    # quiet 2-core machine, 0.023 m); a second dead is enough to collapse
+    before = [s for s in obs.states if s.tick <= dead.tick][-1]
+    revived_state = next(s for s in obs.states if s.tick >= tick_revived)
+    heights = [s.qpos[z] for s in [before, *while_dead, revived_state]]
     assert heights[-1] < heights[0] - 0.001, heights
-    dead_for = while_dead[-1].sim_time - while_dead[0].sim_time
+    dead_for = revived_state.sim_time - before.sim_time
     if dead_for >= 1.0:
         assert max(heights) - min(heights) > 0.05 and heights[-1] < 0.28, (dead_for, heights)
     after = [s for s in obs.states if s.tick > tick_revived]
