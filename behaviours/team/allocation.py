@@ -155,6 +155,17 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     return out
 
 
+_TEXTS: dict[tuple[str, int], str] = {}
+
+
+def _text(fmt: str, number: int) -> str:
+    """`fmt % number`, kept: the reasons naming a jersey are made on every frame."""
+    text = _TEXTS.get((fmt, number))
+    if text is None:
+        text = _TEXTS[(fmt, number)] = fmt % number
+    return text
+
+
 _DEFENDERS: dict[int, int] = {}
 
 
@@ -228,12 +239,12 @@ class RoleAllocator:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:
                     self._claim(now)
-                    reason = f"challenged {winner.number}"
+                    reason = _text("challenged %d", winner.number)
                 else:
                     reason = f"{winner.number} strikes; faster for {now - self.challenge_since:.1f} s"
             else:
                 self.challenge_since = None
-                reason = f"{winner.number} strikes"
+                reason = _text("%d strikes", winner.number)
         else:
             if self.no_claim_since is None:
                 self.no_claim_since = now

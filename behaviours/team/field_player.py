@@ -36,6 +36,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.decimal_round import round_places
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
@@ -61,6 +62,13 @@ def _xy_text(points) -> str:
     if fmt is None:
         fmt = _XY_FORMATS[n] = " ".join(["%.2f,%.2f"] * n)
     return fmt % tuple(chain.from_iterable(points))
+
+
+def _claimants_text(claimants) -> str:
+    """The claiming teammates as "number:time_to_ball" (2 decimals), space-separated."""
+    if not claimants:
+        return ""
+    return " ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants])
 
 
 class FieldPlayer:
@@ -148,15 +156,15 @@ class FieldPlayer:
         extra = encode_claim_fields(claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
                                     target if role == R.STRIKER else None, in_area)
         if alloc is None:
-            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
+            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims}
         else:
             striker, best, yielded_to = alloc.striker, alloc.best, alloc.yielded_to
-            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims,
+            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims,
                       "striker": striker if striker is not None else 0,
                       "best": best if best is not None else 0,
                       "yielded_to": yielded_to if yielded_to is not None else 0,
-                      "reason": alloc.reason, "claim_held": round(alloc.claim_held, 2),
-                      "claimants": " ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants])}
+                      "reason": alloc.reason, "claim_held": round_places(alloc.claim_held, 2),
+                      "claimants": _claimants_text(claimants)}
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
