@@ -29,14 +29,13 @@ claim decoded per new teammate message, no numpy.
 from __future__ import annotations
 
 import math
-from itertools import chain
 
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
-from behaviours.team.decimal_round import round_places
+from behaviours.team.decimal_round import format_places, round_places
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
@@ -52,23 +51,17 @@ from robots.representations import BehaviourOutput, Blackboard, Decision, GameEv
 STAND = MotionRequest(kind="stand")
 FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
 _STATE_NAMES = {s: s.name.lower() for s in GameState}
-_XY_FORMATS: dict[int, str] = {}      # n -> "%.2f,%.2f %.2f,%.2f ..." (n points)
-
-
 def _xy_text(points) -> str:
-    """Points as "x,y x,y" with 2 decimals (the debug values), in one format call."""
-    n = len(points)
-    fmt = _XY_FORMATS.get(n)
-    if fmt is None:
-        fmt = _XY_FORMATS[n] = " ".join(["%.2f,%.2f"] * n)
-    return fmt % tuple(chain.from_iterable(points))
+    """Points as "x,y x,y" with 2 decimals (the debug values), as "%.2f,%.2f" gives them."""
+    return " ".join([format_places(x, 2) + "," + format_places(y, 2) for x, y in points])
 
 
 def _claimants_text(claimants) -> str:
-    """The claiming teammates as "number:time_to_ball" (2 decimals), space-separated."""
+    """The claiming teammates as "number:time_to_ball" (2 decimals, as "%d:%.2f" gives
+    them), space-separated."""
     if not claimants:
         return ""
-    return " ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants])
+    return " ".join([str(m.number) + ":" + format_places(m.time_to_ball, 2) for m in claimants])
 
 
 class FieldPlayer:
