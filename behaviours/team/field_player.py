@@ -29,13 +29,13 @@ claim decoded per new teammate message, no numpy.
 from __future__ import annotations
 
 import math
-from itertools import chain
 
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.decimal_round import format_places, round_places
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
@@ -51,16 +51,19 @@ from robots.representations import BehaviourOutput, Blackboard, Decision, GameEv
 STAND = MotionRequest(kind="stand")
 FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
 _STATE_NAMES = {s: s.name.lower() for s in GameState}
-_XY_FORMATS: dict[int, str] = {}      # n -> "%.2f,%.2f %.2f,%.2f ..." (n points)
 
 
 def _xy_text(points) -> str:
-    """Points as "x,y x,y" with 2 decimals (the debug values), in one format call."""
-    n = len(points)
-    fmt = _XY_FORMATS.get(n)
-    if fmt is None:
-        fmt = _XY_FORMATS[n] = " ".join(["%.2f,%.2f"] * n)
-    return fmt % tuple(chain.from_iterable(pt[:2] for pt in points))
+    """Points as "x,y x,y" with 2 decimals (the debug values), as "%.2f,%.2f" gives them."""
+    return " ".join([format_places(pt[0], 2) + "," + format_places(pt[1], 2) for pt in points])
+
+
+def _claimants_text(claimants) -> str:
+    """The claiming teammates as "number:time_to_ball" (2 decimals, as "%d:%.2f" gives
+    them), space-separated."""
+    if not claimants:
+        return ""
+    return " ".join([str(m.number) + ":" + format_places(m.time_to_ball, 2) for m in claimants])
 
 
 class FieldPlayer:
@@ -148,15 +151,15 @@ class FieldPlayer:
         extra = encode_claim_fields(claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
                                     target if role == R.STRIKER else None, in_area)
         if alloc is None:
-            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims}
+            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims}
         else:
             striker, best, yielded_to = alloc.striker, alloc.best, alloc.yielded_to
-            values = {"time_to_ball": round(finite_ttb, 3), "claims": claims,
+            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims,
                       "striker": striker if striker is not None else 0,
                       "best": best if best is not None else 0,
                       "yielded_to": yielded_to if yielded_to is not None else 0,
-                      "reason": alloc.reason, "claim_held": round(alloc.claim_held, 2),
-                      "claimants": " ".join(["%d:%.2f" % (m.number, m.time_to_ball) for m in claimants])}
+                      "reason": alloc.reason, "claim_held": round_places(alloc.claim_held, 2),
+                      "claimants": _claimants_text(claimants)}
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
