@@ -85,6 +85,12 @@ class TeamParams:
     # the shot (behaviours/team/shot_target.py): past the opponents near the ball
     shot_block_range: float = field(default=1.1, metadata=_r(0.0, 9.0))     # m ahead of the ball: farther opponents do not block (their tracks are too noisy; the blocks seen were 0.5-1 m on)
     shot_block_near: float = field(default=0.35, metadata=_r(0.0, 2.0))    # m ahead of the ball: nearer tracks do not block
+    # an opponent at the ball (its feet at it: a striker lined up face to face) blocks the
+    # kicks pointing near it (shot_target.py); its centre 0.2-0.35 m from the ball in the
+    # matches' blocked shots, the track's angle seen from the ball +-0.2 rad
+    shot_contest_range: float = field(default=0.45, metadata=_r(0.0, 1.5))   # m ball to the opponent's centre
+    shot_contest_angle: float = field(default=1.0, metadata=_r(0.0, 1.5))    # rad off the direction to it: blocked
+    shot_contest_margin: float = field(default=0.15, metadata=_r(0.0, 0.5))  # rad: the hysteresis on that angle
     shot_block_width: float = field(default=0.25, metadata=_r(0.0, 1.0))    # m from the ball's line: a robot's feet and the ball's radius
     shot_post_inset: float = field(default=0.25, metadata=_r(0.0, 0.75))    # m inside a post: the post aim points
     shot_dodge_angle: float = field(default=0.5, metadata=_r(0.0, 1.5))     # rad off the line to the goal centre: a dodge kick

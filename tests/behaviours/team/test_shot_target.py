@@ -139,3 +139,37 @@ def test_a_track_at_the_ball_blocks_nothing():
     # the robot filter's ghost tracks at the ball (collision_guard.py): no dodge for them
     key, _ = shot_target((1.5, 0.0), [(1.7, -0.1), (1.6, 0.1)], DIMS, None, P)
     assert key == "centre"
+
+
+def _angle_off(ball, target, opp) -> float:
+    a = math.atan2(target[1] - ball[1], target[0] - ball[0])
+    b = math.atan2(opp[1] - ball[1], opp[0] - ball[0])
+    return abs(math.atan2(math.sin(a - b), math.cos(a - b)))
+
+
+def test_an_opponent_lined_up_at_the_ball_blocks_the_kicks_pointing_at_it():
+    # the opposing striker face to face: its centre 0.22 m beyond the ball on the line to
+    # the goal centre, nearer than shot_block_near, its feet at the ball
+    # in mid-pitch: no kick past it stays on the pitch, so the ball is dribbled past it
+    ball, opp = (-1.5, 0.0), (-1.28, 0.0)
+    key, target = shot_target(ball, [opp], DIMS, None, P)
+    assert is_dribble(key)
+    assert _angle_off(ball, target, opp) >= P.shot_contest_angle
+    assert abs(target[1]) <= DIMS.half_width - P.shot_dodge_margin
+    # nearer a touchline, with it towards the touchline, a kick past it towards the middle
+    # stays on the pitch
+    ball, opp = (-1.5, 1.8), (-1.5 + 0.22 * math.cos(0.3), 1.8 + 0.22 * math.sin(0.3))
+    key, target = shot_target(ball, [opp], DIMS, None, P)
+    assert key.startswith("dodge") and not is_dribble(key)
+    assert _angle_off(ball, target, opp) >= P.shot_contest_angle
+    # off to one side of the line: the dodge away from it
+    opp_left = (ball[0] + 0.25 * math.cos(0.3), 0.25 * math.sin(0.3))
+    key, target = shot_target(ball, [opp_left], DIMS, None, P)
+    assert target[1] < ball[1] and _angle_off(ball, target, opp_left) >= P.shot_contest_angle
+
+
+def test_an_opponent_at_the_ball_but_behind_the_kick_or_a_ghost_on_it_does_not_block():
+    ball = (1.5, 0.0)
+    assert shot_target(ball, [(1.3, 0.05)], DIMS, None, P)[0] == "centre"                    # behind
+    assert shot_target(ball, [(1.5 + P.guard_ball_ghost * 0.5, 0.0)], DIMS, None, P)[0] == "centre"  # a ghost
+    assert shot_target(ball, [(1.5 + 0.15, 0.45)], DIMS, None, P)[0] == "centre"              # well aside
