@@ -11,7 +11,8 @@ Definitions (world frame; a team attacks +x in the first half when it is team 0)
   TOUCH_RADIUS; the nearest robot touched it. Touches by one robot within MERGE_S are one.
   A change with no robot near is a frame touch (post, net); a referee's ball placement
   is none.
-- a kick (world): a touch that leaves the ball at KICK_SPEED or more.
+- a kick (world): a touch that leaves the ball at KICK_SPEED or more; blocked at the ball
+  when the next touch is an opponent's within BLOCK_AT_BALL of where it was kicked.
   a kick decision (behaviour): the robot's debug `skill` turning to "kick"; a kick motion:
   its active motion turning to a kick.
 - a shot: a touch by a team in its attacking half leaving the ball at SHOT_SPEED or more
@@ -54,6 +55,7 @@ SHOT_AIM_Y = 1.5         # m from the goal centre where the path crosses the goa
 STOP_SPEED = 0.05        # m/s: the ball stopped
 BALL_DECELERATION = 0.4  # m/s^2, the carpet (seed 5.7.1: 400 mm/s^2)
 SCRUM_RADIUS = 0.5       # m
+BLOCK_AT_BALL = 0.5      # m from the kick: the next touch an opponent's there is a kick blocked at the ball
 GOALIE = 1
 
 
@@ -234,6 +236,14 @@ def analyse(path: Path) -> dict:
                 shot.update(by=nxt["who"][1], after_m=round(math.dist(t["ball"], nxt["ball"]), 2),
                             after_s=round(nxt["t"] - t["t"], 2))
             shots.append(shot)
+        # every kick of the team: the next touch an opponent's within BLOCK_AT_BALL m of it
+        kicks_blocked = 0
+        for i, t in enumerate(touches):
+            if t["who"] is None or t["who"][0] != team or t["speed"] < KICK_SPEED or i + 1 >= len(touches):
+                continue
+            nxt = touches[i + 1]
+            if nxt["who"] is not None and nxt["who"][0] != team and math.dist(t["ball"], nxt["ball"]) <= BLOCK_AT_BALL:
+                kicks_blocked += 1
         outcomes: dict[str, int] = {}
         for s in shots:
             outcomes[s["outcome"]] = outcomes.get(s["outcome"], 0) + 1
@@ -266,6 +276,7 @@ def analyse(path: Path) -> dict:
             goals=sum(1 for _, g, _ in m.goals if g == team),
             own_goals_conceded=sum(1 for _, g, o in m.goals if g != team and o),
             touches=len(own), kicks_world=sum(1 for t in own if t["speed"] >= KICK_SPEED),
+            kicks_blocked_at_ball=kicks_blocked,
             kick_decisions=decisions, kick_motions=motions,
             shots=len(shots), shots_on_target=sum(1 for s in shots if s["on_target"]),
             shots_reaching=sum(1 for s in shots if s["reaches"]),
@@ -313,7 +324,7 @@ def analyse(path: Path) -> dict:
 
 def totals(matches: list[dict]) -> dict:
     """Sums over the matches and teams (every team's shots together)."""
-    out: dict = dict(matches=len(matches), goals=0, touches=0, kicks_world=0, kick_decisions=0,
+    out: dict = dict(matches=len(matches), goals=0, touches=0, kicks_world=0, kicks_blocked_at_ball=0, kick_decisions=0,
                      kick_motions=0, shots=0, shots_on_target=0, shots_reaching=0, shot_outcomes={},
                      playing_s=0.0, scrum_s=0.0)
     striker: dict[str, float] = {}
@@ -322,7 +333,7 @@ def totals(matches: list[dict]) -> dict:
         out["playing_s"] += mt["playing_s"]
         out["scrum_s"] += mt["scrum_s"]
         for t in mt["teams"]:
-            for k in ("goals", "touches", "kicks_world", "kick_decisions", "kick_motions", "shots",
+            for k in ("goals", "touches", "kicks_world", "kicks_blocked_at_ball", "kick_decisions", "kick_motions", "shots",
                       "shots_on_target", "shots_reaching"):
                 out[k] += t[k]
             for k, v in t["shot_outcomes"].items():
