@@ -97,5 +97,7 @@ class TeamParams:
     shot_dodge_angle_wide: float = field(default=1.1, metadata=_r(0.0, 1.5))  # rad: the wider dodge kick
     shot_dodge_margin: float = field(default=0.2, metadata=_r(0.0, 3.0))    # m inside the touchline: a dodge kick's roll
     shot_switch_margin: float = field(default=0.08, metadata=_r(0.0, 0.5))  # m: the shot target's hysteresis on the block width
+    kick_aim_margin: float = field(default=0.25, metadata=_r(0.01, 2.0))    # m beside the target at its distance: the kick's heading tolerance (striker_play.py)
+    kick_heading_min: float = field(default=0.08, metadata=_r(0.01, 0.5))   # rad: ... at least (the heading estimate's noise)
     kick_hold_heading: float = field(default=0.35, metadata=_r(0.05, 1.5))  # rad: a kick asked for is held while facing the target this well
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

@@ -32,9 +32,9 @@ the ball (beyond `guard_ball_ghost`, nearer is no robot) blocks every candidate 
 direction from the ball is within `shot_contest_angle` of the direction to it (hysteresis
 `shot_contest_margin`, as for the width). Why: in six 5v5 matches of 2 x 3 min (commits
 3d2dfb9, 38495a5; `python -m match.sweep.shot_analysis`) 32 of 36 shots towards the goal
-were blocked by an opponent, 26 of them within 0.35 m of the kick (0.03-0.2 s after it):
+were blocked by an opponent, 27 of them within 0.35 m of the kick (0.03-0.2 s after it):
 the opposing striker lined up face to face on the other side of the ball, its centre
-0.2-0.35 m from it, its feet at the ball. The robot filter saw it there (0.45 m ahead of the
+0.19-0.40 m from it, its feet at the ball. The robot filter saw it there (0.45 m ahead of the
 striker, 3078 of 3115 near-ball opponent tracks of strikers aligning, kicking or dribbling were a real
 robot, the others ghosts), but along the line it is nearer than `shot_block_near`, so
 every kick went into its shins. A kick turned more than ~50 deg off the direction to a robot whose centre is

@@ -16,6 +16,16 @@ The kick window is the shared skill's, widened a little (`kick_x_tolerance`,
 `kick_y_tolerance`: a noisy ball estimate otherwise hops in and out of it) with a
 stronger aligning gain (small commands barely move the walk).
 
+Why the kick's heading tolerance narrows with the distance to the target: the kick drives
+the ball within 5 deg of the robot's heading (59 clean kicks of two 5v5 matches: -5..+6 deg),
+but the shared skill fires within 0.25 rad (14 deg) of the line to the target, 0.7 m beside
+it at 3 m, which from a post point (0.25 m inside the post) is 0.45 m wide of the goal. In
+`striker_scores_past_opponent_at_the_ball` (seed 1) the striker took the ball past the
+opponent and shot at the right post point from 2.8 m 9 deg off: the ball left the pitch
+beside the goal. The kick now fires while the heading puts the ball at most
+`kick_aim_margin` beside the target at its distance (`kick_heading_min` at least, the
+skill's 0.25 rad at most): between the posts, as the issue asks.
+
 Why the kick is held: a kick asked for while walking starts only after the walk has
 stopped and the torso settled (robots/motion/engine.py, about 1.3 s from the request in a
 lone striker's run); meanwhile the last steps move the robot and the estimate, and in a
@@ -58,16 +68,18 @@ class TeamStriker:
         self._align_since: float | None = None
         self._kick_foot: str | None = None      # the kick asked for last frame
         self._kicked = False                    # ... and its kick motion has run
+        self._aimed: dict[float, StrikerParams] = {}   # heading tolerance -> the skill's parameters
 
     def strike(self, board: Blackboard, target_team, dribble: bool = False) -> tuple[MotionRequest, str]:
         """`dribble`: walk the ball towards the target instead of kicking it (a dodge past an
         opponent whose kick would roll out, shot_target.is_dribble)."""
         p = self.params
         now = board.sim_time
-        action = striker(board, tuple(target_team), self.striker_params)
+        params = self._aimed_params(board, target_team)
+        action = striker(board, tuple(target_team), params)
         if action.sub_state == "kick" and (dribble or not self._push_safe(board)):
             # a dribble, or the own-goal guard (kick_guard.py): the skill lines up instead
-            action = striker(board, tuple(target_team), refused_kick_params(self.striker_params))
+            action = striker(board, tuple(target_team), refused_kick_params(params))
         if board.active_motion.startswith("kick"):
             self._kicked = True                  # this request's kick has run: no holding after it
         if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked and not dribble \
@@ -89,6 +101,27 @@ class TeamStriker:
             if dribble is not None:
                 return dribble, "dribble"
         return action.motion, action.sub_state
+
+    def _aimed_params(self, board: Blackboard, target_team) -> StrikerParams:
+        """The skill's parameters with the kick's heading tolerance narrowed to the target's
+        distance: the kick may fire while the heading error would put the ball at most
+        `kick_aim_margin` beside the target there (at least `kick_heading_min`)."""
+        est = board.estimate
+        ball = est.ball.team if est.ball.valid and est.ball.team is not None else est.team_ball.team
+        base = self.striker_params
+        if ball is None:
+            return base
+        p = self.params
+        distance = math.hypot(target_team[0] - ball[0], target_team[1] - ball[1])
+        tolerance = max(p.kick_heading_min, min(base.kick_heading_tolerance,
+                                                math.atan2(p.kick_aim_margin, max(distance, 1e-3))))
+        if tolerance >= base.kick_heading_tolerance:
+            return base
+        key = round(tolerance, 2)
+        aimed = self._aimed.get(key)
+        if aimed is None:
+            aimed = self._aimed[key] = replace(base, kick_heading_tolerance=key)
+        return aimed
 
     def _hold_kick(self, board: Blackboard, target_team) -> bool:
         """Whether the kick asked for last frame still reaches the ball towards the target."""
