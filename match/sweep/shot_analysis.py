@@ -18,7 +18,8 @@ Definitions (world frame; a team attacks +x in the first half when it is team 0)
 - a shot: a touch by a team in its attacking half leaving the ball at SHOT_SPEED or more
   towards the opponent goal line, its straight path crossing that line within SHOT_AIM_Y of the goal centre.
   It ends at the next touch, the ball crossing a line, the ball stopping, or a goal:
-  goal | saved (the opponent goalie touched it) | blocked (another opponent) |
+  goal | goal_deflected (an opponent touched it, then it went in) | saved (the opponent
+  goalie touched it) | blocked (another opponent) |
   teammate | wide (over the goal line outside the posts) | out (a touchline) |
   short (stopped before the goal line) | frame (no robot near: post or net).
   `on_target`: the straight path crosses the goal line between the posts; `reaches`: with
@@ -43,6 +44,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from field.presets import preset as rule_preset
+from match.recording.event_view import view_event
 from match.recording.reader import LogReadError, read_log
 from match.recording.schemas import TOPIC_EVENTS, TOPIC_GC, TOPIC_WORLD_STATE, is_debug_topic
 
@@ -103,9 +105,9 @@ def _load(path: Path) -> tuple[_Match, object]:
                 m.playing.append((since, t))
                 since = None
         elif msg.topic == TOPIC_EVENTS:
-            e = msg.message
+            e = view_event(msg.message)
             if e.kind == "goal" and e.team is not None:
-                m.goals.append((e.sim_time, e.team, "own goal" in str(e.data.get("reason", ""))))
+                m.goals.append((e.sim_time, e.team, "own goal" in e.reason))
             elif e.kind == "ball_placement":
                 m.placements.append(e.sim_time)
         elif is_debug_topic(msg.topic):
@@ -167,7 +169,8 @@ def _path_at_line(ball, vel, line_x: float) -> tuple[float, float] | None:
     return ball[1] + vel[1] * s, math.hypot(dx, vel[1] * s)
 
 
-def _shot_outcome(m: _Match, shot: dict, nxt: dict | None, team: int, sign: int, dims) -> str:
+def _shot_outcome(m: _Match, shot: dict, nxt: dict | None, nxt2: dict | None, team: int, sign: int,
+                  dims) -> str:
     """Where a shot ended (module docstring)."""
     t0 = shot["t_fast"]
     t1 = nxt["t"] if nxt is not None else math.inf
@@ -193,6 +196,9 @@ def _shot_outcome(m: _Match, shot: dict, nxt: dict | None, team: int, sign: int,
         return "frame"
     if who[0] == team:
         return "teammate"
+    t2 = nxt2["t"] if nxt2 is not None else t1 + 15.0   # an opponent's touch, then the goal before another
+    if any(t1 <= gt <= t2 + 0.5 and gteam == team for gt, gteam, _own in m.goals):
+        return "goal_deflected"
     return "saved" if who[1] == GOALIE else "blocked"
 
 
@@ -226,7 +232,8 @@ def analyse(path: Path) -> dict:
             if cross is None or abs(cross[0]) > SHOT_AIM_Y or t["ball"][0] * sign < 0.0:
                 continue
             nxt = touches[i + 1] if i + 1 < len(touches) else None
-            outcome = _shot_outcome(m, t, nxt, team, sign, dims)
+            nxt2 = touches[i + 2] if i + 2 < len(touches) else None
+            outcome = _shot_outcome(m, t, nxt, nxt2, team, sign, dims)
             shot = dict(t=round(t["t"], 2), robot=t["who"][1], x=round(t["ball"][0], 2),
                         y=round(t["ball"][1], 2), speed=round(t["speed"], 2),
                         y_at_line=round(cross[0], 2), on_target=abs(cross[0]) <= post_y,
