@@ -38,13 +38,15 @@ class KickHold:
         self._foot: str | None = None        # the kick asked for last frame
         self._kicked = False                 # ... and its kick motion has run
 
-    def apply(self, board: Blackboard, action: StrikerAction, target_team, allowed: bool = True) -> StrikerAction:
+    def apply(self, board: Blackboard, action: StrikerAction, target_team, allowed: bool = True,
+              safe=None) -> StrikerAction:
         """`action`: the skill's this frame; `allowed`: whether a kick may be held at all
-        (no dribble, the own-goal guard passes)."""
+        (e.g. not while dribbling); `safe`: a check asked last, only when everything else
+        holds (the own-goal guard, whose cost the common frame need not pay)."""
         if board.active_motion.startswith("kick"):
             self._kicked = True              # this request's kick has run: no holding after it
         if action.sub_state != "kick" and self._foot is not None and not self._kicked and allowed \
-                and self.holds(board, target_team):
+                and self.holds(board, target_team) and (safe is None or safe()):
             action = StrikerAction(MotionRequest(kind="kick", kick_foot=self._foot), "kick")
         self._foot = action.motion.kick_foot if action.sub_state == "kick" else None
         if self._foot is None:

@@ -27,14 +27,10 @@ beside the goal. The kick now fires while the heading puts the ball at most
 skill's 0.25 rad at most): between the posts, as the issue asks.
 
 Why the kick is held: a kick asked for while walking starts only after the walk has
-stopped and the torso settled (robots/motion/engine.py, about 1.3 s from the request in a
-lone striker's run); meanwhile the last steps move the robot and the estimate, and in a
-2 x 60 s 5v5 match 7 of 21 kick requests left the window and went back to aligning before
-the kick began (the motion restarts its wait at the next request). Once asked for, the
-kick is held (until its motion has run) while the ball stays in the reach where the kick still drives it (`KICK_HOLD`,
-robot frame: in the world the kick gives 1.85-2.0 m/s for the ball 0.15-0.22 m ahead and 0-9
-cm out on the foot's side, 1.4-1.5 m/s at 0.24 m, 0.2-0.35 m/s at 0.10-0.14 m) and the robot faces
-the target within `kick_hold_heading`.
+stopped and the torso settled; in a 2 x 60 s 5v5 match 7 of 21 kick requests left the
+window and went back to aligning before the kick began. Once asked for, the kick is held
+(behaviours/skills/kick_hold.py, shared with the goalie) while the ball stays in the
+kick's reach and the robot faces the target within `kick_hold_heading`.
 """
 from __future__ import annotations
 
@@ -43,6 +39,7 @@ from dataclasses import replace
 
 from behaviours.skills.geometry import clamp, wrap_angle
 from behaviours.skills.kick_guard import KICK_GUARD, KickGuardParams, push_safe, refused_kick_params
+from behaviours.skills.kick_hold import KickHold
 from behaviours.skills.striker import STRIKER, StrikerParams, striker
 from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
@@ -54,9 +51,6 @@ from robots.representations import Blackboard
 # by 3-5 cm while the walk stops before the kick
 FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x=0.20, kick_x_tolerance=0.035, kick_y_tolerance=0.05,
                                        align_gain=2.0)
-# (x_min, x_max, y_out_min, y_out_max) m, robot frame: a requested kick is held while the
-# ball is x ahead and y_out towards the kicking foot's side (left foot: +y)
-KICK_HOLD = (0.155, 0.245, -0.02, 0.11)
 
 
 class TeamStriker:
@@ -66,8 +60,8 @@ class TeamStriker:
         self.striker_params = striker_params
         self.guard = guard
         self._align_since: float | None = None
-        self._kick_foot: str | None = None      # the kick asked for last frame
-        self._kicked = False                    # ... and its kick motion has run
+        self.hold = KickHold(params.kick_hold_heading, striker_params.max_kick_heading_team,
+                             striker_params.ball_age)
         self._aimed: dict[float, StrikerParams] = {}   # heading tolerance -> the skill's parameters
 
     def strike(self, board: Blackboard, target_team, dribble: bool = False) -> tuple[MotionRequest, str]:
@@ -80,14 +74,8 @@ class TeamStriker:
         if action.sub_state == "kick" and (dribble or not self._push_safe(board)):
             # a dribble, or the own-goal guard (kick_guard.py): the skill lines up instead
             action = striker(board, tuple(target_team), refused_kick_params(params))
-        if board.active_motion.startswith("kick"):
-            self._kicked = True                  # this request's kick has run: no holding after it
-        if action.sub_state != "kick" and self._kick_foot is not None and not self._kicked and not dribble \
-                and self._hold_kick(board, target_team):
-            action = type(action)(MotionRequest(kind="kick", kick_foot=self._kick_foot), "kick")
-        self._kick_foot = action.motion.kick_foot if action.sub_state == "kick" else None
-        if self._kick_foot is None:
-            self._kicked = False
+        action = self.hold.apply(board, action, target_team, allowed=not dribble,
+                                 safe=lambda: self._push_safe(board))
         if action.sub_state != "align":
             self._align_since = None
         elif self._align_since is None:
@@ -122,22 +110,6 @@ class TeamStriker:
         if aimed is None:
             aimed = self._aimed[key] = replace(base, kick_heading_tolerance=key)
         return aimed
-
-    def _hold_kick(self, board: Blackboard, target_team) -> bool:
-        """Whether the kick asked for last frame still reaches the ball towards the target."""
-        est = board.estimate
-        pose, ball = est.pose.pose_team, est.ball
-        if pose is None or not ball.valid or ball.rel is None or ball.team is None \
-                or ball.age > self.striker_params.ball_age:
-            return False
-        bx, by = ball.rel
-        out = by if self._kick_foot == "left" else -by
-        x_min, x_max, out_min, out_max = KICK_HOLD
-        kick_heading = math.atan2(target_team[1] - ball.team[1], target_team[0] - ball.team[0])
-        return (x_min <= bx <= x_max and out_min <= out <= out_max
-                and abs(wrap_angle(kick_heading - pose[2])) < self.params.kick_hold_heading
-                and abs(wrap_angle(pose[2])) <= self.striker_params.max_kick_heading_team
-                and self._push_safe(board))
 
     def _push_safe(self, board: Blackboard) -> bool:
         """The own-goal guard for a kick or dribble from here (kick_guard.push_safe)."""
