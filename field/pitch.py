@@ -22,7 +22,7 @@ import mujoco
 from field.markings import (centre_circle_radius, goal_back_x, goal_posts, line_segments,
                             penalty_marks)
 from field.presets import RulePreset
-from field.units import GRAVITY
+from field.units import GRAVITY, ROLLING_DECELERATION
 
 
 # Measured (2 m/s roll, mujoco 4.0.1, 2 and 5 ms steps; `python -m match.bench ball`): the
@@ -75,7 +75,7 @@ def _visual_box(body, name: str, pos, size, rgba, zrot: float = 0.0) -> None:
                   contype=0, conaffinity=0, group=1, mass=0.0)
 
 
-def pitch_spec(preset: RulePreset, rolling_deceleration: float = 0.4,
+def pitch_spec(preset: RulePreset, rolling_deceleration: float = ROLLING_DECELERATION,
                params: PitchParams = PitchParams(), cone: str = "pyramidal") -> mujoco.MjSpec:
     """A spec of the pitch of `preset` with the ball body `ball` (free joint) at the centre.
 

@@ -83,6 +83,18 @@ def in_own_half(dims: FieldDims, point_team: Point) -> bool:
 
 # ---- the ball ------------------------------------------------------------------------
 
+def ball_path_at_goal_line(dims: FieldDims, ball_xy: Point, velocity_xy: Point,
+                           goal_sign: int) -> tuple[float, float] | None:
+    """Where a ball rolling straight on crosses the goal line at x = goal_sign * half_length:
+    (y there, the path's length to it), or None when it does not move towards that line."""
+    vx, vy = velocity_xy
+    dx = goal_sign * dims.half_length - ball_xy[0]
+    if vx == 0.0 or dx / vx <= 0.0:
+        return None
+    s = dx / vx
+    return ball_xy[1] + vy * s, math.hypot(dx, vy * s)
+
+
 def ball_in_goal(dims: FieldDims, ball_field: tuple[float, float, float]) -> int:
     """+1 or -1: the ball (centre x, y, z) is entirely over the goal line of the goal at
     that x sign, between the posts and under the crossbar; 0: no goal."""

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from field import zones
 from field.presets import RulePreset, preset as rule_preset
+from field.units import ROLLING_DECELERATION
 from gamecontroller import actions as a, referee_hands
 from gamecontroller.config import GameConfig
 from gamecontroller.game import Game, Phase, Player, SetPlayKind, State
@@ -58,8 +59,8 @@ class RefereeParams:
     still_speed: float = 0.05              # m/s below which a robot stands still
     place_for_second_half: bool = True     # the teams' hands at half-time: each robot on the
                                            # mirror of its first-half starting spot
-    shot_deceleration: float = 0.4         # m/s^2: how far a ball still rolls (the carpet's
-                                           # default, field/pitch.py), to tell a shot on target
+    shot_deceleration: float = ROLLING_DECELERATION  # m/s^2: how far a ball still rolls (the
+                                           # carpet's default), to tell a shot on target
     deflection_window: float = 3.0         # s: a goal this soon after a defender deflected a
                                            # shot on target is the shooter's, not an own goal
 
@@ -341,16 +342,11 @@ class Referee:
         if self.prev_ball is None:
             return False
         dims = self.rules.field
-        sign = self.own_sign(team)
-        x, y = self.prev_ball[0], self.prev_ball[1]
         vx, vy = self.prev_ball_velocity[0], self.prev_ball_velocity[1]
-        if vx * sign <= 0.0:
+        cross = zones.ball_path_at_goal_line(dims, self.prev_ball[:2], (vx, vy), self.own_sign(team))
+        if cross is None or abs(cross[0]) >= dims.goal_inner_width / 2.0:
             return False
-        t = (sign * dims.half_length - x) / vx
-        if t < 0.0 or abs(y + vy * t) >= dims.goal_inner_width / 2.0:
-            return False
-        speed2 = vx * vx + vy * vy
-        return speed2 / (2.0 * self.params.shot_deceleration) >= math.sqrt(speed2) * t
+        return (vx * vx + vy * vy) / (2.0 * self.params.shot_deceleration) >= cross[1]
 
     # ------------------------------------------------------------ outputs
 

@@ -158,11 +158,14 @@ def intercept(board: Blackboard, sit: Situation, params: GoalieParams, dims: Fie
     target = forward_target(sit.ball_team, clear_target(sit.ball_team, dims, params))
     action = striker(board, target, GOALIE_STRIKER)
     pose = board.estimate.pose
-    safe = push_safe(pose.pose_team, pose.std[2], sit.ball_team, lost=pose.is_lost)
-    if action.sub_state == "kick" and not safe:
+
+    def safe() -> bool:
+        return push_safe(pose.pose_team, pose.std[2], sit.ball_team, lost=pose.is_lost)
+
+    if action.sub_state == "kick" and not safe():
         # the own-goal guard (behaviours/skills/kick_guard.py): its heading, widened by its
         # uncertainty, could send the clearance back: line up instead
         action = striker(board, target, refused_kick_params(GOALIE_STRIKER))
     if hold is not None:
-        action = hold.apply(board, action, target, allowed=safe)
+        action = hold.apply(board, action, target, safe=safe)
     return action

@@ -74,15 +74,7 @@ def encode_claim_fields(claims_striker: bool, strength: float, held: float,
             raise ClaimCodecError(f"{name}: {v!r}; allowed: -{_TARGET_MAX}..{_TARGET_MAX} m")
         flags |= _FLAG_TARGET
         tx, ty = round(x * _MM), round(y * _MM)
-    # the counts as _time_count makes them, written out for a finite value >= 0 (every frame)
-    if 0.0 <= strength < math.inf:
-        s_count = min(_TIME_UNKNOWN - 1, round(strength / _TIME_UNIT))
-    else:
-        s_count = _time_count("strength", strength, True)
-    if 0.0 <= held < math.inf:
-        h_count = min(_TIME_UNKNOWN - 1, round(held / _TIME_UNIT))
-    else:
-        h_count = _time_count("held", held, False)
+    s_count, h_count = _time_count("strength", strength, True), _time_count("held", held, False)
     key = (flags, s_count, h_count, tx, ty)
     extra = _ENCODED.get(key)
     if extra is None:

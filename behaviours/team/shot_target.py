@@ -170,8 +170,10 @@ def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previo
                 if not _blocked(ball, t, opponents, p, keep_width, keep_cone):
                     return k, t
                 break
-    for width, cone in ((p.shot_block_width + p.shot_switch_margin, p.shot_contest_angle + p.shot_contest_margin),
-                        (p.shot_block_width, p.shot_contest_angle)):
+    # clear by the wider width and cone first, else by the plain ones
+    levels = ((p.shot_block_width + p.shot_switch_margin, p.shot_contest_angle + p.shot_contest_margin),
+              (p.shot_block_width, p.shot_contest_angle))
+    for width, cone in levels:
         for k, t in goal:
             if not _blocked(ball, t, opponents, p, width, cone):
                 return k, t
@@ -180,8 +182,7 @@ def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previo
         for k, t in dodges:
             if not k.startswith(DRIBBLE_PREFIX) and not _blocked(ball, t, opponents, p, width, cone):
                 return k, t
-    for width, cone in ((p.shot_block_width + p.shot_switch_margin, p.shot_contest_angle + p.shot_contest_margin),
-                        (p.shot_block_width, p.shot_contest_angle)):
+    for width, cone in levels:
         for k, t in dodges:            # a kick past the opponent before a dribble past it
             if k.startswith(DRIBBLE_PREFIX) and not _blocked(ball, t, opponents, p, width, cone):
                 return k, t

@@ -12,9 +12,8 @@ window when an opponent is near the ball (a kick would come too late) or when it
 aligning for `dribble_patience` s: the issue's "dribble when an opponent is close or no
 kick is lined up". It steers the ball with small sidesteps and turns towards the target.
 
-The kick window is the shared skill's, widened a little (`kick_x_tolerance`,
-`kick_y_tolerance`: a noisy ball estimate otherwise hops in and out of it) with a
-stronger aligning gain (small commands barely move the walk).
+The kick window is the shared skill's (the kick's measured reach), with a stronger
+aligning gain (small commands barely move the walk).
 
 Why the kick's heading tolerance narrows with the distance to the target: the kick drives
 the ball within 5 deg of the robot's heading (59 clean kicks of two 5v5 matches: -5..+6 deg),
@@ -45,12 +44,7 @@ from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
 from robots.representations import Blackboard
 
-# the kick window 0.165-0.235 m ahead: the kick drives the ball at 1.85-2.0 m/s from 0.15
-# to 0.22 m and only taps it (0.2-0.35 m/s) from 0.10-0.14 m, where the foot already touches
-# it (robots/motion kick, in the world; left foot, ball 5 cm out); the robot still steps in
-# by 3-5 cm while the walk stops before the kick
-FIELD_STRIKER: StrikerParams = replace(STRIKER, kick_x=0.20, kick_x_tolerance=0.035, kick_y_tolerance=0.05,
-                                       align_gain=2.0)
+FIELD_STRIKER: StrikerParams = replace(STRIKER, align_gain=2.0)
 
 
 class TeamStriker:

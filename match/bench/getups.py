@@ -52,6 +52,7 @@ from robots.motion.engine import MotionEngine
 from robots.motion.request import MotionRequest
 from robots.motion.sim_harness import EngineRunner, SimHarness
 from match.bench.output import print_result
+from match.recording.fall_episodes import FALLEN_LIMIT, UP_HOLD
 from match.world.truth import is_fallen
 from robots.nao import kinematics as kin
 from robots.nao.joints import JOINT_NAMES
@@ -60,7 +61,7 @@ from match.bench.cli_args import at_least_one, comma_choices
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025        # s, the world's physics step (docs/architecture.md, Time)
-FALLEN_TIMEOUT = 20.0          # s, the referee's fallen-robot rule
+FALLEN_TIMEOUT = FALLEN_LIMIT  # s, the referee's fallen-robot rule
 SCAN_PITCH = math.radians(12.0)    # the localise scan's head pitch and yaw (match recordings)
 SCAN_YAW = math.radians(70.0)
 SCAN_PERIOD = 2.7              # s
@@ -71,7 +72,7 @@ CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robo
 LYING_BESIDE = 0.33      # m between the torsos of two robots lying side by side (arms touching)
 STANDING_BESIDE = 0.27   # m from the lying robot's torso axis to a standing robot's torso
 AT_FEET = 0.45           # m from the lying robot's torso to the other's, beyond its feet
-WORLD_UP_HOLD = 2.0      # s not fallen that end an episode (docs/motion.md, Get-ups in matches)
+WORLD_UP_HOLD = UP_HOLD  # s not fallen that end an episode (docs/motion.md, Get-ups in matches)
 
 
 def _obstacle(case: str, side: str, yaw: float):

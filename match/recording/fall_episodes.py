@@ -19,10 +19,11 @@ import statistics
 import sys
 from dataclasses import asdict, dataclass
 
+from gamecontroller.referee import RefereeParams
 from match.recording.reader import LogReadError, read_log
 
-UP_HOLD = 2.0            # s not fallen that end an episode
-FALLEN_LIMIT = 20.0      # s: the referee's fallen-robot rule (gamecontroller/referee.py)
+UP_HOLD = 2.0            # s not fallen that end an episode (the get-ups bench uses it too)
+FALLEN_LIMIT = RefereeParams().fallen_timeout   # s: the referee's fallen-robot rule
 REMOVAL = "INACTIVE_PLAYER"
 
 

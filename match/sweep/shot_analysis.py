@@ -43,7 +43,9 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from field import zones
 from field.presets import preset as rule_preset
+from field.units import ROLLING_DECELERATION as BALL_DECELERATION
 from match.recording.event_view import view_event
 from match.recording.reader import LogReadError, read_log
 from match.recording.schemas import TOPIC_EVENTS, TOPIC_GC, TOPIC_WORLD_STATE, is_debug_topic
@@ -55,7 +57,6 @@ KICK_SPEED = 1.0         # m/s after the touch: a kick (the kick gives 1.85-2.0 
 SHOT_SPEED = 0.5         # m/s: a shot, not a nudge
 SHOT_AIM_Y = 1.5         # m from the goal centre where the path crosses the goal line
 STOP_SPEED = 0.05        # m/s: the ball stopped
-BALL_DECELERATION = 0.4  # m/s^2, the carpet (seed 5.7.1: 400 mm/s^2)
 SCRUM_RADIUS = 0.5       # m
 BLOCK_AT_BALL = 0.5      # m from the kick: the next touch an opponent's there is a kick blocked at the ball
 GOALIE = 1
@@ -160,15 +161,6 @@ def _touches(m: _Match) -> list[dict]:
     return out
 
 
-def _path_at_line(ball, vel, line_x: float) -> tuple[float, float] | None:
-    """(y where the straight path crosses x = line_x, distance to it) or None if away."""
-    dx = line_x - ball[0]
-    if vel[0] == 0.0 or dx / vel[0] <= 0.0:
-        return None
-    s = dx / vel[0]
-    return ball[1] + vel[1] * s, math.hypot(dx, vel[1] * s)
-
-
 def _shot_outcome(m: _Match, shot: dict, nxt: dict | None, nxt2: dict | None, team: int, sign: int,
                   dims) -> str:
     """Where a shot ended (module docstring)."""
@@ -228,7 +220,7 @@ def analyse(path: Path) -> dict:
             if t["who"] is None or t["who"][0] != team or t["speed"] < SHOT_SPEED:
                 continue
             sign = _attack_sign(team, t["t"], m.half_time)
-            cross = _path_at_line(t["ball"], t["vel"], sign * dims.half_length)
+            cross = zones.ball_path_at_goal_line(dims, t["ball"], t["vel"], sign)
             if cross is None or abs(cross[0]) > SHOT_AIM_Y or t["ball"][0] * sign < 0.0:
                 continue
             nxt = touches[i + 1] if i + 1 < len(touches) else None
@@ -292,7 +284,7 @@ def analyse(path: Path) -> dict:
             strike_dodge_share=round(dodge / strike_total, 3) if strike_total else 0.0)
     # ball thirds and scrums over PLAYING time
     third = dims.length / 6.0
-    zones = {0: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}, 1: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}}
+    thirds = {0: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}, 1: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}}
     scrum = 0.0
     scrum_runs: list[float] = []
     run = 0.0
@@ -307,7 +299,7 @@ def analyse(path: Path) -> dict:
         total += dt
         for team in (0, 1):
             x = prev.ball[0] * _attack_sign(team, prev.t, m.half_time)
-            zones[team]["attacking" if x > third else "defending" if x < -third else "middle"] += dt
+            thirds[team]["attacking" if x > third else "defending" if x < -third else "middle"] += dt
         near = {key[0] for key, xy in prev.robots.items() if math.dist(xy, prev.ball) <= SCRUM_RADIUS}
         if near == {0, 1}:
             scrum += dt
@@ -318,7 +310,7 @@ def analyse(path: Path) -> dict:
     if run:
         scrum_runs.append(run)
     for team in (0, 1):
-        teams[team]["ball_zone_share"] = {k: round(v / total, 3) if total else 0.0 for k, v in zones[team].items()}
+        teams[team]["ball_zone_share"] = {k: round(v / total, 3) if total else 0.0 for k, v in thirds[team].items()}
     return dict(
         log=str(path), playing_s=round(total, 1), score=[teams[0]["goals"], teams[1]["goals"]],
         frame_touches=sum(1 for t in touches if t["who"] is None),

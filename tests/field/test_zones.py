@@ -145,3 +145,14 @@ def test_markings_geometry():
     inner = [abs(p.centre[1]) - p.radius for p in posts]
     assert inner == pytest.approx([0.75] * 4)   # inner faces 1.5 m apart
     assert not any(s.name.startswith("penalty_area") for s in line_segments(SPL2012.field))
+
+
+def test_ball_path_at_goal_line():
+    from field.zones import ball_path_at_goal_line
+    dims = CURRENT.field
+    y, length = ball_path_at_goal_line(dims, (3.5, 0.0), (2.0, 0.5), 1)
+    assert y == pytest.approx(0.25) and length == pytest.approx((1.0 + 0.25 ** 2) ** 0.5)
+    assert ball_path_at_goal_line(dims, (3.5, 0.0), (-2.0, 0.5), 1) is None      # rolling away
+    assert ball_path_at_goal_line(dims, (3.5, 0.0), (0.0, 0.5), 1) is None       # along the line
+    y, _ = ball_path_at_goal_line(dims, (-3.5, 0.2), (-1.0, 0.0), -1)
+    assert y == pytest.approx(0.2)
