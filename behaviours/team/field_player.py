@@ -35,7 +35,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
-from behaviours.team.decimal_round import format_places, round_places
+from behaviours.team.debug_values import FieldValues
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
@@ -51,19 +51,6 @@ from robots.representations import BehaviourOutput, Blackboard, Decision, GameEv
 STAND = MotionRequest(kind="stand")
 FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
 _STATE_NAMES = {s: s.name.lower() for s in GameState}
-
-
-def _xy_text(points) -> str:
-    """Points as "x,y x,y" with 2 decimals (the debug values), as "%.2f,%.2f" gives them."""
-    return " ".join([format_places(pt[0], 2) + "," + format_places(pt[1], 2) for pt in points])
-
-
-def _claimants_text(claimants) -> str:
-    """The claiming teammates as "number:time_to_ball" (2 decimals, as "%d:%.2f" gives
-    them), space-separated."""
-    if not claimants:
-        return ""
-    return " ".join([str(m.number) + ":" + format_places(m.time_to_ball, 2) for m in claimants])
 
 
 class FieldPlayer:
@@ -150,24 +137,11 @@ class FieldPlayer:
         in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
         extra = encode_claim_fields(claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
                                     target if role == R.STRIKER else None, in_area)
-        if alloc is None:
-            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims}
-        else:
-            striker, best, yielded_to = alloc.striker, alloc.best, alloc.yielded_to
-            values = {"time_to_ball": round_places(finite_ttb, 3), "claims": claims,
-                      "striker": striker if striker is not None else 0,
-                      "best": best if best is not None else 0,
-                      "yielded_to": yielded_to if yielded_to is not None else 0,
-                      "reason": alloc.reason, "claim_held": round_places(alloc.claim_held, 2),
-                      "claimants": _claimants_text(claimants)}
-        if sub == "strike":
-            values["skill"] = getattr(self.skills, "last_strike_sub", "")
-            values["shot"] = self._shot_key or ""
-            values["opponents"] = _xy_text(opponents)
-        if guarded:                                   # the collision guard changed the walk
-            values["guard"] = _xy_text(known)
-        if self.extra_errors:
-            values["extra_error"] = self.extra_errors[-1]
+        # the debug values are built when the debug stream reads them (debug_values.py)
+        values = FieldValues(finite_ttb, claims, alloc, claimants,
+                             (getattr(self.skills, "last_strike_sub", ""), self._shot_key or "", opponents)
+                             if sub == "strike" else None,
+                             known if guarded else None, self.extra_errors[-1] if self.extra_errors else "")
         return BehaviourOutput(
             motion=motion, head=self.head.head(board, head_name),
             # outside PLAYING the READY slot's role is for the debug stream only: the message
