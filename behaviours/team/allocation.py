@@ -105,7 +105,7 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
                params: TeamParams, errors: list[str] | None = None,
                ball_team: tuple[float, float] | None = None,
                target_team: tuple[float, float] | None = None,
-               kick_angle: float | None = None) -> list[MateView]:
+               kick_angle: float | None = None, kept: MessageParts | None = None) -> list[MateView]:
     """The field-player teammates heard from within `teammate_timeout`, their claims read
     from `extra` (a malformed extra counts as no claim; its reason goes to `errors`).
 
@@ -114,45 +114,83 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
     seconds old while its pose has moved little. `kick_angle`: the direction (rad) from
-    `ball_team` to `target_team` when the caller has it already."""
+    `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
+    MessageParts for (own_number, params), so each message is read once, not every frame."""
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
-    goalie_role, goalie_number, no_role, inf = R.GOALIE, R.GOALIE_NUMBER, R.NONE, math.inf
     own_ball = ball_team is not None and target_team is not None
     if own_ball:      # the kick line is the same for every teammate
         kick = kick_angle if kick_angle is not None else \
             math.atan2(target_team[1] - ball_team[1], target_team[0] - ball_team[0])
-        age_limit = params.ball_age_limit
+        fallen_penalty, inf = params.fallen_penalty, math.inf
     for mate in teammates:
-        msg = mate.message
         age = now - mate.received_time
-        number, role = msg.player_number, msg.role
-        if number == own_number or age > timeout or role == goalie_role \
-                or (number == goalie_number and role == no_role):
-            continue   # the goalie (announced, or jersey 1 announcing nothing) is no field player
-        claim, why = read_claim(msg.extra)
-        if why and errors is not None and msg.extra:
-            errors.append(f"teammate {number}: {why}")
-        ttb = msg.time_to_ball
-        fallen, penalized = msg.fallen, msg.penalized
-        claims = claimed = False
-        held, target = 0.0, None
-        if claim is not None:
-            if claim.strength != inf:
-                ttb = claim.strength
-            claimed = claim.claims_striker
-            claims = claimed and age <= claim_timeout and not fallen and not penalized
-            held = claim.held + age
-            target = claim.kick_target_team
-        pose = msg.pose_team
+        if age > timeout:
+            continue
+        msg = mate.message
+        part = kept.part(msg) if kept is not None else message_part(msg, own_number, params)
+        if part is None:
+            continue      # its own message, or the goalie's
+        number, role, ttb, pose, fallen, penalized, claimed, claimable, held, target, mate_ball, why = part
+        if why and errors is not None:
+            errors.append(why)
         if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
-            ttb = inf if penalized else time_to_ball_along(
-                pose, ball_team, kick, params, fallen, msg.ball_valid and msg.ball_age <= age_limit)
-        if fallen:
-            ttb = max(ttb, params.fallen_penalty)
-        out.append(MateView(number, ttb, pose[0], pose[1], role, claims, claimed, held, fallen,
+            ttb = inf if penalized else time_to_ball_along(pose, ball_team, kick, params, fallen, mate_ball)
+            if fallen:
+                ttb = max(ttb, fallen_penalty)
+        out.append(MateView(number, ttb, pose[0], pose[1], role, claimable and age <= claim_timeout,
+                            claimed, held + age if held is not None else 0.0, fallen,
                             penalized, age, target))
     return out
+
+
+# A message's own part of its MateView (mate_views adds what depends on the time and on
+# this robot's ball): number, role, time to ball (the claim's strength or the message's,
+# the fall penalty applied), pose, fallen, penalized, claimed (its extra claims), claimable
+# (claimed, and valid while the message is fresh: not fallen, not penalized), held (s, as
+# sent; None without a claim), kick target, its ball seen, and the extra's error text.
+MessagePart = tuple[int, str, float, tuple[float, float, float], bool, bool, bool, bool,
+                    "float | None", "tuple[float, float] | None", bool, str]
+
+
+def message_part(msg, own_number: int, params: TeamParams) -> MessagePart | None:
+    """The part of a teammate's view that its message alone gives; None for this robot's
+    own message and the goalie's (announced, or jersey 1 announcing nothing)."""
+    number, role = msg.player_number, msg.role
+    if number == own_number or role == R.GOALIE or (number == R.GOALIE_NUMBER and role == R.NONE):
+        return None
+    claim, why = read_claim(msg.extra)
+    ttb, fallen, penalized = msg.time_to_ball, msg.fallen, msg.penalized
+    claimed = claimable = False
+    held = target = None
+    if claim is not None:
+        if claim.strength != math.inf:
+            ttb = claim.strength
+        claimed = claim.claims_striker
+        claimable = claimed and not fallen and not penalized
+        held, target = claim.held, claim.kick_target_team
+    if fallen:
+        ttb = max(ttb, params.fallen_penalty)
+    return (number, role, ttb, msg.pose_team, fallen, penalized, claimed, claimable, held, target,
+            msg.ball_valid and msg.ball_age <= params.ball_age_limit,
+            f"teammate {number}: {why}" if why and msg.extra else "")
+
+
+class MessageParts:
+    """message_part of each teammate's latest message, kept until its next message (a
+    teammate sends every few seconds; a field player reads its messages on every frame).
+    A new message is a new object: `part` recomputes when the message object changes."""
+
+    def __init__(self, own_number: int, params: TeamParams) -> None:
+        self.own_number = own_number
+        self.params = params
+        self._kept: dict[int, tuple[object, MessagePart | None]] = {}   # jersey -> (message, its part)
+
+    def part(self, msg) -> MessagePart | None:
+        entry = self._kept.get(msg.player_number)
+        if entry is None or entry[0] is not msg:
+            entry = self._kept[msg.player_number] = (msg, message_part(msg, self.own_number, self.params))
+        return entry[1]
 
 
 _TEXTS: dict[tuple[str, int], str] = {}

@@ -32,7 +32,7 @@ import math
 
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
-from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
+from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.debug_values import FieldValues
@@ -68,6 +68,7 @@ class FieldPlayer:
         self.head: HeadPolicy = head if head is not None else LocalHead()
         self.head_action = FieldHeadAction(head_params)
         self.allocator = RoleAllocator(number, params)
+        self.heard = MessageParts(number, params)   # each teammate message read once
         self._sent_claim = False
         self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
         self._dribble_shot = False             # ... and it is a dodge to dribble, not to kick
@@ -103,7 +104,8 @@ class FieldPlayer:
         if board.teammates:
             errors: list[str] = []
             mates = mate_views(board.teammates.values(), now, self.number, p, errors,
-                               ball_team=ball if ball_seen else None, target_team=target, kick_angle=kick)
+                               ball_team=ball if ball_seen else None, target_team=target, kick_angle=kick,
+                               kept=self.heard)
             if errors:
                 self.extra_errors = errors[-4:]
         state = game.state

@@ -5,7 +5,7 @@ import random
 import pytest
 
 from behaviours.team import roles as R
-from behaviours.team.allocation import RoleAllocator, SelfView, mate_views
+from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.params import TeamParams
 from robots.comm.team_message import TeamMessage
@@ -221,3 +221,39 @@ def test_penalized_self_has_no_role_and_no_claim():
     a.claiming = True
     r = step(a, 1.0, math.inf, [mate(3, 2.0, 1.0)], penalized=True)
     assert r.role == R.NONE and not r.claims_striker and r.reason == "dropped: penalized"
+
+
+# ---------------------------------------------------------------- the kept message parts
+
+def test_kept_parts_give_the_same_views_as_reading_every_message():
+    kept = MessageParts(2, P)
+    mates = [mate(1, 0.5, 9.0), mate(3, 1.2, 9.5, claims=True, held=2.0), mate(4, 2.0, 8.0, fallen=True),
+             mate(5, 1.0, 9.9, extra=b"T\x09garbage!!")]
+    # the claim and the views age: 3's claim lapses after claim_timeout, 4 times out last
+    for now in (10.0, 10.3, 9.5 + P.claim_timeout + 0.1, 8.0 + P.teammate_timeout + 0.1):
+        for ball in (None, (0.5, 0.2)):
+            e1, e2 = [], []
+            plain = mate_views(mates, now, 2, P, e1, ball_team=ball, target_team=(4.5, 0.0))
+            cached = mate_views(mates, now, 2, P, e2, ball_team=ball, target_team=(4.5, 0.0), kept=kept)
+            assert cached == plain and e2 == e1 and len(e1) == 1
+        if now == 10.0:
+            assert [(v.number, v.claims) for v in plain] == [(3, True), (4, False), (5, False)]
+    assert [(v.number, v.claims, v.claimed) for v in plain] == [(3, False, True), (5, False, False)]
+
+
+def test_a_new_message_replaces_the_kept_part():
+    kept = MessageParts(2, P)
+    first = mate_views([mate(3, 1.2, 10.0)], 10.1, 2, P, kept=kept)
+    assert not first[0].claims and first[0].time_to_ball == pytest.approx(1.2)
+    second = mate_views([mate(3, 0.8, 10.2, claims=True, held=1.0, x=-1.0)], 10.3, 2, P, kept=kept)
+    assert second[0].claims and second[0].held == pytest.approx(1.1)
+    assert second[0].time_to_ball == pytest.approx(0.8) and second[0].x == -1.0
+
+
+def test_a_moved_ball_moves_the_kept_teammates_time_to_ball():
+    kept = MessageParts(2, P)
+    mates = [mate(3, 5.0, 10.0, x=1.0)]
+    near = mate_views(mates, 10.1, 2, P, ball_team=(1.2, 0.0), target_team=(4.5, 0.0), kept=kept)
+    far = mate_views(mates, 10.13, 2, P, ball_team=(3.0, 0.0), target_team=(4.5, 0.0), kept=kept)
+    assert near[0].time_to_ball < far[0].time_to_ball
+    assert far == mate_views(mates, 10.13, 2, P, ball_team=(3.0, 0.0), target_team=(4.5, 0.0))
