@@ -164,7 +164,8 @@ class TeamIntent(msgspec.Struct, frozen=True):
     role: str = "none"                # robots.comm.team_message.ROLES
     intention: str = "none"           # robots.comm.team_message.INTENTIONS
     time_to_ball: float = 0.0         # s, the behaviour's estimate
-    extra: bytes = b""                # the behaviour's own fields (team message `extra`)
+    extra: bytes = b""                # the behaviour's own fields (team message `extra`): bytes, or an
+    #                                   object whose bytes() they are, taken when the message is sent
     urgent: bool = False              # something a teammate acts on changed: send soon
 
 

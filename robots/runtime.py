@@ -238,7 +238,7 @@ class RobotRuntime:
             fallen=est.fallen, penalized=game.penalized, role=intent.role,
             intention=intent.intention, distance_to_ball=distance,
             time_to_ball=max(0.0, min(intent.time_to_ball, 1.0e6)),
-            sim_time=sensor.sim_time, seq=self._seq, extra=intent.extra)
+            sim_time=sensor.sim_time, seq=self._seq, extra=bytes(intent.extra))   # bytes or a lazy extra
         self._seq = (self._seq + 1) & 0xFFFF
         self.counters.team_sent += 1
         return team_message.encode(msg)

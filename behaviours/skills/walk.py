@@ -107,7 +107,7 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
     turn = clamp(heading_error * p.turn_gain, p.max_turn)
     forward = clamp(forward, p.max_forward)
     left = clamp(left, p.max_left)
-    return MotionRequest(kind="walk", walk=(forward, left, turn), speed=max(0.0, min(1.0, urgency)))
+    return MotionRequest("walk", (forward, left, turn), max(0.0, min(1.0, urgency)))   # kind, walk, speed
 
 
 def _avoidance(points: list[tuple[float, float]], fx: float, fy: float, distance: float,

@@ -304,10 +304,9 @@ class RoleAllocator:
                                                      (best[1] if best is not None else None))
         roles = self._field_roles(me, mates, striker)
         self.role = roles.get(self.number, R.NONE)
-        return Allocation(role=self.role, claims_striker=self.claiming,
-                          claim_held=max(0.0, now - self.claim_since) if self.claiming else 0.0,
-                          striker=striker, yielded_to=yielded_to, reason=reason,
-                          best=best[1] if best is not None else None, roles=roles)
+        return Allocation(self.role, self.claiming,                  # positional: the fields in order
+                          max(0.0, now - self.claim_since) if self.claiming else 0.0,
+                          striker, yielded_to, reason, best[1] if best is not None else None, roles)
 
     def _clearly_faster(self, now: float, me: SelfView, mates: list[MateView]) -> int | None:
         """The teammate (not claiming) that has been faster than this claimant by the margin

@@ -84,6 +84,44 @@ def encode_claim_fields(claims_striker: bool, strength: float, held: float,
     return extra
 
 
+class LazyExtra:
+    """Extra bytes encoded when first asked for: `bytes(extra)` gives `encode(*args)`.
+
+    A field player makes its extra on every camera frame and a message goes out every few
+    seconds: the runtime takes `bytes(intent.extra)` when it sends (robots/runtime.py), so
+    the encoding runs for the frames whose extra is sent or read. Compares equal to the
+    bytes it stands for, and pickles as them."""
+    __slots__ = ("_encode", "_args", "_bytes")
+
+    def __init__(self, encode, *args) -> None:
+        self._encode = encode
+        self._args = args
+        self._bytes: bytes | None = None
+
+    def __bytes__(self) -> bytes:
+        data = self._bytes
+        if data is None:
+            data = self._bytes = self._encode(*self._args)
+        return data
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, LazyExtra):
+            other = bytes(other)
+        return bytes(self) == other if isinstance(other, (bytes, bytearray)) else NotImplemented
+
+    def __hash__(self) -> int:
+        return hash(bytes(self))
+
+    def __len__(self) -> int:
+        return len(bytes(self))
+
+    def __repr__(self) -> str:
+        return repr(bytes(self))
+
+    def __reduce__(self):
+        return (bytes, (bytes(self),))
+
+
 _ENCODED: dict[tuple[int, int, int, int, int], bytes] = {}
 _ENCODED_SIZE = 256        # the latest few hundred distinct extras: a robot standing or walking
 #                            slowly encodes the same fields on many frames in a row

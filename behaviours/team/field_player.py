@@ -33,7 +33,7 @@ import math
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
-from behaviours.team.claim_codec import encode_claim_fields
+from behaviours.team.claim_codec import LazyExtra, encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.debug_values import FieldValues
 from behaviours.skills.kick_guard import forward_target
@@ -51,6 +51,13 @@ from robots.representations import BehaviourOutput, Blackboard, Decision, GameEv
 STAND = MotionRequest(kind="stand")
 FREE_KICKS = (SetPlay.KICK_IN, SetPlay.GOAL_KICK, SetPlay.CORNER_KICK, SetPlay.PUSHING_FREE_KICK)
 _STATE_NAMES = {s: s.name.lower() for s in GameState}
+
+
+def _claim_extra(claims: bool, strength: float, held: float, target, ball, dims, goal_area_margin: float) -> bytes:
+    """The message's extra: the claim, and whether the ball is in the own goal area (the
+    field players hold off it: the goalie's)."""
+    in_area = ball is not None and pos.near_own_goal_area(ball, dims, goal_area_margin)
+    return encode_claim_fields(claims, strength, held, target, in_area)
 
 
 class FieldPlayer:
@@ -136,23 +143,21 @@ class FieldPlayer:
             urgent = True                            # another claims too and loses to this one:
             self._conflict_sent = now                # tell it again, so it yields
         finite_ttb = min(ttb, p.time_to_ball_cap)
-        in_area = ball is not None and pos.near_own_goal_area(ball, self.dims, p.goal_area_margin)
-        extra = encode_claim_fields(claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
-                                    target if role == R.STRIKER else None, in_area)
+        # encoded when the message is sent (claim_codec.LazyExtra)
+        extra = LazyExtra(_claim_extra, claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
+                          target if role == R.STRIKER else None, ball, self.dims, p.goal_area_margin)
         # the debug values are built when the debug stream reads them (debug_values.py)
         values = FieldValues(finite_ttb, claims, alloc, claimants,
                              (getattr(self.skills, "last_strike_sub", ""), self._shot_key or "", opponents)
                              if sub == "strike" else None,
                              known if guarded else None, self.extra_errors[-1] if self.extra_errors else "")
+        # positional Structs (fields in declaration order): no keyword matching on each call
         return BehaviourOutput(
-            motion=motion, head=self.head.head(board, head_name),
+            motion, self.head.head(board, head_name),
             # outside PLAYING the READY slot's role is for the debug stream only: the message
             # says "none", so the send policy does not pace it as a claiming striker
-            intent=TeamIntent(role=role if playing else R.NONE, intention=intention,
-                              time_to_ball=finite_ttb, extra=extra,
-                              urgent=urgent),
-            decision=Decision(role=role, state=_STATE_NAMES.get(state) or str(state), sub_state=sub,
-                              head_action=head_name, values=values))
+            TeamIntent(role if playing else R.NONE, intention, finite_ttb, extra, urgent),
+            Decision(role, _STATE_NAMES.get(state) or str(state), sub, head_name, values))
 
     # ------------------------------------------------------------------ acting
 

@@ -190,7 +190,7 @@ class KinematicTeam:
                           ball_team=ball.team if ball.team is not None else (0.0, 0.0),
                           ball_age=ball.age, ball_valid=ball.valid, fallen=est.fallen, penalized=False,
                           role=out.intent.role, intention=out.intent.intention,
-                          time_to_ball=out.intent.time_to_ball, extra=out.intent.extra, sim_time=self.now)
+                          time_to_ball=out.intent.time_to_ball, extra=bytes(out.intent.extra), sim_time=self.now)
         self.budget_left -= 1
         self.result.messages_sent += 1
         for m in self.robots:

@@ -298,3 +298,17 @@ def test_the_behaviours_intent_and_extra_bytes_go_into_the_team_message():
     msg = team_message.decode(out[0])
     assert (msg.role, msg.intention, msg.extra) == ("striker", "kick", b"\x01claim")
     assert msg.time_to_ball == pytest.approx(2.5)
+
+
+def test_an_extra_given_as_an_object_goes_out_as_its_bytes():
+    """A behaviour may hand an object whose bytes() is the extra (encoded when sent)."""
+    from robots.representations import BehaviourOutput, TeamIntent
+
+    class Later:
+        def __bytes__(self):
+            return b"\x02later"
+    b = _Scripted([BehaviourOutput(intent=TeamIntent(role="striker", extra=Later()))])
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=b, motion=StandMotion(),
+                      send_policy=FixedIntervalPolicy(0.01))
+    _, out, _ = rt.step(_sensor(0), [], None)
+    assert team_message.decode(out[0]).extra == b"\x02later"

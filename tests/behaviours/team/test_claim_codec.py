@@ -54,3 +54,22 @@ def test_values_the_layout_cannot_carry_are_refused():
         encode_claim(TeamClaim(kick_target_team=(40.0, 0.0)))
     with pytest.raises(ClaimCodecError, match="held"):
         encode_claim(TeamClaim(held=-1.0))
+
+
+def test_a_lazy_extra_encodes_once_when_asked_and_stands_for_its_bytes():
+    import pickle
+    from behaviours.team.claim_codec import LazyExtra, encode_claim_fields
+    calls = []
+
+    def encode(*args):
+        calls.append(args)
+        return encode_claim_fields(*args)
+    extra = LazyExtra(encode, True, 1.25, 0.5, (4.5, 0.0), False)
+    assert calls == []                                    # nothing encoded until asked
+    want = encode_claim_fields(True, 1.25, 0.5, (4.5, 0.0), False)
+    assert bytes(extra) == want and extra == want and want == extra and len(extra) == len(want)
+    assert extra != encode_claim_fields(False, 1.25, 0.5, (4.5, 0.0), False)
+    assert read_claim(extra)[0] == read_claim(want)[0] and read_claim(want)[0].claims_striker
+    back = pickle.loads(pickle.dumps(extra))
+    assert type(back) is bytes and back == want
+    assert len(calls) == 1                                # encoded once, kept

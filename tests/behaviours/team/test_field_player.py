@@ -51,10 +51,11 @@ def test_alone_it_strikes_and_claims_in_its_message():
     assert out.motion.kind == "walk"
     again = fp.decide(board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=10.03))
     assert not again.intent.urgent                       # nothing changed for the team
-    # the debug stream can carry it (it takes the values as a dict, robot_process.debug_message)
+    # what the debug stream and the message carry: the values as a dict (robot_process.
+    # debug_message), the extra's bytes (runtime._team_message)
     values = msgspec.msgpack.decode(msgspec.msgpack.encode(dict(again.decision.values)))
     assert values["claims"] is True and values["time_to_ball"] == pytest.approx(again.intent.time_to_ball, abs=1e-3)
-    msgspec.msgpack.encode(msgspec.structs.replace(again, decision=msgspec.structs.replace(again.decision, values={})))
+    assert type(bytes(again.intent.extra)) is bytes and decode_claim(bytes(again.intent.extra)).claims_striker
 
 
 def test_kicks_when_the_ball_is_close_in_front():
