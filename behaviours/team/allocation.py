@@ -237,21 +237,24 @@ class RoleAllocator:
     def step(self, now: float, me: SelfView, mates: list[MateView]) -> Allocation:
         p = self.params
         eligible_self = not (me.penalized or me.fallen or me.time_to_ball == math.inf)
-        # a claimant has walked towards the ball since its message: credit it with up to
-        # `claim_aging_cap` s of that, so its stale pose does not make it look slower (both
-        # claimants of a conflict would otherwise each think itself the faster)
-        claims = [_Claim(m.number, max(0.0, m.time_to_ball - min(m.age, p.claim_aging_cap)), m.held, m.age)
-                  for m in mates if m.claims]
+        # one pass over the teammates: the winning claim, and the candidates for the best.
+        # A teammate whose claim lapsed is no candidate (it may have fallen, been penalized
+        # or died since); one that did not claim counts while heard from within
+        # `candidate_timeout` (a supporter sends rarely)
         yielded_to, reason = None, ""
         winner = None
-        for c in claims:
-            winner = c if winner is None else claim_winner(winner, c, p)
-        # a teammate whose claim lapsed is no candidate either (it may have fallen, been
-        # penalized or died since); one that did not claim counts while heard from within
-        # `candidate_timeout` (a supporter sends rarely)
-        candidates = [(m.time_to_ball, m.number) for m in mates
-                      if not (m.fallen or m.penalized) and m.time_to_ball != math.inf
-                      and (m.claims or (not m.claimed and m.age <= p.candidate_timeout))]
+        candidates = []
+        aging_cap, candidate_timeout, inf = p.claim_aging_cap, p.candidate_timeout, math.inf
+        for m in mates:
+            if m.claims:
+                # a claimant has walked towards the ball since its message: credit it with up
+                # to `claim_aging_cap` s of that, so its stale pose does not make it look
+                # slower (both claimants of a conflict would otherwise each think itself the faster)
+                c = _Claim(m.number, max(0.0, m.time_to_ball - min(m.age, aging_cap)), m.held, m.age)
+                winner = c if winner is None else claim_winner(winner, c, p)
+            if not (m.fallen or m.penalized) and m.time_to_ball != inf \
+                    and (m.claims or (not m.claimed and m.age <= candidate_timeout)):
+                candidates.append((m.time_to_ball, m.number))
         if eligible_self:
             candidates.append((me.time_to_ball, self.number))
         best = min(candidates) if candidates else None
@@ -339,16 +342,21 @@ class RoleAllocator:
         # then the jersey): the jerseys are distinct, so sorting the keys is sorting the players
         margin = self.params.role_x_margin
         defender = R.DEFENDER
-        active = [(m.x - (margin if m.role == defender else 0.0), m.number) for m in mates if not m.penalized]
-        active.append((me.x - (margin if self.role == defender else 0.0), self.number))
-        n_def = _defender_count(len(active))
-        roles: dict[int, str] = {}
-        if striker is not None:
-            for a in active:
-                if a[1] == striker:
-                    roles[striker] = R.STRIKER
-                    active.remove(a)
-                    break
+        active = []                 # the active players but the striker, in one pass
+        striker_active = False
+        for m in mates:
+            if m.penalized:
+                continue
+            if m.number == striker:
+                striker_active = True
+            else:
+                active.append((m.x - (margin if m.role == defender else 0.0), m.number))
+        if self.number == striker:
+            striker_active = True
+        else:
+            active.append((me.x - (margin if self.role == defender else 0.0), self.number))
+        n_def = _defender_count(len(active) + striker_active)
+        roles: dict[int, str] = {striker: R.STRIKER} if striker_active else {}
         if len(active) > 1:
             active.sort()
         for i, (_, number) in enumerate(active):
