@@ -22,12 +22,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from behaviours.skills.geometry import Pose, clamp, wrap_angle
+from behaviours.skills.geometry import Pose
 from robots.motion.request import MotionRequest
 from robots.motion.walk_engine import WalkParameters
 from robots.representations import Blackboard
 
 _WALK = WalkParameters()
+_PI, _TWO_PI = math.pi, 2.0 * math.pi
 STAND = MotionRequest(kind="stand")
 
 
@@ -79,12 +80,14 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
     face = None
     if keep_facing:
         face = face_team if face_team is not None else known_ball_team(board)
+    # geometry.wrap_angle written out: on a robot every call runs cold, and each function a
+    # call enters costs a few us more than its arithmetic
     if face is not None:
-        heading_error = wrap_angle(math.atan2(face[1] - py, face[0] - px) - pt)
+        heading_error = (math.atan2(face[1] - py, face[0] - px) - pt + _PI) % _TWO_PI - _PI
     elif distance > p.far_distance:
         heading_error = bearing
     else:
-        heading_error = wrap_angle(target_team[2] - pt)
+        heading_error = (target_team[2] - pt + _PI) % _TWO_PI - _PI
     if distance < p.arrived_distance and abs(heading_error) < p.arrived_heading:
         return STAND
     speed = min(distance * p.position_gain, p.max_forward)
@@ -96,7 +99,10 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
         forward, left = fx * scale, fy * scale
     if use_avoidance:
         max_age = p.avoid_max_age
-        points = [t.rel for t in board.estimate.robots if t.age <= max_age]
+        points = []
+        for t in board.estimate.robots:
+            if t.age <= max_age:
+                points.append(t.rel)
         for ox, oy in fixed_obstacles_team:
             dx, dy = ox - px, oy - py
             points.append((c * dx + s * dy, -s * dx + c * dy))
@@ -104,9 +110,13 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
         if push:
             forward -= push * fy / distance   # along the path's left normal (-uy, ux)
             left += push * fx / distance
-    turn = clamp(heading_error * p.turn_gain, p.max_turn)
-    forward = clamp(forward, p.max_forward)
-    left = clamp(left, p.max_left)
+    # geometry.clamp written out, as wrap_angle above
+    turn, limit = heading_error * p.turn_gain, p.max_turn
+    turn = limit if turn > limit else (-limit if turn < -limit else turn)
+    limit = p.max_forward
+    forward = limit if forward > limit else (-limit if forward < -limit else forward)
+    limit = p.max_left
+    left = limit if left > limit else (-limit if left < -limit else left)
     return MotionRequest("walk", (forward, left, turn), max(0.0, min(1.0, urgency)))   # kind, walk, speed
 
 

@@ -128,7 +128,13 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         if age > timeout:
             continue
         msg = mate.message
-        part = kept.part(msg) if kept is not None else message_part(msg, own_number, params)
+        if kept is None:
+            part = message_part(msg, own_number, params)
+        else:            # the kept part while the message is the same object
+            entry = kept.get(msg.player_number)
+            if entry is None or entry[0] is not msg:
+                entry = kept[msg.player_number] = (msg, message_part(msg, own_number, params))
+            part = entry[1]
         if part is None:
             continue      # its own message, or the goalie's
         number, role, ttb, pose, fallen, penalized, claimed, claimable, held, target, mate_ball, why = part
@@ -176,21 +182,17 @@ def message_part(msg, own_number: int, params: TeamParams) -> MessagePart | None
             f"teammate {number}: {why}" if why and msg.extra else "")
 
 
-class MessageParts:
+class MessageParts(dict):
     """message_part of each teammate's latest message, kept until its next message (a
-    teammate sends every few seconds; a field player reads its messages on every frame).
-    A new message is a new object: `part` recomputes when the message object changes."""
+    teammate sends every few seconds; a field player reads its messages on every frame):
+    jersey -> (message, its part), filled by mate_views. A new message is a new object:
+    mate_views recomputes a part when the message object changes. One robot's: its jersey
+    and parameters are fixed (mate_views is called with the same ones)."""
 
     def __init__(self, own_number: int, params: TeamParams) -> None:
+        super().__init__()
         self.own_number = own_number
         self.params = params
-        self._kept: dict[int, tuple[object, MessagePart | None]] = {}   # jersey -> (message, its part)
-
-    def part(self, msg) -> MessagePart | None:
-        entry = self._kept.get(msg.player_number)
-        if entry is None or entry[0] is not msg:
-            entry = self._kept[msg.player_number] = (msg, message_part(msg, self.own_number, self.params))
-        return entry[1]
 
 
 _TEXTS: dict[tuple[str, int], str] = {}
@@ -285,7 +287,7 @@ class RoleAllocator:
                     reason = f"{winner.number} strikes; faster for {now - self.challenge_since:.1f} s"
             else:
                 self.challenge_since = None
-                reason = _text("%d strikes", winner.number)
+                reason = _TEXTS.get(("%d strikes", winner.number)) or _text("%d strikes", winner.number)
         else:
             if self.no_claim_since is None:
                 self.no_claim_since = now
@@ -355,7 +357,10 @@ class RoleAllocator:
             striker_active = True
         else:
             active.append((me.x - (margin if self.role == defender else 0.0), self.number))
-        n_def = _defender_count(len(active) + striker_active)
+        n_active = len(active) + striker_active
+        n_def = _DEFENDERS.get(n_active)          # kept; _defender_count works it out once
+        if n_def is None:
+            n_def = _defender_count(n_active)
         roles: dict[int, str] = {striker: R.STRIKER} if striker_active else {}
         if len(active) > 1:
             active.sort()

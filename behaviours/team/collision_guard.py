@@ -47,11 +47,11 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     est = board.estimate
     max_age = p.guard_track_age
     ball = est.ball.rel if est.ball.valid and est.ball.age <= max_age else None
-    if ball is None:
-        out = [t.rel for t in est.robots if t.age <= max_age]
-    else:
-        ghost = p.guard_ball_ghost
-        out = [t.rel for t in est.robots if t.age <= max_age and math.dist(t.rel, ball) > ghost]
+    ghost = p.guard_ball_ghost
+    out = []           # a loop, not a comprehension: one code object less on every frame
+    for t in est.robots:
+        if t.age <= max_age and (ball is None or math.dist(t.rel, ball) > ghost):
+            out.append(t.rel)
     pose = est.pose.pose_team
     if pose is None or not board.teammates:
         return out

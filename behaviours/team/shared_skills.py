@@ -25,7 +25,13 @@ class SharedSkills:
         filter's tracks."""
         mates: tuple = ()
         if use_avoidance and board.teammates:
-            mates = tuple([t.message.pose_team[:2] for t in board.present_teammates()])   # a tuple's slice is a tuple
+            # board.present_teammates()' (x, y), in one loop: no list and two comprehensions
+            # made on every frame
+            now, limit, points = board.sim_time, board.teammate_timeout, []
+            for t in board.teammates.values():
+                if now - t.received_time <= limit:
+                    points.append(t.message.pose_team[:2])      # a tuple's slice is a tuple
+            mates = tuple(points)
         return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
                              keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
 
