@@ -68,14 +68,18 @@ def look_at_rel(point_rel: tuple[float, float], params: HeadSkillParams = HEAD,
     """Head angles that centre a ground point (robot frame) in the camera that sees it."""
     p = params
     x, y = point_rel
-    yaw = _clip(math.atan2(y, x), p.yaw_min, p.yaw_max)
+    # _clip written out (on every camera frame of every robot that tracks the ball)
+    yaw, lo, hi = math.atan2(y, x), p.yaw_min, p.yaw_max
+    yaw = lo if yaw < lo else (hi if yaw > hi else yaw)
     below = math.atan2(p.camera_height, max(math.hypot(x, y), 1e-3))
     near = below > p.bottom_camera_below
     camera = p.bottom_camera_pitch if near else p.top_camera_pitch
     if near:
-        yaw = _clip(yaw, -p.near_yaw_max, p.near_yaw_max)
-    pitch = _clip(below - camera, p.pitch_min, p.pitch_max)
-    return HeadRequest(yaw=yaw, pitch=pitch, speed=p.track_speed if speed is None else speed)
+        hi = p.near_yaw_max
+        yaw = -hi if yaw < -hi else (hi if yaw > hi else yaw)
+    pitch, lo, hi = below - camera, p.pitch_min, p.pitch_max
+    pitch = lo if pitch < lo else (hi if pitch > hi else pitch)
+    return HeadRequest(yaw, pitch, p.track_speed if speed is None else speed)   # yaw, pitch, speed
 
 
 def triangle(elapsed: float, amplitude: float, speed: float) -> float:

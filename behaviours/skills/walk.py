@@ -79,7 +79,10 @@ def walk_to_point(board: Blackboard, target_team: Pose, urgency: float = 1.0, ke
     bearing = math.atan2(fy, fx)
     face = None
     if keep_facing:
-        face = face_team if face_team is not None else known_ball_team(board)
+        face = face_team
+        if face is None:       # known_ball_team written out
+            ball = board.estimate.ball
+            face = ball.team if ball.valid and ball.team is not None else board.estimate.team_ball.team
     # geometry.wrap_angle written out: on a robot every call runs cold, and each function a
     # call enters costs a few us more than its arithmetic
     if face is not None:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 import struct
+from collections.abc import Callable
 
 import msgspec
 
@@ -84,30 +85,33 @@ def encode_claim_fields(claims_striker: bool, strength: float, held: float,
     return extra
 
 
-class LazyExtra:
-    """Extra bytes encoded when first asked for: `bytes(extra)` gives `encode(*args)`.
+class LazyExtra(msgspec.Struct, eq=False):
+    """Extra bytes encoded when first asked for: `bytes(LazyExtra(encode, args))` gives
+    `encode(*args)`.
 
     A field player makes its extra on every camera frame and a message goes out every few
     seconds: the runtime takes `bytes(intent.extra)` when it sends (robots/runtime.py), so
     the encoding runs for the frames whose extra is sent or read. Compares equal to the
-    bytes it stands for, and pickles as them."""
-    __slots__ = ("_encode", "_args", "_bytes")
-
-    def __init__(self, encode, *args) -> None:
-        self._encode = encode
-        self._args = args
-        self._bytes: bytes | None = None
+    bytes it stands for, and pickles as them. A Struct: its constructor is C (no Python
+    __init__ entered on each call)."""
+    encode: Callable[..., bytes]
+    args: tuple
+    encoded: bytes | None = None
 
     def __bytes__(self) -> bytes:
-        data = self._bytes
+        data = self.encoded
         if data is None:
-            data = self._bytes = self._encode(*self._args)
+            data = self.encoded = self.encode(*self.args)
         return data
 
     def __eq__(self, other: object) -> bool:
         if isinstance(other, LazyExtra):
             other = bytes(other)
         return bytes(self) == other if isinstance(other, (bytes, bytearray)) else NotImplemented
+
+    def __ne__(self, other: object) -> bool:
+        equal = self.__eq__(other)
+        return equal if equal is NotImplemented else not equal
 
     def __hash__(self) -> int:
         return hash(bytes(self))

@@ -1,6 +1,6 @@
 """The field player's debug values (Decision.values), built when first read.
 
-    FieldValues(finite_ttb, claims, alloc, claimants, strike, guard_known, extra_error)
+    FieldValues((finite_ttb, claims, alloc, claimants, strike, guard_known, extra_error))
 
 The behaviour decides at 100/3 Hz; the debug stream reads the values at 10 Hz
 (match/robot_process.py debug_message: `dict(decision.values)`), and most calls' values are
@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from typing import Any
+
+import msgspec
 
 from behaviours.team.decimal_round import format_places, round_places
 
@@ -31,22 +33,21 @@ def claimants_text(claimants) -> str:
     return " ".join([str(m.number) + ":" + format_places(m.time_to_ball, 2) for m in claimants])
 
 
-class FieldValues(Mapping):
-    """One call's debug values. `alloc`: the Allocation (None outside PLAYING);
+class FieldValues(msgspec.Struct, eq=False):
+    """One call's debug values: FieldValues((finite_ttb, claims, alloc, claimants, strike,
+    guard_known, extra_error)). `alloc`: the Allocation (None outside PLAYING);
     `claimants`: the teammates claiming (MateViews); `strike`: None, or (skill sub-state,
     shot key, opponents team frame) on a strike; `guard_known`: the known robots when the
     collision guard changed the walk, else None; `extra_error`: the latest teammate extra
-    error or ""."""
-    __slots__ = ("_inputs", "_values")
-
-    def __init__(self, *inputs) -> None:
-        self._inputs = inputs
-        self._values: dict[str, Any] | None = None
+    error or "". A Struct (its constructor is C: no Python __init__ entered on each call),
+    registered as a Mapping."""
+    inputs: tuple
+    built: dict | None = None
 
     def _built(self) -> dict[str, Any]:
-        values = self._values
+        values = self.built
         if values is None:
-            values = self._values = _build(*self._inputs)
+            values = self.built = _build(*self.inputs)
         return values
 
     def __getitem__(self, key: str) -> Any:
@@ -58,10 +59,29 @@ class FieldValues(Mapping):
     def __len__(self) -> int:
         return len(self._built())
 
+    def __contains__(self, key: object) -> bool:
+        return key in self._built()
+
+    def keys(self):
+        return self._built().keys()
+
+    def items(self):
+        return self._built().items()
+
+    def values(self):
+        return self._built().values()
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return self._built().get(key, default)
+
     def __eq__(self, other: object) -> bool:
         if isinstance(other, FieldValues):
             other = other._built()
         return self._built() == other if isinstance(other, Mapping) else NotImplemented
+
+    def __ne__(self, other: object) -> bool:
+        equal = self.__eq__(other)
+        return equal if equal is NotImplemented else not equal
 
     __hash__ = None
 
@@ -70,6 +90,9 @@ class FieldValues(Mapping):
 
     def __reduce__(self):
         return (dict, (self._built(),))
+
+
+Mapping.register(FieldValues)
 
 
 def _build(finite_ttb: float, claims: bool, alloc, claimants, strike, guard_known,

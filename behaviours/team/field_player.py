@@ -144,13 +144,14 @@ class FieldPlayer:
             self._conflict_sent = now                # tell it again, so it yields
         finite_ttb = min(ttb, p.time_to_ball_cap)
         # encoded when the message is sent (claim_codec.LazyExtra)
-        extra = LazyExtra(_claim_extra, claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
-                          target if role == R.STRIKER else None, ball, self.dims, p.goal_area_margin)
+        extra = LazyExtra(_claim_extra, (claims, finite_ttb, alloc.claim_held if alloc is not None else 0.0,
+                                         target if role == R.STRIKER else None, ball, self.dims,
+                                         p.goal_area_margin))
         # the debug values are built when the debug stream reads them (debug_values.py)
-        values = FieldValues(finite_ttb, claims, alloc, claimants,
-                             (getattr(self.skills, "last_strike_sub", ""), self._shot_key or "", opponents)
-                             if sub == "strike" else None,
-                             known if guarded else None, self.extra_errors[-1] if self.extra_errors else "")
+        values = FieldValues((finite_ttb, claims, alloc, claimants,
+                              (getattr(self.skills, "last_strike_sub", ""), self._shot_key or "", opponents)
+                              if sub == "strike" else None,
+                              known if guarded else None, self.extra_errors[-1] if self.extra_errors else ""))
         # positional Structs (fields in declaration order): no keyword matching on each call
         return BehaviourOutput(
             motion, self.head.head(board, head_name),
@@ -240,7 +241,7 @@ class FieldPlayer:
             return pose[:2] if pose else None
         for m in mates:
             if m.number == alloc.striker:
-                return m.pose_xy
+                return (m.x, m.y)        # m.pose_xy without the property's call
         return None
 
     def _opponents(self, pose, robots):
@@ -281,7 +282,10 @@ class FieldPlayer:
         enemy = math.inf
         if ball is not None and opponents:
             bx, by = ball
-            enemy = min([math.hypot(ox - bx, oy - by) for ox, oy in opponents])
+            for ox, oy in opponents:     # the nearest opponent to the ball (a loop: no comprehension)
+                d = math.hypot(ox - bx, oy - by)
+                if d < enemy:
+                    enemy = d
         near = False
         ball_rel = est.ball.rel
         if role == R.STRIKER and ball_rel is not None:

@@ -24,16 +24,12 @@ class MotionRequest(msgspec.Struct, frozen=True):
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise MotionRequestError(f"kind: {self.kind!r}; allowed: {', '.join(KINDS)}")
-        if len(self.walk) != 3 or not _small(self.walk):
+        walk = self.walk       # each value within +-10 (NaN and infinities fail the comparison),
+        #                        written out: a request is built on every camera frame of every robot
+        if len(walk) != 3 or not (abs(walk[0]) <= 10.0 and abs(walk[1]) <= 10.0 and abs(walk[2]) <= 10.0):
             raise MotionRequestError(f"walk: {self.walk!r}; allowed: 3 finite values (m/s, m/s, rad/s)")
         if not (0.0 <= self.speed <= 1.0):
             raise MotionRequestError(f"speed: {self.speed!r}; allowed: 0..1")
         if self.kick_foot not in KICK_FEET:
             raise MotionRequestError(f"kick_foot: {self.kick_foot!r}; allowed: left, right")
 
-
-def _small(walk) -> bool:
-    """Each of the 3 values within +-10 (NaN and infinities fail the comparison); written
-    out because a request is built on every camera frame of every robot."""
-    f, l, t = walk
-    return abs(f) <= 10.0 and abs(l) <= 10.0 and abs(t) <= 10.0

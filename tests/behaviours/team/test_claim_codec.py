@@ -64,7 +64,7 @@ def test_a_lazy_extra_encodes_once_when_asked_and_stands_for_its_bytes():
     def encode(*args):
         calls.append(args)
         return encode_claim_fields(*args)
-    extra = LazyExtra(encode, True, 1.25, 0.5, (4.5, 0.0), False)
+    extra = LazyExtra(encode, (True, 1.25, 0.5, (4.5, 0.0), False))
     assert calls == []                                    # nothing encoded until asked
     want = encode_claim_fields(True, 1.25, 0.5, (4.5, 0.0), False)
     assert bytes(extra) == want and extra == want and want == extra and len(extra) == len(want)

@@ -12,8 +12,8 @@ def _values():
     alloc = Allocation(role="striker", claims_striker=True, claim_held=1.005, striker=3, best=3,
                        reason="holding")
     claimants = [MateView(number=4, time_to_ball=2.345, x=0.0, claims=True)]
-    return FieldValues(1.23456, True, alloc, claimants, ("kick", "centre", [(1.0, -0.5)]),
-                       [(0.3, 0.125)], "teammate 4: extra tag")
+    return FieldValues((1.23456, True, alloc, claimants, ("kick", "centre", [(1.0, -0.5)]),
+                        [(0.3, 0.125)], "teammate 4: extra tag"))
 
 
 WANT = {"time_to_ball": 1.235, "claims": True, "striker": 3, "best": 3, "yielded_to": 0,
@@ -41,5 +41,5 @@ def test_values_pickle_as_the_dict_and_encode():
 
 
 def test_outside_playing_only_time_to_ball_and_claims():
-    v = FieldValues(0.5, False, None, [], None, None, "")
+    v = FieldValues((0.5, False, None, [], None, None, ""))
     assert dict(v) == {"time_to_ball": 0.5, "claims": False}
