@@ -138,7 +138,10 @@ class FieldPlayer:
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
         self._sent_claim = claims
-        claimants = [m for m in mates if m.claims]
+        claimants = []                               # a loop: no comprehension entered per call
+        for m in mates:
+            if m.claims:
+                claimants.append(m)
         if claims and claimants and now - self._conflict_sent >= p.conflict_resend:
             urgent = True                            # another claims too and loses to this one:
             self._conflict_sent = now                # tell it again, so it yields
@@ -204,15 +207,21 @@ class FieldPlayer:
             return "strike", self.skills.strike(board, target, self._dribble_shot), "kick"
         ball_or_centre = ball if ball is not None else (0.0, 0.0)
         if role == R.DEFENDER:
-            roles = alloc.roles if alloc is not None else {}
-            defenders = sorted([m.number for m in mates if roles.get(m.number) == R.DEFENDER] + [self.number])
-            goal = pos.defender_position(ball_or_centre, dims, p, defenders.index(self.number), len(defenders))
+            # this robot's index among the defenders in jersey order, and their count
+            roles, below, count = alloc.roles if alloc is not None else {}, 0, 1
+            for m in mates:
+                if roles.get(m.number) == R.DEFENDER:
+                    count += 1
+                    below += m.number < self.number
+            goal = pos.defender_position(ball_or_centre, dims, p, below, count)
             sub, intention = "defend", "defend"
         else:
             striker_xy = self._striker_xy(alloc, mates, pose)
             goal = pos.supporter_position(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
             sub, intention = "support", "walk"
-        others = [(m.x, m.y) for m in mates]          # MateView.pose_xy
+        others = []                                   # MateView.pose_xy of each (a loop, as above)
+        for m in mates:
+            others.append((m.x, m.y))
         spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
         if ball is not None and keep_out == 0.0:
             spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
