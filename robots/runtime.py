@@ -27,6 +27,7 @@ from typing import Any, Protocol
 
 
 from gamecontroller import wire
+from gamecontroller.referee import IN_PLACE_PENALTIES
 from robots.comm import team_message
 from robots.comm.send_policy import SendPolicyParams, SendSnapshot, TeamSendPolicy, snapshot
 from robots.comm.team_message import TeamMessage, TeamMessageError
@@ -59,6 +60,7 @@ class SensingStage(Protocol):
 
 class MotionStage(Protocol):
     def step(self, request: MotionRequest, sensor: SensorFrame, body: Any, dt: float) -> MotionOutput: ...
+    def placed(self) -> None: ...
 
 
 class Behaviour(Protocol):
@@ -202,6 +204,10 @@ class RobotRuntime:
             self._event("state", old.state.name, new.state.name)
         if old.penalized != new.penalized:
             self._event("penalized" if new.penalized else "unpenalized", old.penalty.name, new.penalty.name)
+            # taken off to the touch line or put back on the field, standing (the referee's
+            # hands in the tick of this packet): the motion stops whatever it played
+            if (new.penalty if new.penalized else old.penalty) not in IN_PLACE_PENALTIES:
+                self.motion.placed()
         if old.first_half != new.first_half:
             self._event("half", "first" if old.first_half else "second", "first" if new.first_half else "second")
         if old.set_play != new.set_play:

@@ -65,3 +65,6 @@ class StandMotion:
         a = min(1.0, self._t / self.params.ramp_time)
         targets = [s + a * (p - s) for s, p in zip(self._start, self.pose)]
         return MotionOutput(targets, [1.0] * NUM_JOINTS, active_motion="stand")
+
+    def placed(self) -> None:
+        """Put on its feet by the referee's hands: it holds STAND anyway."""

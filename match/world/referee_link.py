@@ -19,6 +19,9 @@ from match.keys import Keys
 from match.messages import Event
 from match.world.ids import RobotId
 from match.world.observer_link import ObserverLink
+from robots.nao.poses import STAND
+
+_STANDING = list(STAND)   # the pose the referee's hands stand a robot in
 
 
 class RefereeLink:
@@ -92,16 +95,8 @@ class RefereeLink:
                 continue
             if d.tick == k:
                 decision = d
-        for placement in decision.placements:
-            try:
-                if placement.robot == "":
-                    self.world.place_ball(tuple(placement.pose_field[:2]))
-                else:
-                    team, number = parse_robot_key(placement.robot)
-                    self.world.place_robot(RobotId(team, number), tuple(placement.pose_field))
-            except ValueError as exc:  # the referee asked for the impossible: say so, go on
-                emit(Event(tick=k, sim_time=sim_time, kind="placement_rejected",
-                           data={"robot": placement.robot, "reason": str(exc)}))
+        apply_placements(self.world, decision.placements, lambda kind, data: emit(
+            Event(tick=k, sim_time=sim_time, kind=kind, data=data)))
         for e in decision.events:
             emit(Event(tick=k, sim_time=sim_time, kind=e.kind, data={"reason": e.reason, **dict(e.data)}))
         for p in decision.penalties:
@@ -131,3 +126,20 @@ class RefereeLink:
 
     def finished(self) -> bool:
         return self.enabled and self.alive and self.state == "FINISHED" and not self.first_half
+
+
+def apply_placements(world: Any, placements, emit) -> None:
+    """The referee's hands: each Placement applied to `world` (the ball, or a robot put
+    down standing: a lying one placed with its joints kept folds up on the carpet, docs/
+    motion.md, Get-ups in matches); one the world refuses is `emit("placement_rejected",
+    data)` and the rest go on."""
+    for placement in placements:
+        try:
+            if placement.robot == "":
+                world.place_ball(tuple(placement.pose_field[:2]))
+            else:
+                team, number = parse_robot_key(placement.robot)
+                world.place_robot(RobotId(team, number), tuple(placement.pose_field),
+                                  joint_positions=_STANDING)
+        except ValueError as exc:  # the referee asked for the impossible: say so, go on
+            emit("placement_rejected", {"robot": placement.robot, "reason": str(exc)})

@@ -22,7 +22,7 @@ from robots.interface import SensorFrame
 from robots.motion.keyframes import Frame, KeyframeMotion, KeyframePlayer, load_motion, mirrored
 from robots.motion.output import MotionOutput
 from robots.motion.request import MotionRequest
-from robots.motion.safety import SafetyParameters, SafetySkill
+from robots.motion.safety import SafetyDecision, SafetyParameters, SafetySkill
 from robots.motion.walk_engine import WalkEngine, WalkParameters, WalkSensors
 from robots.nao.joints import NUM_JOINTS
 
@@ -83,6 +83,22 @@ GETUP_ABORT_TILT = 70.0 * DEG
 GETUP_ABORT_TIME = 0.2   # s
 # a held motion that does not end on the feet is left through a motion that ends lying (on
 # the front), from where the get-up takes over
+# Put on its feet: the referee's hands take a penalized robot off and back on the field
+# standing in the standing pose (match/world/hands.py place_robot), velocities zero. A
+# get-up or a fall played on after that folds the standing robot back onto the carpet
+# (legs crossed under it: 13 failed get-ups at the touch line in nine matches), so the
+# robot's runtime calls `placed()` when the GameController's packet says it was taken off
+# or put back (the packet comes in the tick of the placement), and whatever was playing
+# ends in the stance. Its sensors alone do not tell it soon enough: from the first tick
+# the get-up's servos move the legs and the landing shakes the torso (the harness: legs
+# 0.03 rad off the pose after one tick, 0.08 after two, gyros at 1.4 then 2.6 rad/s).
+# Until the body state's tilt is upright again (at most PLACED_HOLD) no fall is judged:
+# its filters integrated no turn for the teleport and need a while to agree, and the
+# landing shakes the accelerometer (2.2 g on the harness).
+PLACED_HOLD = 2.0               # s at most
+PLACED_MIN_HOLD = 0.5           # s at least (the harness: 0.0 lets a landing's tipping count as a fall)
+PLACED_DECISION = SafetyDecision("ok", None, None)
+
 EXIT = {"DiveCentre": "DiveCentre_exit"}
 ENDS_LYING = DIVES | set(EXIT.values()) | {GETUP_BACK_OVER}
 # active motions that leave the head to a behaviour's head request: the walk, the stance and
@@ -120,6 +136,9 @@ class MotionEngine:
         self._getups_failed = {"front": 0, "back": 0}   # failed attempts since last standing
         self.getups_aborted = 0
         self.dives = 0
+        self.placements = 0        # times put on its feet by the referee (placed())
+        self._placed_hold = 0.0    # s left reading the accelerometer's tilt
+        self._placed_pending = False
 
     def motion(self, name: str) -> KeyframeMotion:
         if name not in self._motions:
@@ -157,6 +176,23 @@ class MotionEngine:
         self.mode = mode
         self._finished = None
 
+    def placed(self) -> None:
+        """The referee's hands stood the robot on its feet (PLACED_HOLD above): the next
+        step ends whatever is playing and goes to the stance."""
+        self._placed_pending = True
+
+    def _placed(self, sensor: SensorFrame) -> None:
+        """Whatever was played ends, the stance from the measured angles."""
+        self.placements += 1
+        self.safety.set_upright()
+        self._getups_failed = {"front": 0, "back": 0}
+        self._getup_lying = 0.0
+        self._finished = None
+        self.mode = "safety"      # _start then begins from the measured angles
+        self.player = None
+        self._to_stance(sensor)
+        self._placed_hold = PLACED_HOLD
+
     def _to_stance(self, sensor: SensorFrame) -> None:
         stance = self.stance()
         m = KeyframeMotion("to_stance", (Frame("stiffness", np.ones(NUM_JOINTS), 0.1, 0),
@@ -164,13 +200,25 @@ class MotionEngine:
         self._start(m, sensor, "to_stance")
 
     def step(self, request: MotionRequest, sensor: SensorFrame, body: BodyLike | None, dt: float) -> MotionOutput:
-        roll, pitch = (body.roll, body.pitch) if body is not None else _tilt_from_accelerometer(sensor.accelerometer)
         playing = self.player.motion.name if (self.player is not None and self.mode in ("keyframe", "to_stance")) else None
+        if self._placed_pending:
+            self._placed_pending = False
+            self._placed(sensor)
+            playing = "to_stance"
+        roll, pitch = (body.roll, body.pitch) if body is not None else _tilt_from_accelerometer(sensor.accelerometer)
         intended = (playing in ENDS_LYING or playing == "DiveCentre" or self._finished in ENDS_LYING
                     or request.kind == "limp" or request.kind.startswith("dive"))
-        decision = self.safety.step(roll, pitch, sensor.gyro, dt,
-                                    getup_running=playing in GETTING_UP or playing == GETUP_BACK_OVER,
-                                    intended_fall=intended)
+        if self._placed_hold > 0.0:
+            # just put on its feet: no fall judged until the body state agrees it stands
+            self._placed_hold -= dt
+            if (self._placed_hold <= PLACED_HOLD - PLACED_MIN_HOLD
+                    and self.safety.tilt(roll, pitch) < self.safety.p.upright_angle):
+                self._placed_hold = 0.0
+            decision = PLACED_DECISION
+        else:
+            decision = self.safety.step(roll, pitch, sensor.gyro, dt,
+                                        getup_running=playing in GETTING_UP or playing == GETUP_BACK_OVER,
+                                        intended_fall=intended)
         odo = (0.0, 0.0, 0.0)
         support = "double"
         if decision.state in ("falling", "fallen") and not intended:

@@ -42,6 +42,13 @@ class SafetySkill:
         self._prev_tilt: float | None = None
         self.falls = 0
 
+    def set_upright(self) -> None:
+        """Upright again without a get-up (the referee's hands stood the robot on its feet)."""
+        self.state = "ok"
+        self.fall_side = None
+        self._still = 0.0
+        self._prev_tilt = None
+
     @staticmethod
     def tilt(roll: float, pitch: float) -> float:
         """Angle of the torso z axis from vertical for roll/pitch Euler angles."""

@@ -298,3 +298,27 @@ def test_the_behaviours_intent_and_extra_bytes_go_into_the_team_message():
     msg = team_message.decode(out[0])
     assert (msg.role, msg.intention, msg.extra) == ("striker", "kick", b"\x01claim")
     assert msg.time_to_ball == pytest.approx(2.5)
+
+
+def test_the_motion_hears_of_the_referee_taking_the_robot_off_and_putting_it_back():
+    class Placing(StandMotion):
+        def __init__(self):
+            super().__init__()
+            self.placed_at: list[int] = []
+            self.tick = 0
+
+        def step(self, request, sensor, body, dt):
+            self.tick = sensor.tick
+            return super().step(request, sensor, body, dt)
+
+        def placed(self):
+            self.placed_at.append(self.tick + 1)   # told before the tick's motion step
+
+    motion = Placing()
+    rt = _runtime(motion=motion)
+    packets = {0: _packet(), 1: _packet(penalty=wire.Penalty.INACTIVE_PLAYER), 2: _packet(),
+               3: _packet(penalty=wire.Penalty.ILLEGAL_MOTION_IN_SET), 4: _packet(),   # stays where it is
+               5: _packet(penalty=wire.Penalty.PLAYER_PUSHING)}
+    for tick in range(6):
+        rt.step(_sensor(tick), [], packets[tick])
+    assert motion.placed_at == [1, 2, 5]
