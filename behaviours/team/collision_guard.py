@@ -24,7 +24,10 @@ reported positions younger than `guard_mate_age` that no track already explains 
 filter sees only what the camera sees; a teammate beside or behind is known from its
 messages). A teammate whose message says it is fallen lies on the carpet and reaches
 farther: its point (or the track that is it) carries `guard_lying_reach`, added to the
-stop and slow distances. Plain floats, no numpy.
+stop and slow distances; that message counts for `guard_lying_age` (its next one, when it
+stands, is sent at once), and a robot inside a fallen teammate's stop distance steps back
+out of it at `guard_lying_backoff`, from a walk or a stand, so the get-up has room.
+Plain floats, no numpy.
 """
 from __future__ import annotations
 
@@ -58,11 +61,11 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     x, y, th = pose
     c, s = math.cos(th), math.sin(th)
     tracks = list(out)
-    now, mate_age = board.sim_time, p.guard_mate_age
+    now, mate_age, lying_age = board.sim_time, p.guard_mate_age, p.guard_lying_age
     dist = math.dist
     for mate in board.teammates.values():
         msg = mate.message
-        if now - mate.received_time > mate_age or msg.penalized:
+        if now - mate.received_time > (lying_age if msg.fallen else mate_age) or msg.penalized:
             continue
         mx, my = msg.pose_team[0] - x, msg.pose_team[1] - y
         rel = (c * mx + s * my, -s * mx + c * my)
@@ -78,11 +81,19 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
 
 def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamParams,
                ball_rel: Point | None = None) -> MotionRequest:
-    """`motion` with its walk towards nearby robots capped (see the module docstring);
-    any other motion kind unchanged."""
-    if motion.kind != "walk" or motion.walk is None or not robots_rel:
+    """`motion` with its walk towards nearby robots capped and a stand or walk inside a
+    fallen teammate's stop distance turned into a step back out (see the module
+    docstring); any other motion kind unchanged."""
+    if not robots_rel:
         return motion
     p = params
+    if motion.kind == "stand":
+        back = _lying_backoff(robots_rel, p, 0.0, 0.0)
+        if back is None:
+            return motion
+        return MotionRequest(kind="walk", walk=(back[0], back[1], 0.0), speed=motion.speed)
+    if motion.kind != "walk" or motion.walk is None:
+        return motion
     forward, left, turn = motion.walk
     want_f, want_l = forward, left
     ball_d = math.hypot(*ball_rel) if ball_rel is not None else math.inf
@@ -113,6 +124,30 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
                 forward += side * nx * p.guard_sidestep
                 left += side * ny * p.guard_sidestep
                 held = True
-    if not held and (forward, left) == (want_f, want_l):
+    back = _lying_backoff(robots_rel, p, forward, left)
+    if back is not None:
+        forward, left = back
+    elif not held and (forward, left) == (want_f, want_l):
         return motion
     return MotionRequest(kind="walk", walk=(forward, left, turn), speed=motion.speed)
+
+
+def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, left: float
+                   ) -> tuple[float, float] | None:
+    """(forward, left) with a step back out of every fallen teammate's stop distance it is
+    inside (`guard_lying_backoff` away from it), or None when it is inside none."""
+    out = None
+    for robot in robots_rel:
+        if len(robot) < 3 or robot[2] <= 0.0:
+            continue
+        ox, oy = robot[0], robot[1]
+        d = math.hypot(ox, oy)
+        if d >= p.guard_stop_distance + robot[2] or d < 1e-6:
+            continue
+        closing = forward * ox / d + left * oy / d
+        if closing > -p.guard_lying_backoff:      # not already leaving it that fast
+            step = p.guard_lying_backoff + closing
+            forward -= step * ox / d
+            left -= step * oy / d
+        out = (forward, left)
+    return out

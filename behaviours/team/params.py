@@ -66,6 +66,15 @@ class TeamParams:
     # reaches 0.1: a teammate that reports itself fallen is kept this much farther off, so
     # its get-up is not knocked (scenarios/motion/getups_in_play.toml, seed 1)
     guard_lying_reach: float = field(default=0.25, metadata=_r(0.0, 1.0))    # m added for a fallen teammate
+    # a fallen robot's message goes out at once, and so does the one when it stands (urgent
+    # changes, robots/comm/send_policy.py); between them the budget paces its messages 1.5-
+    # 5.5 s apart, so a fallen report is believed until it is replaced or the referee's
+    # 20 s fallen-robot rule would have taken the robot off. In nine 5v5 matches 22 of the 64
+    # failed get-ups were touched by a standing teammate (a defender or the striker holding
+    # at the goal area beside a goalie down after a dive), which had forgotten the fall
+    # after guard_mate_age and closed to the plain stop distance.
+    guard_lying_age: float = field(default=20.0, metadata=_r(0.0, 60.0))     # s: a teammate's "fallen" this young counts
+    guard_lying_backoff: float = field(default=0.12, metadata=_r(0.0, 0.35)) # m/s away from a fallen teammate inside its stop distance
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
     guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from

@@ -107,6 +107,29 @@ def test_a_fallen_teammate_is_kept_farther_off():
     assert unseen == [pytest.approx((0.6, 0.0, P.guard_lying_reach))]
 
 
+def test_a_fallen_report_is_believed_until_the_referee_would_have_removed_the_robot():
+    # the last message (the urgent one sent at the fall) is 8 s old: long past guard_mate_age
+    old = 10.0 - 8.0
+    lying = known_robots_rel(_board((0.0, 0.0, 0.0), mates=[(3, (0.6, 0.0), old)], fallen=(3,)), P)
+    standing = known_robots_rel(_board((0.0, 0.0, 0.0), mates=[(3, (0.6, 0.0), old)]), P)
+    assert lying == [pytest.approx((0.6, 0.0, P.guard_lying_reach))] and standing == []
+    stale = 10.0 - P.guard_lying_age - 0.1
+    assert known_robots_rel(_board((0.0, 0.0, 0.0), mates=[(3, (0.6, 0.0), stale)], fallen=(3,)), P) == []
+
+
+def test_inside_a_fallen_teammates_stop_distance_a_robot_steps_back_out():
+    lying = [(0.45, 0.0, P.guard_lying_reach)]          # inside 0.42 + 0.25 m
+    stand = MotionRequest(kind="stand")
+    out = guard_walk(stand, lying, P)
+    assert out.kind == "walk" and closing(out, lying[0][:2]) == pytest.approx(-P.guard_lying_backoff)
+    assert closing(guard_walk(walk(0.0, 0.2), lying, P), lying[0][:2]) == pytest.approx(-P.guard_lying_backoff)
+    leaving = walk(-0.3)                                 # already leaving faster: left alone
+    assert guard_walk(leaving, lying, P).walk == leaving.walk
+    # a standing robot there, or a fallen one beyond its stop distance: no step back
+    assert guard_walk(stand, [(0.45, 0.0)], P) is stand
+    assert guard_walk(stand, [(0.70, 0.0, P.guard_lying_reach)], P) is stand
+
+
 def test_field_player_does_not_walk_into_a_teammate_on_its_way():
     fp = FieldPlayer(2, rules=preset("current"))
     # the striker walks to the ball at (1, 0); a teammate (heard 0.2 s ago) stands 0.35 m ahead
