@@ -40,6 +40,7 @@ fallen (match/world/truth.py is_fallen: torso 0.18 m up and within 50 deg): the 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 import time
@@ -150,6 +151,31 @@ def trial(case: str, side: str, rng: np.random.Generator, other_way: bool = Fals
     pose = stance + rng.normal(0.0, 0.05, len(stance))
     for _ in range(100):
         h.step_tick(pose, np.zeros(len(pose)))     # limp: settle as it fell
+    return {**_episode(h, case, rng, other_way), "yaw": yaw}
+
+
+def start_trial(start: dict, rng: np.random.Generator, other_way: bool = False) -> dict:
+    """A recorded start (match/recording/getup_attempts.py --starts): the robot alone on the
+    carpet at the origin, its recorded orientation and joints (0.01 rad of noise), limp
+    for 0.1-0.4 s, then the engine as in a match."""
+    stance = MotionEngine().stance()
+    h = SimHarness(pose=stance, lying="front", timestep=WORLD_TIMESTEP)
+    m, d = h.model, h.data
+    q = np.asarray(start["joints"], float) + rng.normal(0.0, 0.01, len(JOINT_NAMES))
+    d.qpos[h.qadr] = q
+    d.qpos[h.rhyp_qadr] = q[JOINT_NAMES.index("LHipYawPitch")]
+    root = start["root"]
+    d.qpos[h.root_q:h.root_q + 3] = (0.0, 0.0, root[2] + 0.003)
+    d.qpos[h.root_q + 3:h.root_q + 7] = root[3:7]
+    d.qvel[:] = 0.0
+    mujoco.mj_forward(m, d)
+    for _ in range(int(rng.integers(10, 40))):
+        h.step_tick(q, np.zeros(len(q)))
+    return _episode(h, "still", rng, other_way)
+
+
+def _episode(h: SimHarness, case: str, rng: np.random.Generator, other_way: bool) -> dict:
+    """The engine asked to stand until up or the referee's 20 s have passed (+ the up-hold)."""
     r = EngineRunner(h, MotionEngine(getup_other_way=other_way))
     phase = float(rng.uniform(0.0, SCAN_PERIOD))
     getups, t_up, prev = 0, None, None
@@ -182,8 +208,31 @@ def trial(case: str, side: str, rng: np.random.Generator, other_way: bool = Fals
         r.run(MotionRequest("stand"), 1.0)
         ok = h.upright()
     world_ok = t_world is not None and t_world <= FALLEN_TIMEOUT
-    return {"ok": ok, "t_up": t_up, "world_ok": world_ok, "t_world_up": t_world, "getups": getups,
-            "aborted": r.engine.getups_aborted, "yaw": yaw}
+    return {"ok": ok, "t_up": t_up, "world_ok": world_ok, "t_world_up": t_world, "getups": int(getups),
+            "aborted": r.engine.getups_aborted}
+
+
+def run_starts(path: str, trials: int, seed: int = 1, other_way: bool = False) -> dict:
+    """The failed get-ups' recorded starts replayed alone on the carpet, `trials` each."""
+    with open(path) as f:
+        starts = json.load(f)["starts"]
+    rng = np.random.default_rng(seed)
+    rows = [[start_trial(s, rng, other_way) for _ in range(trials)] for s in starts]
+    first = [int(sum(r["getups"] == 1 and r["ok"] for r in rs)) for rs in rows]
+    out = {"starts_file": path, "starts": len(starts), "starts_trials": trials,
+           "starts_success_20s": sum(r["ok"] for rs in rows for r in rs) / (len(starts) * trials),
+           "starts_first_attempt_up": sum(first) / (len(starts) * trials),
+           "starts_up_in_every_trial": sum(all(r["ok"] and r["getups"] == 1 for r in rs) for rs in rows),
+           "starts_failing_every_first_attempt": sum(f == 0 for f in first)}
+    by = {}
+    for s, f in zip(starts, first):
+        key = ", ".join(s.get("touched_by") or ()) or "nothing"
+        if s.get("penalized"):
+            key += " (penalized)"
+        n, k = by.get(key, (0, 0))
+        by[key] = (n + 1, k + (f == trials))
+    out["starts_up_first_in_every_trial_by_match_touch"] = {k: f"{v[1]} of {v[0]}" for k, v in sorted(by.items())}
+    return out
 
 
 def run(cases: tuple[str, ...], trials: int, seed: int = 1, other_way: bool = False) -> dict:
@@ -210,13 +259,16 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     ap.add_argument("--trials", type=int, default=5, help="trials per case and side (default 5)")
     ap.add_argument("--cases", default=",".join(CASES), help=f"comma-separated, of {', '.join(CASES)}")
+    ap.add_argument("--starts", metavar="FILE",
+                    help="replay recorded starts instead of the cases (python -m match.recording.getup_attempts --starts)")
     ap.add_argument("--other-way", action="store_true",
                     help="a failed get-up takes another way at the next attempt (MotionEngine getup_other_way)")
     args = ap.parse_args(argv)
     cases = comma_choices(ap, "--cases", args.cases, CASES)
     at_least_one(ap, "--trials", args.trials)
     t0 = time.time()
-    res = run(cases, args.trials, other_way=args.other_way)
+    res = (run_starts(args.starts, args.trials, other_way=args.other_way) if args.starts
+           else run(cases, args.trials, other_way=args.other_way))
     res["bench_wall_s"] = round(time.time() - t0, 1)
     print_result(res, args.json, 45, digits=4)
     return 0
