@@ -81,15 +81,13 @@ GETUP_SIDE = {"getup_front": "front", GETUP_FRONT_MIRRORED: "front", "getup_back
 GETUP_COMMITTED = {"getup_back": 2.5, "getup_front": 3.5, GETUP_FRONT_MIRRORED: 3.5}   # s into the motion
 GETUP_ABORT_TILT = 70.0 * DEG
 GETUP_ABORT_TIME = 0.2   # s
-# a held motion that does not end on the feet is left through a motion that ends lying (on
-# the front), from where the get-up takes over
 # Put on its feet: the referee's hands take a penalized robot off and back on the field
 # standing in the standing pose (match/world/hands.py place_robot), velocities zero. A
 # get-up or a fall played on after that folds the standing robot back onto the carpet
-# (legs crossed under it: 13 failed get-ups at the touch line in nine matches), so the
-# robot's runtime calls `placed()` when the GameController's packet says it was taken off
-# or put back (the packet comes in the tick of the placement), and whatever was playing
-# ends in the stance. Its sensors alone do not tell it soon enough: from the first tick
+# (legs crossed under it: 15 of 17 get-ups at the touch line fell back in nine matches),
+# so the robot's runtime calls `placed()` when the GameController's packet says it was
+# taken off or put back (the packet rides the inputs of the tick after the placement),
+# and whatever was playing ends in the stance. Its sensors alone do not tell it soon enough: from the first tick
 # the get-up's servos move the legs and the landing shakes the torso (the harness: legs
 # 0.03 rad off the pose after one tick, 0.08 after two, gyros at 1.4 then 2.6 rad/s).
 # Until the body state's tilt is upright again (at most PLACED_HOLD) no fall is judged:
@@ -99,6 +97,8 @@ PLACED_HOLD = 2.0               # s at most
 PLACED_MIN_HOLD = 0.5           # s at least (the harness: 0.0 lets a landing's tipping count as a fall)
 PLACED_DECISION = SafetyDecision("ok", None, None)
 
+# a held motion that does not end on the feet is left through a motion that ends lying (on
+# the front), from where the get-up takes over
 EXIT = {"DiveCentre": "DiveCentre_exit"}
 ENDS_LYING = DIVES | set(EXIT.values()) | {GETUP_BACK_OVER}
 # active motions that leave the head to a behaviour's head request: the walk, the stance and
@@ -137,7 +137,7 @@ class MotionEngine:
         self.getups_aborted = 0
         self.dives = 0
         self.placements = 0        # times put on its feet by the referee (placed())
-        self._placed_hold = 0.0    # s left reading the accelerometer's tilt
+        self._placed_hold = 0.0    # s left with no fall judged (PLACED_HOLD)
         self._placed_pending = False
 
     def motion(self, name: str) -> KeyframeMotion:
