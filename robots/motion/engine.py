@@ -86,7 +86,8 @@ GETUP_ABORT_TIME = 0.2   # s
 # get-up or a fall played on after that folds the standing robot back onto the carpet
 # (legs crossed under it: 15 of 17 get-ups at the touch line fell back in nine matches),
 # so the robot's runtime calls `placed()` when the GameController's packet says it was
-# taken off or put back (the packet rides the inputs of the tick after the placement),
+# taken off or put back (the packet rides the inputs of the tick after the placement:
+# one tick of the get-up is played on the standing robot; docs/architecture.md),
 # and whatever was playing ends in the stance. Its sensors alone do not tell it soon enough: from the first tick
 # the get-up's servos move the legs and the landing shakes the torso (the harness: legs
 # 0.03 rad off the pose after one tick, 0.08 after two, gyros at 1.4 then 2.6 rad/s).

@@ -78,8 +78,9 @@ def _place_mid_getup(side: str, placed_after_ticks: int | None, getup_s: float =
 
 @pytest.mark.parametrize("side", ["back", "front"])
 def test_a_robot_stood_on_its_feet_mid_getup_stays_standing_when_told(side):
-    # two ticks: the GameController's packet comes with the next tick's inputs and the
-    # world applies a command one tick late (docs/architecture.md, the tick)
+    # in a match the world steps one tick on the robot's answer from before the placement
+    # and the packet rides the next tick's inputs (docs/architecture.md, Pipelining): one
+    # tick of the get-up after the hands let go; two here, for margin
     h = _place_mid_getup(side, placed_after_ticks=2)
     assert h.upright()
 
