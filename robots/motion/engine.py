@@ -86,14 +86,14 @@ GETUP_ABORT_TIME = 0.2   # s
 # get-up or a fall played on after that folds the standing robot back onto the carpet
 # (legs crossed under it: 15 of 17 get-ups at the touch line fell back in nine matches),
 # so the robot's runtime calls `placed()` when the GameController's packet says it was
-# taken off or put back (the packet rides the inputs of the tick after the placement:
-# one tick of the get-up is played on the standing robot; docs/architecture.md),
-# and whatever was playing ends in the stance. Its sensors alone do not tell it soon enough: from the first tick
-# the get-up's servos move the legs and the landing shakes the torso (the harness: legs
-# 0.03 rad off the pose after one tick, 0.08 after two, gyros at 1.4 then 2.6 rad/s).
-# Until the body state's tilt is upright again (at most PLACED_HOLD) no fall is judged:
-# its filters integrated no turn for the teleport and need a while to agree, and the
-# landing shakes the accelerometer (2.2 g on the harness).
+# taken off or put back, and whatever was playing ends in the stance. The packet rides
+# the inputs of the tick after the placement, so one tick of the get-up is played on the
+# standing robot (docs/architecture.md, Pipelining). Its sensors alone do not tell it
+# soon enough: from the first tick the get-up's servos move the legs and the landing
+# shakes the torso (the harness: legs 0.03 rad off the pose after one tick, 0.08 after
+# two, gyros at 1.4 then 2.6 rad/s). Until the body state's tilt is upright again (at most
+# PLACED_HOLD) no fall is judged: its filters integrated no turn for the teleport and
+# need a while to agree, and the landing shakes the accelerometer (2.2 g on the harness).
 PLACED_HOLD = 2.0               # s at most
 PLACED_MIN_HOLD = 0.5           # s at least (the harness: 0.0 lets a landing's tipping count as a fall)
 PLACED_DECISION = SafetyDecision("ok", None, None)
