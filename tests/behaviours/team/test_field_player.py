@@ -154,6 +154,29 @@ def test_fallen_drops_the_claim_and_stands():
     assert out.intent.urgent
 
 
+def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
+    P = TeamParams()
+
+    def lying(number, now, mates):
+        b = board(number, (-1.0, 0.0, 0.0), (0.0, 0.0), now=now)
+        b.estimate = msgspec.structs.replace(b.estimate, fallen=True)
+        b.teammates = {n: Teammate(TeamMessage(player_number=n, team_number=7, pose_team=xy + (0.0,),
+                                               fallen=fallen, sim_time=now - 1.0), now - 1.0)
+                       for n, xy, fallen in mates}
+        return b
+
+    waiting = FieldPlayer(4, rules=RULES)
+    out = waiting.decide(lying(4, 10.0, [(3, (-1.5, 0.2), True)]))       # 0.54 m away, lower number
+    assert out.decision.sub_state == "fallen_wait" and out.motion.kind == "limp"
+    # the other robot does not wait for it, nor does one whose near teammate stands or is far
+    assert FieldPlayer(3, rules=RULES).decide(lying(3, 10.0, [(4, (-1.0, 0.0), True)])).motion.kind == "stand"
+    assert FieldPlayer(4, rules=RULES).decide(lying(4, 10.0, [(3, (-1.5, 0.2), False)])).motion.kind == "stand"
+    assert FieldPlayer(4, rules=RULES).decide(lying(4, 10.0, [(3, (-2.5, 0.0), True)])).motion.kind == "stand"
+    # it waits at most getup_wait_max from its fall
+    late = waiting.decide(lying(4, 10.0 + P.getup_wait_max + 0.1, [(3, (-1.5, 0.2), True)]))
+    assert late.decision.sub_state == "fallen" and late.motion.kind == "stand"
+
+
 def test_a_ball_in_the_own_goal_area_is_the_goalies():
     dims = RULES.field
     ball = (-dims.half_length + 0.3, 0.2)
