@@ -37,6 +37,7 @@ from behaviours.team.claim_codec import encode_claim_fields
 from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.decimal_round import format_places, round_places
 from behaviours.skills.kick_guard import forward_target
+from behaviours.team.carry import carry
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
@@ -84,6 +85,7 @@ class FieldPlayer:
         self._sent_claim = False
         self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
         self._dribble_shot = False             # ... and it is a dodge to dribble, not to kick
+        self._carrying = False                 # the ball is carried on to shoot from closer (carry.py)
         self._conflict_sent = -math.inf
         self.extra_errors: list[str] = []
 
@@ -102,7 +104,10 @@ class FieldPlayer:
         ball_seen = own_ball.valid and own_ball.team is not None and own_ball.age <= p.ball_age_limit
         ball = own_ball.team if ball_seen else est.team_ball.team
         opponents = self._opponents(pose, est.robots)
-        target = self._kick_target(ball, opponents)
+        # open play: no set play, and not our kick-off while its secondary time runs
+        open_play = board.game.set_play == SetPlay.NONE and not (board.game.secondary_time > 0
+                                                                 and board.game.our_kick_off)
+        target = self._kick_target(ball, opponents, open_play)
         penalized = game.penalized
         # time_to_ball.time_to_ball, with the kick line's direction shared with the teammates'
         kick = math.atan2(target[1] - ball[1], target[0] - ball[0]) if ball is not None else 0.0
@@ -163,6 +168,7 @@ class FieldPlayer:
         if sub == "strike":
             values["skill"] = getattr(self.skills, "last_strike_sub", "")
             values["shot"] = self._shot_key or ""
+            values["carry"] = self._carrying
             values["opponents"] = _xy_text(opponents)
         if guarded:                                   # the collision guard changed the walk
             values["guard"] = _xy_text(known)
@@ -275,13 +281,16 @@ class FieldPlayer:
                 out.append((x + c * rx - s * ry, y + s * rx + c * ry))
         return out
 
-    def _kick_target(self, ball, opponents) -> tuple[float, float]:
+    def _kick_target(self, ball, opponents, open_play: bool = True) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
         side at the halfway line (clear it away from the goal); else the shot: a point in the
         opponent goal, or past an opponent, with a clear path (shot_target.py). From the own
-        half the line to the target is at most 60 deg off +x (kick_guard.forward_target)."""
+        half the line to the target is at most 60 deg off +x (kick_guard.forward_target).
+        In open play with no opponent near, a shot from beyond `carry_shot_distance` is
+        dribbled on instead (carry.py)."""
         dims, p = self.dims, self.params
         self._dribble_shot = False
+        carrying, self._carrying = self._carrying, False
         if ball is None:
             return pos.opponent_goal(dims)
         bx, by = ball
@@ -293,7 +302,11 @@ class FieldPlayer:
                     return forward_target(ball, wing)      # the own-goal guard: kick_guard.py
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
         self._dribble_shot = self._shot_key.startswith(DRIBBLE_PREFIX)   # shot_target.is_dribble
-        return forward_target(ball, target) if bx < 0.0 else target
+        if bx < 0.0:
+            target = forward_target(ball, target)
+        self._carrying = carry(ball, opponents, self._shot_key, target, carrying, open_play, p)
+        self._dribble_shot = self._dribble_shot or self._carrying
+        return target
 
     def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
         est = board.estimate

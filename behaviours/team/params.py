@@ -104,4 +104,11 @@ class TeamParams:
     kick_aim_margin: float = field(default=0.25, metadata=_r(0.01, 2.0))    # m beside the target at its distance: the kick's heading tolerance (striker_play.py)
     kick_heading_min: float = field(default=0.08, metadata=_r(0.01, 0.5))   # rad: ... at least (the heading estimate's noise)
     kick_hold_heading: float = field(default=0.35, metadata=_r(0.05, 1.5))  # rad: a kick asked for is held while facing the target this well
+    # the carry (behaviours/team/carry.py): from the middle third with no opponent near, the
+    # ball is dribbled on and shot from closer (a kick rolls about 5 m; from the middle third
+    # 39 of 57 kicks in three 5v5 matches were next touched by an opponent)
+    carry_from_x: float = field(default=-1.5, metadata=_r(-9.0, 9.0))        # m (team frame): the ball at least this far up the pitch
+    carry_shot_distance: float = field(default=3.5, metadata=_r(0.0, 12.0))  # m ball to the target: shoot from within this
+    carry_clear: float = field(default=1.2, metadata=_r(0.0, 5.0))           # m: no opponent this near the ball to start a carry
+    carry_clear_margin: float = field(default=0.2, metadata=_r(0.0, 2.0))    # m: ... a carry goes on until one is within carry_clear minus this
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

@@ -8,6 +8,7 @@ import pytest
 from behaviours.team.claim_codec import decode_claim
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.params import TeamParams
+from behaviours.team.shared_skills import SharedSkills
 from behaviours.team import positions as pos
 from field.presets import preset
 from gamecontroller.wire import GameState, SetPlay
@@ -57,6 +58,28 @@ def test_alone_it_strikes_and_claims_in_its_message():
 def test_kicks_when_the_ball_is_close_in_front():
     out = FieldPlayer(2, rules=RULES).decide(board(2, (0.0, 0.0, 0.0), (0.15, 0.03)))
     assert out.motion.kind == "kick" and out.motion.kick_foot == "left"
+
+
+def test_from_the_middle_with_no_opponent_near_it_carries_the_ball_on():
+    """carry.py: lined up for a kick at the goal 4.3 m away, nobody near: a dribble."""
+    fp = FieldPlayer(2, rules=RULES, skills=SharedSkills())
+    out = fp.decide(board(2, (0.0, 0.0, 0.0), (0.2, 0.03)))
+    assert out.motion.kind == "walk" and out.motion.walk[0] > 0.1
+    assert out.decision.values["skill"] == "dribble" and out.decision.values["carry"] is True
+
+
+def test_from_the_middle_with_an_opponent_near_it_kicks():
+    b = board(2, (0.0, 0.0, 0.0), (0.2, 0.03))
+    # an opponent 0.9 m from the ball, to the side: no block of the shot, but no carry
+    b.estimate = msgspec.structs.replace(b.estimate, robots=(RobotObstacle(rel=(0.2, -0.9), side="opponent"),))
+    out = FieldPlayer(2, rules=RULES, skills=SharedSkills()).decide(b)
+    assert out.motion.kind == "kick" and out.decision.values["carry"] is False
+
+
+def test_our_kick_off_is_kicked_not_carried():
+    b = board(2, (-0.2, 0.0, 0.0), (0.0, 0.03), set_play=SetPlay.NONE, our_kick_off=True, secondary_time=8.0)
+    out = FieldPlayer(2, rules=RULES, skills=SharedSkills()).decide(b)
+    assert out.motion.kind == "kick"
 
 
 def test_three_players_exchanging_messages_settle_on_one_striker_and_the_roles():
