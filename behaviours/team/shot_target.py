@@ -21,7 +21,8 @@ The opponents' tracks are noisy (0.1-0.2 m at 1-1.5 m), so the choice has hyster
 previous choice (its key) is kept until blocked within `shot_block_width -
 shot_switch_margin`; a new one is the first clear by `shot_block_width +
 shot_switch_margin`, else the first clear by `shot_block_width`, the dodges to kick before
-those to dribble; with every candidate blocked the goal centre is the target. A dodge whose 5 m roll would leave over a touchline
+those to dribble; with every candidate blocked the one turned farthest from an opponent at
+the ball (`_least_contested`), and with none at the ball the goal centre is the target. A dodge whose 5 m roll would leave over a touchline
 or over the goal line beside the goal is dribbled instead of kicked (`is_dribble`), and a dribble ends as soon as
 a shot at the goal is clear by the wider width. Tracks nearer than `shot_block_near` along the line
 are left out of that test: the robot filter reports robots at the ball that are not there
@@ -186,4 +187,42 @@ def shot_target(ball: Point, opponents: Sequence[Point], dims: FieldDims, previo
         for k, t in dodges:            # a kick past the opponent before a dribble past it
             if k.startswith(DRIBBLE_PREFIX) and not _blocked(ball, t, opponents, p, width, cone):
                 return k, t
-    return goal[0]
+    least = _least_contested(ball, goal + dodges, opponents, previous, p)
+    return least if least is not None else goal[0]
+
+
+def _least_contested(ball: Point, among: list[tuple[str, Point]], opponents: Sequence[Point],
+                     previous: str | None, p: TeamParams) -> tuple[str, Point] | None:
+    """With every candidate blocked and an opponent at the ball (its centre within
+    `shot_contest_range`): the candidate turned farthest from the opponents there (the
+    previous one while within `shot_contest_margin` of the best), else None.
+
+    Why: near a touchline the dodges turned away from the goal leave the pitch and are no
+    candidates, so an opponent face to face at the ball blocks all that remain (within its
+    1 rad cone); the goal centre then was the target, a kick into its shins. In three 5v5
+    recordings of c61680c (out/s22/loss r000, r001, out/s22/gilbert r000) that held for 75 s
+    of striking in the attacking half (33 episodes, the opponent's centre 0.16-0.44 m from
+    the ball): the goal centre 5-31 deg (median 18) off the opponent's direction, the
+    candidate chosen here 33-89 deg (median 54). A kick turned more than about 50 deg off a
+    robot 0.22 m away passes its feet."""
+    ghost, contest = p.guard_ball_ghost, p.shot_contest_range
+    at_ball = []
+    for ox, oy in opponents:
+        rx, ry = ox - ball[0], oy - ball[1]
+        if ghost < math.hypot(rx, ry) < contest:
+            at_ball.append(math.atan2(ry, rx))
+    if not at_ball:
+        return None
+    best: tuple[str, Point] | None = None
+    best_clear = kept_clear = -1.0
+    kept: tuple[str, Point] | None = None
+    for k, t in among:
+        h = math.atan2(t[1] - ball[1], t[0] - ball[0])
+        clear = min(abs(math.remainder(h - a, math.tau)) for a in at_ball)
+        if clear > best_clear:
+            best, best_clear = (k, t), clear
+        if k == previous:
+            kept, kept_clear = (k, t), clear
+    if kept is not None and kept_clear >= best_clear - p.shot_contest_margin:
+        return kept
+    return best

@@ -63,6 +63,22 @@ def test_everything_blocked_goes_for_the_centre():
     assert key == "centre"
 
 
+def test_everything_blocked_by_an_opponent_at_the_ball_turns_farthest_from_it():
+    """Near the touchline only the dodges towards the middle are candidates; an opponent
+    face to face at the ball blocks them all: the one turned farthest from it, not the goal
+    centre into its shins."""
+    ball = (1.45, -2.24)
+    goal_dir = math.atan2(-ball[1], DIMS.half_length - ball[0])
+    opp_dir = goal_dir - 0.4                        # between the ball and the goal, 0.22 m on
+    opp = (ball[0] + 0.22 * math.cos(opp_dir), ball[1] + 0.22 * math.sin(opp_dir))
+    key, target = shot_target(ball, [opp], DIMS, None, P)
+    h = math.atan2(target[1] - ball[1], target[0] - ball[0])
+    assert key != "centre"
+    assert abs(math.remainder(h - opp_dir, math.tau)) > 0.4 + 0.3     # turned well past the centre's line
+    again, _ = shot_target(ball, [opp], DIMS, key, P)
+    assert again == key                             # kept on the next frame
+
+
 def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
     from behaviours.team.shared_skills import SharedSkills
     fp = FieldPlayer(2, P, preset("current"), skills=SharedSkills(P))
@@ -136,8 +152,9 @@ def test_a_noisy_opponent_beside_the_line_does_not_flip_the_choice():
 
 
 def test_a_track_at_the_ball_blocks_nothing():
-    # the robot filter's ghost tracks at the ball (collision_guard.py): no dodge for them
-    key, _ = shot_target((1.5, 0.0), [(1.7, -0.1), (1.6, 0.1)], DIMS, None, P)
+    # the robot filter's ghost tracks at the ball, nearer than any robot's centre can be
+    # (guard_ball_ghost, collision_guard.py): no dodge for them
+    key, _ = shot_target((1.5, 0.0), [(1.58, -0.05), (1.55, 0.08)], DIMS, None, P)
     assert key == "centre"
 
 
