@@ -108,7 +108,7 @@ class TeamParams:
     # ball is dribbled on and shot from closer (a kick rolls about 5 m; from the middle third
     # 39 of 57 kicks in three 5v5 matches were next touched by an opponent)
     carry_from_x: float = field(default=-1.5, metadata=_r(-9.0, 9.0))        # m (team frame): the ball at least this far up the pitch
-    carry_shot_distance: float = field(default=3.5, metadata=_r(0.0, 12.0))  # m ball to the target: shoot from within this
+    carry_shot_distance: float = field(default=3.2, metadata=_r(0.0, 12.0))  # m ball to the target: shoot from within this (kicks of 1.7-2.1 m/s rolled 2.0-5.3 m, median 3.8 m: docs/team.md)
     carry_clear: float = field(default=1.2, metadata=_r(0.0, 5.0))           # m: no opponent this near the ball to start a carry
     carry_clear_margin: float = field(default=0.2, metadata=_r(0.0, 2.0))    # m: ... a carry goes on until one is within carry_clear minus this
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

@@ -13,7 +13,7 @@ def test_a_free_ball_in_the_middle_is_carried_on():
     assert carry((-1.0, 0.5), [(3.0, 0.0)], "left_post", (4.5, 0.5), False, True, P)
 
 
-@pytest.mark.parametrize("ball", [(1.2, 0.0), (-2.0, 0.0)])
+@pytest.mark.parametrize("ball", [(1.4, 0.0), (-2.0, 0.0)])
 def test_near_enough_to_shoot_or_in_the_own_third_it_kicks(ball):
     assert not carry(ball, [], "centre", GOAL, False, True, P)
 
