@@ -37,7 +37,7 @@ class FieldValues(msgspec.Struct, eq=False):
     """One call's debug values: FieldValues((finite_ttb, claims, alloc, claimants, strike,
     guard_known, extra_error)). `alloc`: the Allocation (None outside PLAYING);
     `claimants`: the teammates claiming (MateViews); `strike`: None, or (skill sub-state,
-    shot key, opponents team frame) on a strike; `guard_known`: the known robots when the
+    shot key, carrying, opponents team frame) on a strike; `guard_known`: the known robots when the
     collision guard changed the walk, else None; `extra_error`: the latest teammate extra
     error or "". A Struct (its constructor is C: no Python __init__ entered on each call),
     registered as a Mapping."""
@@ -108,7 +108,7 @@ def _build(finite_ttb: float, claims: bool, alloc, claimants, strike, guard_know
                   "reason": alloc.reason, "claim_held": round_places(alloc.claim_held, 2),
                   "claimants": claimants_text(claimants)}
     if strike is not None:
-        values["skill"], values["shot"], opponents = strike
+        values["skill"], values["shot"], values["carry"], opponents = strike
         values["opponents"] = xy_text(opponents)
     if guard_known is not None:                   # the collision guard changed the walk
         values["guard"] = xy_text(guard_known)

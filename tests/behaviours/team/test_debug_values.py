@@ -12,13 +12,13 @@ def _values():
     alloc = Allocation(role="striker", claims_striker=True, claim_held=1.005, striker=3, best=3,
                        reason="holding")
     claimants = [MateView(number=4, time_to_ball=2.345, x=0.0, claims=True)]
-    return FieldValues((1.23456, True, alloc, claimants, ("kick", "centre", [(1.0, -0.5)]),
+    return FieldValues((1.23456, True, alloc, claimants, ("kick", "centre", False, [(1.0, -0.5)]),
                         [(0.3, 0.125)], "teammate 4: extra tag"))
 
 
 WANT = {"time_to_ball": 1.235, "claims": True, "striker": 3, "best": 3, "yielded_to": 0,
         "reason": "holding", "claim_held": round(1.005, 2), "claimants": "4:%.2f" % 2.345,
-        "skill": "kick", "shot": "centre", "opponents": "1.00,-0.50", "guard": "0.30,%.2f" % 0.125,
+        "skill": "kick", "shot": "centre", "carry": False, "opponents": "1.00,-0.50", "guard": "0.30,%.2f" % 0.125,
         "extra_error": "teammate 4: extra tag"}
 
 
