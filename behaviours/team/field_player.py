@@ -189,7 +189,9 @@ class FieldPlayer:
         if board.estimate.fallen:
             if self._fallen_since is None:
                 self._fallen_since = board.sim_time
+            # a get-up already running is not stopped (the wait goes before it)
             if (board.sim_time - self._fallen_since < self.params.getup_wait_max
+                    and not board.active_motion.startswith("getup")
                     and lower_mate_lying_near(board, self.params)):
                 return "fallen_wait", WAIT_LYING, "none"
             return "fallen", STAND, "none"

@@ -195,6 +195,10 @@ def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
     assert FieldPlayer(3, rules=RULES).decide(lying(3, 10.0, [(4, (-1.0, 0.0), True)])).motion.kind == "stand"
     assert FieldPlayer(4, rules=RULES).decide(lying(4, 10.0, [(3, (-1.5, 0.2), False)])).motion.kind == "stand"
     assert FieldPlayer(4, rules=RULES).decide(lying(4, 10.0, [(3, (-2.5, 0.0), True)])).motion.kind == "stand"
+    # a get-up the motion has started already is not stopped
+    getting_up = lying(4, 10.1, [(3, (-1.5, 0.2), True)])
+    getting_up.active_motion = "getup_back"
+    assert FieldPlayer(4, rules=RULES).decide(getting_up).motion.kind == "stand"
     # it waits at most getup_wait_max from its fall
     late = waiting.decide(lying(4, 10.0 + P.getup_wait_max + 0.1, [(3, (-1.5, 0.2), True)]))
     assert late.decision.sub_state == "fallen" and late.motion.kind == "stand"
