@@ -139,14 +139,16 @@ def test_killed_robot_goes_limp_the_others_play_on_and_it_is_restarted(tmp_path)
     # from the last state before it died to the first after it was revived (whose motion
     # has not lifted it yet), the torso sank: how far depends on how long it lay dead, which
     # is how fast the conductor restarted it (wall time; 0.23 s of simulated time on a
-    # quiet 2-core machine, 0.023 m); a second dead is enough to collapse
+    # quiet 2-core machine, 0.023 m); a second dead is enough to collapse. The lowest state
+    # counts: the referee takes a dead robot off (REQUEST_FOR_PICKUP) and its hands put it
+    # down standing at the touch line, where it sags again
     before = [s for s in obs.states if s.tick <= dead.tick][-1]
     revived_state = next(s for s in obs.states if s.tick >= tick_revived)
     heights = [s.qpos[z] for s in [before, *while_dead, revived_state]]
-    assert heights[-1] < heights[0] - 0.001, heights
+    assert min(heights[1:]) < heights[0] - 0.001, heights
     dead_for = revived_state.sim_time - before.sim_time
     if dead_for >= 1.0:
-        assert max(heights) - min(heights) > 0.05 and heights[-1] < 0.28, (dead_for, heights)
+        assert heights[0] - min(heights[1:]) > 0.05 and min(heights[1:]) < 0.28, (dead_for, heights)
     after = [s for s in obs.states if s.tick > tick_revived]
     assert after and next(x for x in after[-1].robots if (x.team, x.number) == (0, 2)).alive
     assert res.result["deaths"] == 1
