@@ -27,11 +27,9 @@ from gamecontroller.judges import (ball_out, free_kick_encroachment, goal, illeg
 from gamecontroller.packet import control_data
 from gamecontroller.referee_view import (Event, PenaltyNotice, Placement, RefereeDecision,
                                          RefereeView, RobotView, parse_robot_key, robot_key)
-from gamecontroller.wire import (Penalty, RejectCounter, decode_counted, decode_return_data,
-                                 encode_game_control_data)
+from gamecontroller.wire import (IN_PLACE_PENALTIES, Penalty, RejectCounter, decode_counted,
+                                 decode_return_data, encode_game_control_data)
 
-# Penalties served in place (no removal from the field), rulebook "Forbidden Motion".
-IN_PLACE_PENALTIES = (Penalty.ILLEGAL_MOTION_IN_SET, Penalty.ILLEGAL_MOTION_IN_STANDBY)
 _FREE_KICKS = (SetPlayKind.KICK_IN, SetPlayKind.GOAL_KICK, SetPlayKind.CORNER_KICK,
                SetPlayKind.PUSHING_FREE_KICK)
 

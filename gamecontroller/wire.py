@@ -107,6 +107,12 @@ class Penalty(IntEnum):
     MANUAL = 15
 
 
+# the penalties a robot serves where it stands (rulebook "Forbidden Motion"); every other
+# takes it off the field and back on (the referee's hands, gamecontroller/referee.py; the
+# robot's motion hears of it, robots/runtime.py)
+IN_PLACE_PENALTIES = (Penalty.ILLEGAL_MOTION_IN_SET, Penalty.ILLEGAL_MOTION_IN_STANDBY)
+
+
 # struct formats ('<': little-endian, standard sizes, no padding, as the C structs pack)
 _CONTROL_HEAD = struct.Struct("<4s10B2h")          # 18 bytes
 _TEAM = struct.Struct("<6B2H" + "B" * (2 * MAX_NUM_PLAYERS))  # 50 bytes

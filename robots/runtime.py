@@ -27,7 +27,7 @@ from typing import Any, Protocol
 
 
 from gamecontroller import wire
-from gamecontroller.referee import IN_PLACE_PENALTIES
+from gamecontroller.wire import IN_PLACE_PENALTIES
 from robots.comm import team_message
 from robots.comm.send_policy import SendPolicyParams, SendSnapshot, TeamSendPolicy, snapshot
 from robots.comm.team_message import TeamMessage, TeamMessageError

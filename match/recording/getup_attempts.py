@@ -21,7 +21,7 @@ import collections
 import json
 import math
 import sys
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import mujoco
 import numpy as np
@@ -46,7 +46,7 @@ class Attempt:
     nearest_m: float | None = None          # to another robot's centre at the start
     touched_by: tuple[str, ...] = ()        # "teammate standing", "opponent fallen", ...
     root: tuple[float, ...] = ()            # x, y, z, qw, qx, qy, qz at the start (world frame)
-    joints: tuple[float, ...] = field(default=())   # 25, official order
+    joints: tuple[float, ...] = ()          # 25, official order
 
 
 def attempts(rows) -> list[Attempt]:
@@ -97,15 +97,14 @@ def log_attempts(path: str) -> list[Attempt]:
     times = [w.sim_time for w in worlds]
     rows = [(d.sim_time, f"{d.team}/{d.number}", d.active_motion, d.penalized)
             for d in (msg.message for msg in log.messages if is_debug_topic(msg.topic))]
+    if not worlds:
+        return attempts(rows)
     data = mujoco.MjData(model)
     out = []
     for a in attempts(rows):
         team, number = (int(v) for v in a.robot.split("/"))
         prefix = f"t{team}p{number}/"
         i = max(0, bisect.bisect_right(times, a.start - START_BEFORE) - 1)
-        if not worlds:
-            out.append(a)
-            continue
         w = worlds[i]
         q = w.qpos
         root = model.jnt_qposadr[model.joint(prefix + "root").id]
