@@ -56,6 +56,8 @@ class MateView(msgspec.Struct, frozen=True):
     penalized: bool = False
     age: float = 0.0             # s since its message arrived
     kick_target_team: tuple[float, float] | None = None
+    strength: float = math.inf   # s, as it advertised: its claim's strength (or its message's
+    #                              time to ball), the fall penalty applied; never recomputed
 
     @property
     def pose_xy(self) -> tuple[float, float]:
@@ -84,9 +86,10 @@ class Allocation(msgspec.Struct, frozen=True):
 
 class _Claim(msgspec.Struct, frozen=True):
     number: int
-    strength: float
+    strength: float              # s: the advertised strength less the aging credit (shared)
     held: float
     age: float = 0.0             # s since its message arrived
+    seen: float = 0.0            # s: its time to ball on this robot's own ball, aging credit taken
 
 
 def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
@@ -140,13 +143,14 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         number, role, ttb, pose, fallen, penalized, claimed, claimable, held, target, mate_ball, why = part
         if why and errors is not None:
             errors.append(why)
+        strength = ttb
         if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
             ttb = inf if penalized else time_to_ball_along(pose, ball_team, kick, params, fallen, mate_ball)
             if fallen:
                 ttb = max(ttb, fallen_penalty)
         out.append(MateView(number, ttb, pose[0], pose[1], role, claimable and age <= claim_timeout,
                             claimed, held + age if held is not None else 0.0, fallen,
-                            penalized, age, target))
+                            penalized, age, target, strength))
     return out
 
 
@@ -231,6 +235,9 @@ class RoleAllocator:
         self.challenge_since: float | None = None  # s: since when this robot beats the winning claim
         self.faster_since: float | None = None     # s: since when a teammate is clearly faster than this claimant
         self.faster_number = 0
+        self.conflict_since: float | None = None   # s: since when this claimant holds against another valid claim
+        self.conceded_to: int | None = None        # the claim this robot last gave way to in a conflict
+        self.conceded_hard = False                 # ... on the jersey, past conflict_limit
         self.role = R.NONE
 
     def drop_claim(self) -> None:
@@ -249,10 +256,12 @@ class RoleAllocator:
         aging_cap, candidate_timeout, inf = p.claim_aging_cap, p.candidate_timeout, math.inf
         for m in mates:
             if m.claims:
-                # a claimant has walked towards the ball since its message: credit it with up
-                # to `claim_aging_cap` s of that, so its stale pose does not make it look
-                # slower (both claimants of a conflict would otherwise each think itself the faster)
-                c = _Claim(m.number, max(0.0, m.time_to_ball - min(m.age, aging_cap)), m.held, m.age)
+                # the claim as every robot hears it: its advertised strength, credited with up
+                # to `claim_aging_cap` s of walking towards the ball since its message (its
+                # stale report would make it look slower); `seen`: the same on this robot's ball
+                credit = m.age if m.age < aging_cap else aging_cap
+                c = _Claim(m.number, max(0.0, m.strength - credit), m.held, m.age,
+                           max(0.0, m.time_to_ball - credit))
                 winner = c if winner is None else claim_winner(winner, c, p)
             if not (m.fallen or m.penalized) and m.time_to_ball != inf \
                     and (m.claims or (not m.claimed and m.age <= candidate_timeout)):
@@ -266,18 +275,48 @@ class RoleAllocator:
                 reason = "dropped: fallen" if me.fallen else "dropped: penalized" if me.penalized else "dropped"
             self.claiming = False
         elif self.claiming:
-            mine = _Claim(self.number, me.time_to_ball, now - self.claim_since)
+            held = now - self.claim_since
+            mine = _Claim(self.number, me.time_to_ball, held)
             faster = self._clearly_faster(now, me, mates)
-            if winner is not None and claim_winner(mine, winner, p) is not mine:
+            # a conflict is settled on the claims' advertised strengths (this robot's own: its
+            # time to ball now, what its next message carries), the numbers the other claimant
+            # compares too, and only on the other's answer: a message that arrived since this
+            # claim began (the other resends its claim when it hears this one, with its
+            # strength of now; an older one may be seconds stale)
+            answered = winner is not None and winner.age <= held
+            if not answered:
+                self.conflict_since = None
+            elif self.conflict_since is None:
+                self.conflict_since = now
+            if answered and claim_winner(mine, winner, p) is not mine:
                 self.claiming = False
+                self.conceded_to, self.conceded_hard = winner.number, False
                 yielded_to, reason = winner.number, "yielded to a better claim"
+            elif answered and now - self.conflict_since >= p.conflict_limit and winner.number < self.number:
+                # still both after `conflict_limit`: the two see the numbers on different
+                # sides of a margin (each compares its own time of now); the jersey decides
+                self.claiming = False
+                self.conceded_to, self.conceded_hard = winner.number, True
+                yielded_to, reason = winner.number, "yielded: a lasting conflict, the lower jersey keeps"
             elif faster is not None:
                 self.claiming = False
                 yielded_to, reason = faster, "yielded: a teammate is clearly faster"
             else:
-                reason = "holding"
+                reason = "holding" if winner is None or answered else "holding: waiting for its answer"
         elif winner is not None:
-            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
+            # a challenge: this robot faster by the margin on its own ball (a rolling ball
+            # changes who is nearest before a message says so). Against a claim it gave way to
+            # in a conflict, also on that claim's advertised strength while its message is
+            # younger than `strength_trust_age` (the conflict would be settled on it again: a
+            # challenge that loses would come back every few seconds; an older message missed
+            # a refresh and may be far off); against one it gave way to on the jersey, never
+            limit = winner.seen
+            if winner.number == self.conceded_to:
+                if self.conceded_hard:
+                    limit = -inf
+                elif winner.age <= p.strength_trust_age and winner.strength < limit:
+                    limit = winner.strength
+            if me.time_to_ball + p.handoff_margin < limit and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:
@@ -305,6 +344,10 @@ class RoleAllocator:
             self.no_claim_since = None
         if self.claiming or winner is None:
             self.challenge_since = None
+        if not self.claiming or winner is None:
+            self.conflict_since = None
+        if self.conceded_to is not None and (winner is None or winner.number != self.conceded_to):
+            self.conceded_to = None          # that claim ended (or another wins): challenges as usual
         striker = self.number if self.claiming else (winner.number if winner is not None else
                                                      (best[1] if best is not None else None))
         roles = self._field_roles(me, mates, striker)

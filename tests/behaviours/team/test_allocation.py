@@ -8,6 +8,7 @@ from behaviours.team import roles as R
 from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import TeamClaim, encode_claim
 from behaviours.team.params import TeamParams
+from behaviours.team.time_to_ball import time_to_ball
 from robots.comm.team_message import TeamMessage
 from robots.representations import Teammate
 
@@ -257,3 +258,90 @@ def test_a_moved_ball_moves_the_kept_teammates_time_to_ball():
     far = mate_views(mates, 10.13, 2, P, ball_team=(3.0, 0.0), target_team=(4.5, 0.0), kept=kept)
     assert near[0].time_to_ball < far[0].time_to_ball
     assert far == mate_views(mates, 10.13, 2, P, ball_team=(3.0, 0.0), target_team=(4.5, 0.0))
+
+
+# ------------------------------------------------ two claimants with different balls
+
+TARGET = (4.5, 0.0)
+
+
+def own_ball_message(number, pose, ball, claims, held):
+    """A teammate's message as a claimant sends it: its pose, its own ball and, in the claim,
+    its time to ball on that ball."""
+    ttb = time_to_ball(pose, ball, TARGET, P)
+    return TeamMessage(player_number=number, team_number=7, pose_team=pose, ball_team=ball, ball_valid=True,
+                       ball_age=0.0, role=R.STRIKER if claims else R.DEFENDER, time_to_ball=ttb,
+                       extra=encode_claim(TeamClaim(claims_striker=claims, strength=ttb, held=held)))
+
+
+def conflict_run(balls, poses, seconds=20.0, dt=0.1, exchange_every=10):
+    """Two field players that both claim, each on its own ball estimate: each steps its
+    allocation on its own ball and the other's latest message (one every `exchange_every`
+    steps, as the conflict resend sends them). Returns per step {number: Allocation}."""
+    allocs = {n: RoleAllocator(n, P) for n in poses}
+    for n in allocs:
+        allocs[n].claiming, allocs[n].claim_since = True, 0.0
+    heard = {n: {} for n in poses}
+    history = []
+    for k in range(int(round(seconds / dt)) + 1):
+        now = k * dt
+        if k % exchange_every == 0:
+            last = history[-1] if history else {n: None for n in poses}
+            for n in poses:
+                a = last[n]
+                claims = allocs[n].claiming if a is None else a.claims_striker
+                msg = own_ball_message(n, poses[n], balls[n], claims, a.claim_held if a else now)
+                for m in poses:
+                    if m != n:
+                        heard[m][n] = Teammate(msg, now)
+        step_out = {}
+        for n, a in allocs.items():
+            ttb = time_to_ball(poses[n], balls[n], TARGET, P)
+            mates = mate_views(heard[n].values(), now, n, P, ball_team=balls[n], target_team=TARGET)
+            step_out[n] = a.step(now, SelfView(n, ttb, poses[n][0], a.role), mates)
+        history.append(step_out)
+    return history
+
+
+@pytest.mark.parametrize("balls, keeper", [
+    # each sees the ball in front of itself, at nearly the same distance: a tie, the jersey keeps
+    ({2: (-1.0, 1.5), 3: (-1.0, -1.6)}, 2),
+    # robot 3 sees its ball much nearer than robot 2 sees its own: 3 keeps, whatever the jersey
+    ({2: (1.5, 1.5), 3: (-1.4, -1.2)}, 3)])
+def test_two_claimants_with_different_balls_settle_on_the_shared_strengths(balls, keeper):
+    """Each robot computes the other's time to ball on its own ball (its rolling-ball
+    estimate), so each finds itself the faster; the conflict is settled on the claims'
+    advertised strengths, which both hear, so both pick the same striker within a few
+    message exchanges and keep it."""
+    poses = {2: (-2.0, 1.5, 0.0), 3: (-2.0, -1.5, 0.0)}
+    for n, ball in balls.items():          # the conflict: on its own ball, each is clearly the faster
+        other = 5 - n
+        mine, theirs = time_to_ball(poses[n], ball, TARGET, P), time_to_ball(poses[other], ball, TARGET, P)
+        assert mine + P.handoff_margin < theirs - P.claim_aging_cap
+    history = conflict_run(balls, poses)
+    settle = 2.5 / 0.1                     # steps: two message exchanges of one a second, and a margin
+    for out in history[int(settle):]:
+        assert [n for n, a in out.items() if a.claims_striker] == [keeper]
+        assert out[2].striker == out[3].striker == keeper
+    loser = 5 - keeper
+    assert any(out[loser].yielded_to == keeper for out in history)
+
+
+def test_a_lasting_conflict_is_settled_on_the_jersey_and_not_challenged_again():
+    """Robot 3 wins on its own time of now against robot 2's advertised strength, while
+    robot 2 (its own time near 3's advertised one) keeps on the jersey: each sees the numbers
+    on a different side of the margin. After `conflict_limit` the higher jersey gives way,
+    and does not challenge that claim again."""
+    a = RoleAllocator(3)
+    a.claiming, a.claim_since = True, 0.0
+    times = [0.1 * k for k in range(1, int((P.conflict_limit + 3.0) / 0.1))]
+    yielded = None
+    for now in times:
+        r = step(a, now, 5.0, [mate(2, 5.0 + P.handoff_margin + 0.2, now, claims=True, held=now)])
+        if now < P.conflict_limit - 0.05:
+            assert r.claims_striker, now
+        if not r.claims_striker and yielded is None:
+            yielded = now
+            assert r.yielded_to == 2 and "jersey" in r.reason
+    assert yielded is not None and yielded <= P.conflict_limit + 0.15
+    assert not r.claims_striker and r.striker == 2     # and no challenge since
