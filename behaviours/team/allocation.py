@@ -10,14 +10,35 @@ claim_codec.py; the others yield when they hear a better claim):
   fallen or penalized striker hands the ball on.
 - Between two claims the winner (`claim_winner`) is the one faster to the ball by more than
   `handoff_margin` s; within the margin the one held longer (by more than `hold_tie` s);
-  then the lower jersey.
+  then the lower jersey. The times compared are the claims' advertised strengths (each
+  claimant's own time to ball, in its extra), a heard one credited with up to
+  `claim_aging_cap` s of walking since its message; a claimant's own is its time of now,
+  what its next message carries. Not the times this robot computes on its own ball: two
+  claimants whose ball estimates differ would each find itself the faster and both keep
+  claiming (issue 14, match r002: 9.3 % of PLAYING with two strikers). The strengths are
+  what both hear, so both decide the same.
 - A claimant yields to a claim that wins against its own (two strikers who missed each
-  other's claims resolve as soon as one hears the other), and to a teammate that has been
-  faster by the margin for `anticipate_time` s (longer than a challenger waits): that one
-  is about to challenge, and under loss its claim may take seconds to arrive.
+  other's claims resolve as soon as one hears the other) only on that claimant's answer: a
+  message that arrived since its own claim began. A claimant hearing another claim resends
+  its own at once and every `conflict_resend` s (field_player.py, urgent), with its strength
+  of now, so the answer comes within a message's delay; an older message can be seconds
+  stale (the old striker's, from before the ball rolled away from it). It also yields to a
+  teammate that has been faster by the margin on its own ball for `anticipate_time` s
+  (longer than a challenger waits): that one is about to challenge, and under loss its
+  claim may take seconds to arrive.
+- Each compares its own time of now with the other's as sent, so near a margin the two can
+  see the numbers on different sides: a conflict still standing after `conflict_limit` s
+  of answers is settled on the jersey alone (the higher gives way), which both know.
 - A robot without a claim challenges the winning claim only when it has been faster by the
-  margin for `challenge_time` s and that claim has been held `min_hold_time` s (hysteresis:
-  a margin, a hold time, and a persistence that noisy times to ball do not pass).
+  margin on its own ball for `challenge_time` s and that claim has been held
+  `min_hold_time` s (hysteresis: a margin, a hold time, and a persistence that noisy times
+  to ball do not pass; the own ball, since a rolling ball changes who is nearest faster
+  than messages arrive). After giving way to that claim in a conflict it must also beat the
+  claim's advertised strength (while its message is younger than `strength_trust_age`, so
+  within one refresh): the conflict would be settled on it again, and a challenge that loses
+  would come back every few seconds, each time with messages. After giving way on the
+  jersey it does not challenge that claim again (the claimant still yields when it sees it
+  clearly faster, and its claim lapses or drops as any).
 - Nobody claims: the best robot by (time to ball, jersey) claims (a teammate whose claim
   lapsed is no candidate; one that did not claim counts while heard from within
   `candidate_timeout`); after `no_striker_grace`
@@ -45,7 +66,7 @@ from robots.representations import Teammate
 class MateView(msgspec.Struct, frozen=True):
     """One teammate as the allocator sees it now."""
     number: int
-    time_to_ball: float          # s, its claim strength, or its message's time to ball
+    time_to_ball: float          # s, on this robot's own ball (mate_views), else as advertised
     x: float                     # m, team frame
     y: float = 0.0               # m, team frame
     role: str = R.NONE           # its announced role
@@ -116,7 +137,8 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     `ball_team` (this robot's own, freshly seen ball) and `target_team` it is instead
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
-    seconds old while its pose has moved little. `kick_angle`: the direction (rad) from
+    seconds old while its pose has moved little. `strength` keeps the time as advertised (a
+    claim conflict is settled on it: both claimants hear the same). `kick_angle`: the direction (rad) from
     `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
     MessageParts for (own_number, params), so each message is read once, not every frame."""
     out = []
