@@ -18,11 +18,12 @@ claim_codec.py; the others yield when they hear a better claim):
   claiming (issue 14, match r002: 9.3 % of PLAYING with two strikers). The strengths are
   what both hear, so both decide the same.
 - A claimant yields to a claim that wins against its own (two strikers who missed each
-  other's claims resolve as soon as one hears the other) only on that claimant's answer: a
-  message that arrived since its own claim began. A claimant hearing another claim resends
-  its own at once and every `conflict_resend` s (field_player.py, urgent), with its strength
-  of now, so the answer comes within a message's delay; an older message can be seconds
-  stale (the old striker's, from before the ball rolled away from it). It also yields to a
+  other's claims resolve as soon as one hears the other). On the advertised strengths once
+  that claimant has answered: a message that arrived since its own claim began (a claimant
+  hearing another claim resends its own at once and every `conflict_resend` s,
+  field_player.py, urgent, with its strength of now). Before, that message can be seconds
+  stale (the old striker's, from before the ball rolled away from it), and the claim's
+  time on this robot's own ball stands in for it. It also yields to a
   teammate that has been faster by the margin on its own ball for `anticipate_time` s
   (longer than a challenger waits): that one is about to challenge, and under loss its
   claim may take seconds to arrive.
@@ -302,17 +303,21 @@ class RoleAllocator:
             faster = self._clearly_faster(now, me, mates)
             # a conflict is settled on the claims' advertised strengths (this robot's own: its
             # time to ball now, what its next message carries), the numbers the other claimant
-            # compares too, and only on the other's answer: a message that arrived since this
+            # compares too, once the other has answered: a message that arrived since this
             # claim began (the other resends its claim when it hears this one, with its
-            # strength of now; an older one may be seconds stale)
+            # strength of now). Before, its message may be seconds stale (the old striker's,
+            # from before the ball rolled away from it): its time on this robot's own ball
             answered = winner is not None and winner.age <= held
             if not answered:
                 self.conflict_since = None
             elif self.conflict_since is None:
                 self.conflict_since = now
-            if answered and claim_winner(mine, winner, p) is not mine:
+            other = winner if answered or winner is None else \
+                _Claim(winner.number, winner.seen, winner.held, winner.age, winner.seen)
+            if other is not None and claim_winner(mine, other, p) is not mine:
                 self.claiming = False
-                self.conceded_to, self.conceded_hard = winner.number, False
+                if answered:
+                    self.conceded_to, self.conceded_hard = winner.number, False
                 yielded_to, reason = winner.number, "yielded to a better claim"
             elif answered and now - self.conflict_since >= p.conflict_limit and winner.number < self.number:
                 # still both after `conflict_limit`: the two see the numbers on different
@@ -324,7 +329,7 @@ class RoleAllocator:
                 self.claiming = False
                 yielded_to, reason = faster, "yielded: a teammate is clearly faster"
             else:
-                reason = "holding" if winner is None or answered else "holding: waiting for its answer"
+                reason = "holding"
         elif winner is not None:
             # a challenge: this robot faster by the margin on its own ball (a rolling ball
             # changes who is nearest before a message says so). Against a claim it gave way to
