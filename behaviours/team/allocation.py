@@ -108,10 +108,10 @@ class Allocation(msgspec.Struct, frozen=True):
 
 class _Claim(msgspec.Struct, frozen=True):
     number: int
-    strength: float              # s: the advertised strength less the aging credit (shared)
+    strength: float              # s: what the comparison uses (see RoleAllocator.step), aging credit taken
     held: float
     age: float = 0.0             # s since its message arrived
-    seen: float = 0.0            # s: its time to ball on this robot's own ball, aging credit taken
+    advertised: float = 0.0      # s: its advertised strength, aging credit taken (shared)
 
 
 def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
@@ -277,14 +277,20 @@ class RoleAllocator:
         winner = None
         candidates = []
         aging_cap, candidate_timeout, inf = p.claim_aging_cap, p.candidate_timeout, math.inf
+        # a claim's time: credited with up to `claim_aging_cap` s of walking towards the ball
+        # since its message (its stale report would make it look slower). Against this
+        # robot's own claim, a claim that answered it (its message arrived since this claim
+        # began) counts with its advertised strength, which both hear; otherwise, and for a
+        # robot without a claim, with its time on this robot's own ball (a stale claim whose
+        # withdrawal was lost sits far from where the ball is now)
+        held = now - self.claim_since if self.claiming and eligible_self else -1.0
         for m in mates:
             if m.claims:
-                # the claim as every robot hears it: its advertised strength, credited with up
-                # to `claim_aging_cap` s of walking towards the ball since its message (its
-                # stale report would make it look slower); `seen`: the same on this robot's ball
                 credit = m.age if m.age < aging_cap else aging_cap
-                c = _Claim(m.number, max(0.0, m.strength - credit), m.held, m.age,
-                           max(0.0, m.time_to_ball - credit))
+                advertised = m.strength - credit
+                seen = m.time_to_ball - credit
+                c = _Claim(m.number, max(0.0, advertised if m.age <= held else seen), m.held, m.age,
+                           max(0.0, advertised))
                 winner = c if winner is None else claim_winner(winner, c, p)
             if not (m.fallen or m.penalized) and m.time_to_ball != inf \
                     and (m.claims or (not m.claimed and m.age <= candidate_timeout)):
@@ -298,7 +304,6 @@ class RoleAllocator:
                 reason = "dropped: fallen" if me.fallen else "dropped: penalized" if me.penalized else "dropped"
             self.claiming = False
         elif self.claiming:
-            held = now - self.claim_since
             mine = _Claim(self.number, me.time_to_ball, held)
             faster = self._clearly_faster(now, me, mates)
             # a conflict is settled on the claims' advertised strengths (this robot's own: its
@@ -312,9 +317,7 @@ class RoleAllocator:
                 self.conflict_since = None
             elif self.conflict_since is None:
                 self.conflict_since = now
-            other = winner if answered or winner is None else \
-                _Claim(winner.number, winner.seen, winner.held, winner.age, winner.seen)
-            if other is not None and claim_winner(mine, other, p) is not mine:
+            if winner is not None and claim_winner(mine, winner, p) is not mine:
                 self.claiming = False
                 if answered:
                     self.conceded_to, self.conceded_hard = winner.number, False
@@ -337,12 +340,12 @@ class RoleAllocator:
             # younger than `strength_trust_age` (the conflict would be settled on it again: a
             # challenge that loses would come back every few seconds; an older message missed
             # a refresh and may be far off); against one it gave way to on the jersey, never
-            limit = winner.seen
+            limit = winner.strength
             if winner.number == self.conceded_to:
                 if self.conceded_hard:
                     limit = -inf
-                elif winner.age <= p.strength_trust_age and winner.strength < limit:
-                    limit = winner.strength
+                elif winner.age <= p.strength_trust_age and winner.advertised < limit:
+                    limit = winner.advertised
             if me.time_to_ball + p.handoff_margin < limit and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
