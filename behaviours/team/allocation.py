@@ -10,20 +10,20 @@ claim_codec.py; the others yield when they hear a better claim):
   fallen or penalized striker hands the ball on.
 - Between two claims the winner (`claim_winner`) is the one faster to the ball by more than
   `handoff_margin` s; within the margin the one held longer (by more than `hold_tie` s);
-  then the lower jersey. The times compared are the claims' advertised strengths (each
-  claimant's own time to ball, in its extra), a heard one credited with up to
-  `claim_aging_cap` s of walking since its message; a claimant's own is its time of now,
-  what its next message carries. Not the times this robot computes on its own ball: two
-  claimants whose ball estimates differ would each find itself the faster and both keep
-  claiming (issue 14, match r002: 9.3 % of PLAYING with two strikers). The strengths are
-  what both hear, so both decide the same.
+  then the lower jersey. A heard claim's time is credited with up to `claim_aging_cap` s
+  of walking since its message (its stale report would make it look slower).
 - A claimant yields to a claim that wins against its own (two strikers who missed each
-  other's claims resolve as soon as one hears the other). On the advertised strengths once
-  that claimant has answered: a message that arrived since its own claim began (a claimant
-  hearing another claim resends its own at once and every `conflict_resend` s,
-  field_player.py, urgent, with its strength of now). Before, that message can be seconds
-  stale (the old striker's, from before the ball rolled away from it), and the claim's
-  time on this robot's own ball stands in for it. It also yields to a
+  other's claims resolve as soon as one hears the other). Against a claim that answered
+  its own (a message that arrived since its own claim began: a claimant hearing another
+  claim resends its own at once and every `conflict_resend` s, field_player.py, urgent)
+  the times compared are the claims' advertised strengths: the other's as in its claim,
+  its own time to ball of now (what its next message carries). Not the times this robot
+  computes on its own ball: two claimants whose ball estimates differ would each find
+  itself the faster and both keep claiming (issue 14, match r002: 9.3 % of PLAYING with two
+  strikers); the strengths are what both hear, so both decide the same. A claim that has
+  not answered, and every claim for a robot without one, counts with its time on this
+  robot's own ball: its message may be seconds stale (the old striker's, from before the
+  ball rolled away from it; a claim whose withdrawal was lost). A claimant also yields to a
   teammate that has been faster by the margin on its own ball for `anticipate_time` s
   (longer than a challenger waits): that one is about to challenge, and under loss its
   claim may take seconds to arrive.
@@ -306,12 +306,9 @@ class RoleAllocator:
         elif self.claiming:
             mine = _Claim(self.number, me.time_to_ball, held)
             faster = self._clearly_faster(now, me, mates)
-            # a conflict is settled on the claims' advertised strengths (this robot's own: its
-            # time to ball now, what its next message carries), the numbers the other claimant
-            # compares too, once the other has answered: a message that arrived since this
-            # claim began (the other resends its claim when it hears this one, with its
-            # strength of now). Before, its message may be seconds stale (the old striker's,
-            # from before the ball rolled away from it): its time on this robot's own ball
+            # the winner's time is its advertised strength when it answered this claim (the
+            # loop above), and this robot's own is its time of now, what its next message
+            # carries: the numbers the other claimant compares too
             answered = winner is not None and winner.age <= held
             if not answered:
                 self.conflict_since = None
