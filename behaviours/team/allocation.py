@@ -139,8 +139,8 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
     seconds old while its pose has moved little. `strength` keeps the time as advertised (a
-    claim conflict is settled on it: both claimants hear the same). `kick_angle`: the direction (rad) from
-    `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
+    claim conflict is settled on it: both claimants hear the same). `kick_angle`: the
+    direction (rad) from `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
     MessageParts for (own_number, params), so each message is read once, not every frame."""
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout

@@ -37,8 +37,8 @@ class TeamParams:
     claim_timeout: float = field(default=11.0, metadata=_r(0.5, 60.0))     # s: an unrefreshed claim lapses (the send policy refreshes it every 3.5 s)
     conflict_resend: float = field(default=1.0, metadata=_r(0.1, 30.0))   # s: a claimant hearing another claim repeats its own this often
     hold_tie: float = field(default=1.0, metadata=_r(0.0, 10.0))          # s: claims this close in age are a tie (jersey decides)
-    strength_trust_age: float = field(default=4.0, metadata=_r(0.0, 60.0))  # s: a claim's advertised strength this young bounds a challenge after a lost conflict (the send policy refreshes a claim every 3.5 s)
-    conflict_limit: float = field(default=3.0, metadata=_r(0.0, 60.0))    # s a claimant holds against another claim before the jersey decides (three conflict resends)
+    strength_trust_age: float = field(default=4.0, metadata=_r(0.0, 60.0))  # s: after a lost conflict, a claim's strength this young bounds a challenge (refreshed every 3.5 s)
+    conflict_limit: float = field(default=3.0, metadata=_r(0.0, 60.0))    # s of answered conflict before the jersey decides (3 resends)
     candidate_timeout: float = field(default=20.0, metadata=_r(0.5, 120.0))  # s: a quiet non-claimant still counts for "best"
     teammate_timeout: float = field(default=25.0, metadata=_r(0.5, 120.0))  # s: a teammate not heard from is absent
     no_striker_grace: float = field(default=1.5, metadata=_r(0.0, 30.0))  # s without any claim: the near-best claim too
