@@ -10,14 +10,36 @@ claim_codec.py; the others yield when they hear a better claim):
   fallen or penalized striker hands the ball on.
 - Between two claims the winner (`claim_winner`) is the one faster to the ball by more than
   `handoff_margin` s; within the margin the one held longer (by more than `hold_tie` s);
-  then the lower jersey.
+  then the lower jersey. A heard claim's time is credited with up to `claim_aging_cap` s
+  of walking since its message (its stale report would make it look slower).
 - A claimant yields to a claim that wins against its own (two strikers who missed each
-  other's claims resolve as soon as one hears the other), and to a teammate that has been
-  faster by the margin for `anticipate_time` s (longer than a challenger waits): that one
-  is about to challenge, and under loss its claim may take seconds to arrive.
+  other's claims resolve as soon as one hears the other). Against a claim that answered
+  its own (a message that arrived since its own claim began: a claimant hearing another
+  claim resends its own at once and every `conflict_resend` s, field_player.py, urgent)
+  the times compared are the claims' advertised strengths: the other's as in its claim,
+  its own time to ball of now (what its next message carries). Not the times this robot
+  computes on its own ball: two claimants whose ball estimates differ would each find
+  itself the faster and both keep claiming (issue 14, match r002: 9.3 % of PLAYING with two
+  strikers); the strengths are what both hear, so both decide the same. A claim that has
+  not answered, and every claim for a robot without one, counts with its time on this
+  robot's own ball: its message may be seconds stale (the old striker's, from before the
+  ball rolled away from it; a claim whose withdrawal was lost). A claimant also yields to a
+  teammate that has been faster by the margin on its own ball for `anticipate_time` s
+  (longer than a challenger waits): that one is about to challenge, and under loss its
+  claim may take seconds to arrive.
+- Each compares its own time of now with the other's as sent, so near a margin the two can
+  see the numbers on different sides: a conflict still standing after `conflict_limit` s
+  of answers is settled on the jersey alone (the higher gives way), which both know.
 - A robot without a claim challenges the winning claim only when it has been faster by the
-  margin for `challenge_time` s and that claim has been held `min_hold_time` s (hysteresis:
-  a margin, a hold time, and a persistence that noisy times to ball do not pass).
+  margin on its own ball for `challenge_time` s and that claim has been held
+  `min_hold_time` s (hysteresis: a margin, a hold time, and a persistence that noisy times
+  to ball do not pass; the own ball, since a rolling ball changes who is nearest faster
+  than messages arrive). After giving way to that claim in a conflict it must also beat the
+  claim's advertised strength (while its message is younger than `strength_trust_age`, so
+  within one refresh): the conflict would be settled on it again, and a challenge that loses
+  would come back every few seconds, each time with messages. After giving way on the
+  jersey it does not challenge that claim again (the claimant still yields when it sees it
+  clearly faster, and its claim lapses or drops as any).
 - Nobody claims: the best robot by (time to ball, jersey) claims (a teammate whose claim
   lapsed is no candidate; one that did not claim counts while heard from within
   `candidate_timeout`); after `no_striker_grace`
@@ -45,7 +67,7 @@ from robots.representations import Teammate
 class MateView(msgspec.Struct, frozen=True):
     """One teammate as the allocator sees it now."""
     number: int
-    time_to_ball: float          # s, its claim strength, or its message's time to ball
+    time_to_ball: float          # s, on this robot's own ball (mate_views), else as advertised
     x: float                     # m, team frame
     y: float = 0.0               # m, team frame
     role: str = R.NONE           # its announced role
@@ -56,6 +78,8 @@ class MateView(msgspec.Struct, frozen=True):
     penalized: bool = False
     age: float = 0.0             # s since its message arrived
     kick_target_team: tuple[float, float] | None = None
+    strength: float = math.inf   # s, as it advertised: its claim's strength (or its message's
+    #                              time to ball), the fall penalty applied; never recomputed
 
     @property
     def pose_xy(self) -> tuple[float, float]:
@@ -84,9 +108,10 @@ class Allocation(msgspec.Struct, frozen=True):
 
 class _Claim(msgspec.Struct, frozen=True):
     number: int
-    strength: float
+    strength: float              # s: what the comparison uses (see RoleAllocator.step), aging credit taken
     held: float
     age: float = 0.0             # s since its message arrived
+    advertised: float = 0.0      # s: its advertised strength, aging credit taken (shared)
 
 
 def claim_winner(a: _Claim, b: _Claim, params: TeamParams) -> _Claim:
@@ -113,8 +138,9 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
     `ball_team` (this robot's own, freshly seen ball) and `target_team` it is instead
     computed here from the teammate's reported pose and this ball: a rolling ball changes
     who is nearest faster than messages arrive, and under loss a teammate's report can be
-    seconds old while its pose has moved little. `kick_angle`: the direction (rad) from
-    `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
+    seconds old while its pose has moved little. `strength` keeps the time as advertised (a
+    claim conflict is settled on it: both claimants hear the same). `kick_angle`: the
+    direction (rad) from `ball_team` to `target_team` when the caller has it already. `kept`: the caller's
     MessageParts for (own_number, params), so each message is read once, not every frame."""
     out = []
     timeout, claim_timeout = params.teammate_timeout, params.claim_timeout
@@ -140,13 +166,14 @@ def mate_views(teammates: Iterable[Teammate], now: float, own_number: int,
         number, role, ttb, pose, fallen, penalized, claimed, claimable, held, target, mate_ball, why = part
         if why and errors is not None:
             errors.append(why)
+        strength = ttb
         if own_ball:     # time_to_ball.time_to_ball with the kick line worked out above
             ttb = inf if penalized else time_to_ball_along(pose, ball_team, kick, params, fallen, mate_ball)
             if fallen:
                 ttb = max(ttb, fallen_penalty)
         out.append(MateView(number, ttb, pose[0], pose[1], role, claimable and age <= claim_timeout,
                             claimed, held + age if held is not None else 0.0, fallen,
-                            penalized, age, target))
+                            penalized, age, target, strength))
     return out
 
 
@@ -231,6 +258,9 @@ class RoleAllocator:
         self.challenge_since: float | None = None  # s: since when this robot beats the winning claim
         self.faster_since: float | None = None     # s: since when a teammate is clearly faster than this claimant
         self.faster_number = 0
+        self.conflict_since: float | None = None   # s: since when this claimant holds against another valid claim
+        self.conceded_to: int | None = None        # the claim this robot last gave way to in a conflict
+        self.conceded_hard = False                 # ... on the jersey, past conflict_limit
         self.role = R.NONE
 
     def drop_claim(self) -> None:
@@ -247,12 +277,20 @@ class RoleAllocator:
         winner = None
         candidates = []
         aging_cap, candidate_timeout, inf = p.claim_aging_cap, p.candidate_timeout, math.inf
+        # a claim's time: credited with up to `claim_aging_cap` s of walking towards the ball
+        # since its message (its stale report would make it look slower). Against this
+        # robot's own claim, a claim that answered it (its message arrived since this claim
+        # began) counts with its advertised strength, which both hear; otherwise, and for a
+        # robot without a claim, with its time on this robot's own ball (a stale claim whose
+        # withdrawal was lost sits far from where the ball is now)
+        held = now - self.claim_since if self.claiming and eligible_self else -1.0
         for m in mates:
             if m.claims:
-                # a claimant has walked towards the ball since its message: credit it with up
-                # to `claim_aging_cap` s of that, so its stale pose does not make it look
-                # slower (both claimants of a conflict would otherwise each think itself the faster)
-                c = _Claim(m.number, max(0.0, m.time_to_ball - min(m.age, aging_cap)), m.held, m.age)
+                credit = m.age if m.age < aging_cap else aging_cap
+                advertised = m.strength - credit
+                seen = m.time_to_ball - credit
+                c = _Claim(m.number, max(0.0, advertised if m.age <= held else seen), m.held, m.age,
+                           max(0.0, advertised))
                 winner = c if winner is None else claim_winner(winner, c, p)
             if not (m.fallen or m.penalized) and m.time_to_ball != inf \
                     and (m.claims or (not m.claimed and m.age <= candidate_timeout)):
@@ -266,18 +304,46 @@ class RoleAllocator:
                 reason = "dropped: fallen" if me.fallen else "dropped: penalized" if me.penalized else "dropped"
             self.claiming = False
         elif self.claiming:
-            mine = _Claim(self.number, me.time_to_ball, now - self.claim_since)
+            mine = _Claim(self.number, me.time_to_ball, held)
             faster = self._clearly_faster(now, me, mates)
+            # the winner's time is its advertised strength when it answered this claim (the
+            # loop above), and this robot's own is its time of now, what its next message
+            # carries: the numbers the other claimant compares too
+            answered = winner is not None and winner.age <= held
+            if not answered:
+                self.conflict_since = None
+            elif self.conflict_since is None:
+                self.conflict_since = now
             if winner is not None and claim_winner(mine, winner, p) is not mine:
                 self.claiming = False
+                if answered:
+                    self.conceded_to, self.conceded_hard = winner.number, False
                 yielded_to, reason = winner.number, "yielded to a better claim"
+            elif answered and now - self.conflict_since >= p.conflict_limit and winner.number < self.number:
+                # still both after `conflict_limit`: the two see the numbers on different
+                # sides of a margin (each compares its own time of now); the jersey decides
+                self.claiming = False
+                self.conceded_to, self.conceded_hard = winner.number, True
+                yielded_to, reason = winner.number, "yielded: a lasting conflict, the lower jersey keeps"
             elif faster is not None:
                 self.claiming = False
                 yielded_to, reason = faster, "yielded: a teammate is clearly faster"
             else:
                 reason = "holding"
         elif winner is not None:
-            if me.time_to_ball + p.handoff_margin < winner.strength and winner.held >= p.min_hold_time:
+            # a challenge: this robot faster by the margin on its own ball (a rolling ball
+            # changes who is nearest before a message says so). Against a claim it gave way to
+            # in a conflict, also on that claim's advertised strength while its message is
+            # younger than `strength_trust_age` (the conflict would be settled on it again: a
+            # challenge that loses would come back every few seconds; an older message missed
+            # a refresh and may be far off); against one it gave way to on the jersey, never
+            limit = winner.strength
+            if winner.number == self.conceded_to:
+                if self.conceded_hard:
+                    limit = -inf
+                elif winner.age <= p.strength_trust_age and winner.advertised < limit:
+                    limit = winner.advertised
+            if me.time_to_ball + p.handoff_margin < limit and winner.held >= p.min_hold_time:
                 if self.challenge_since is None:
                     self.challenge_since = now
                 if now - self.challenge_since >= p.challenge_time:
@@ -305,6 +371,10 @@ class RoleAllocator:
             self.no_claim_since = None
         if self.claiming or winner is None:
             self.challenge_since = None
+        if not self.claiming or winner is None:
+            self.conflict_since = None
+        if self.conceded_to is not None and (winner is None or winner.number != self.conceded_to):
+            self.conceded_to = None          # that claim ended (or another wins): challenges as usual
         striker = self.number if self.claiming else (winner.number if winner is not None else
                                                      (best[1] if best is not None else None))
         roles = self._field_roles(me, mates, striker)
