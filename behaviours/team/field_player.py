@@ -12,7 +12,7 @@ Game states:
                wing when an opponent presses near the ball in the own half), searches
                when no ball is known; a ball in (or at the edge of) the own goal area is
                the goalie's: the striker holds at the area's edge and says so in its extra;
-    supporter  positions.supporter_position, away from teammates;
+    supporter  positions.supporter_position, away from teammates (positions.field_post);
     defender   positions.defender_position (side by side when there are two);
   set plays (kick-in, goal kick, corner, pushing free kick): ours, the striker (the
   fastest) takes it; theirs, the striker forms the wall (positions.set_play_wall_position)
@@ -229,18 +229,17 @@ class FieldPlayer:
                 if roles.get(m.number) == R.DEFENDER:
                     count += 1
                     below += m.number < self.number
-            goal = pos.defender_position(ball_or_centre, dims, p, below, count)
+            post = pos.defender_point(ball_or_centre, dims, p, below, count)
             sub, intention = "defend", "defend"
         else:
             striker_xy = self._striker_xy(alloc, mates, pose)
-            goal = pos.supporter_position(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
+            post = pos.supporter_point(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
             sub, intention = "support", "walk"
         others = []                                   # MateView.pose_xy of each (a loop, as above)
         for m in mates:
             others.append((m.x, m.y))
-        spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
-        if ball is not None and keep_out == 0.0:
-            spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
+        # spread from the teammates, legal, and (open play) out of the striker's way
+        spread = pos.field_post(post, others, ball if keep_out == 0.0 else None, dims, p)
         goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
         if keep_out > 0.0 and ball is not None:
             kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)

@@ -62,17 +62,21 @@ def legal_target(point: Point, dims: FieldDims, params: TeamParams) -> Point:
     """On the pitch (inside its lines by the margin) and outside the own goal area:
     out_of_own_goal_area(clip_to_pitch(point, dims, params.pitch_margin), dims,
     params.goal_area_margin), with the limits worked out once for a (dims, params) pair
-    (called a few times on every frame)."""
+    and the clip written out (entered a few times on every frame of every field player).
+    A legal point is its own legal target (the limits are inside one another)."""
     limits = _LEGAL_LIMITS
     if limits[0] is not dims or limits[1] is not params:
         margin, area = params.pitch_margin, params.goal_area_margin
         limits[:] = [dims, params, dims.half_length - margin, dims.half_width - margin,
                      -dims.half_length + dims.goal_area_length + area, dims.goal_area_width / 2.0 + area]
     _, _, lx, ly, front, side = limits
-    point = _clip(point, lx, ly)
-    x, y = point
+    x, y = point           # _clip(point, lx, ly), the same comparisons
+    x = x if x < lx else lx
+    y = y if y < ly else ly
+    x = x if x > -lx else -lx
+    y = y if y > -ly else -ly
     if x >= front or abs(y) >= side:
-        return point
+        return (x, y)
     if front - x <= side - abs(y):
         return (front, y)
     return (x, math.copysign(side, y if y != 0.0 else 1.0))
@@ -110,17 +114,25 @@ def supporter_position(ball: Point, striker: Point | None, dims: FieldDims, para
     """Behind the striker (towards the own goal) and beside it, for rebounds, facing the
     ball. The side is towards the field's centre line (y = 0) from the ball; a ball near
     y = 0 takes the side of `side_hint` (the supporter's own y, so it does not cross)."""
+    p = supporter_point(ball, striker, dims, params, side_hint)
+    return (p[0], p[1], facing(p, ball))
+
+
+def supporter_point(ball: Point, striker: Point | None, dims: FieldDims, params: TeamParams,
+                    side_hint: float = 0.0) -> Point:
+    """supporter_position's point (the field player turns its post to face the ball
+    after spreading it, field_post). own_goal and _unit are written out: this is entered
+    on every frame of every supporter."""
     base = striker if striker is not None else ball
-    gx, gy = own_goal(dims)
-    ux, uy = _unit(gx - ball[0], gy - ball[1])
+    dx, dy = -dims.length / 2.0 - ball[0], 0.0 - ball[1]   # to own_goal(dims); 0.0 - y: +0.0 for a y of 0
+    n = math.hypot(dx, dy)
+    ux, uy = (dx / n, dy / n) if n >= 1e-9 else (-1.0, 0.0)
     nx, ny = -uy, ux                          # perpendicular to the back direction
     want = -ball[1] if abs(ball[1]) > 0.5 else (side_hint if side_hint != 0.0 else 1.0)
     if ny * want < 0.0:
         nx, ny = -nx, -ny
-    p = (base[0] + ux * params.supporter_back + nx * params.supporter_side,
-         base[1] + uy * params.supporter_back + ny * params.supporter_side)
-    p = legal_target(p, dims, params)
-    return (p[0], p[1], facing(p, ball))
+    return legal_target((base[0] + ux * params.supporter_back + nx * params.supporter_side,
+                         base[1] + uy * params.supporter_back + ny * params.supporter_side), dims, params)
 
 
 def defender_position(ball: Point, dims: FieldDims, params: TeamParams, index: int = 0,
@@ -128,17 +140,45 @@ def defender_position(ball: Point, dims: FieldDims, params: TeamParams, index: i
     """On the line from the own goal's centre to the ball, `defender_fraction` of the way
     (kept between the min and max distance and short of the ball), side by side when there
     are `count` defenders, outside the goal area, facing the ball."""
-    gx, gy = own_goal(dims)
-    dx, dy = ball[0] - gx, ball[1] - gy
-    dist = math.hypot(dx, dy)
-    ux, uy = _unit(dx, dy, (1.0, 0.0))
-    d = max(params.defender_min_distance, min(params.defender_max_distance,
-                                              params.defender_fraction * dist))
-    d = min(d, max(params.defender_min_distance, dist - 0.5))
-    offset = (index - (count - 1) / 2.0) * params.defender_spacing
-    p = (gx + ux * d - uy * offset, gy + uy * d + ux * offset)
-    p = legal_target(p, dims, params)
+    p = defender_point(ball, dims, params, index, count)
     return (p[0], p[1], facing(p, ball))
+
+
+def defender_point(ball: Point, dims: FieldDims, params: TeamParams, index: int = 0,
+                   count: int = 1) -> Point:
+    """defender_position's point (see supporter_point), own_goal and _unit written out."""
+    gx = -dims.length / 2.0                   # own_goal(dims) is (gx, 0)
+    dx, dy = ball[0] - gx, ball[1]
+    dist = math.hypot(dx, dy)
+    ux, uy = (dx / dist, dy / dist) if dist >= 1e-9 else (1.0, 0.0)
+    d_min = params.defender_min_distance
+    d = params.defender_fraction * dist
+    d = max(d_min, min(params.defender_max_distance, d))
+    d = min(d, max(d_min, dist - 0.5))
+    offset = (index - (count - 1) / 2.0) * params.defender_spacing
+    # 0.0 + ...: the goal's y, as in own_goal's arithmetic (it makes a -0.0 +0.0)
+    return legal_target((gx + ux * d - uy * offset, 0.0 + uy * d + ux * offset), dims, params)
+
+
+def field_post(point: Point, others: Sequence[Point], ball: Point | None, dims: FieldDims,
+               params: TeamParams) -> Point:
+    """A defender's or supporter's post in open play: `point` spread from the teammates
+    (`others`) and made legal, then, with a ball, kept off it: off_the_ball(legal_target(
+    spread_from(point, others, teammate_spacing))), in one function because it is entered
+    on every frame of every defender and supporter. A post already `ball_clearance` from
+    the ball is returned as it is (off_the_ball would return its legal target: itself)."""
+    x, y = point                              # spread_from, written out
+    spacing = params.teammate_spacing
+    for ox, oy in others:
+        dx, dy = x - ox, y - oy
+        d = math.hypot(dx, dy)
+        if d < spacing:
+            ux, uy = _unit(dx, dy, (0.0, 1.0))
+            x, y = ox + ux * spacing, oy + uy * spacing
+    post = legal_target((x, y), dims, params)
+    if ball is None or math.hypot(post[0] - ball[0], post[1] - ball[1]) >= params.ball_clearance:
+        return post
+    return off_the_ball(post, ball, dims, params)
 
 
 # ---------------------------------------------------------------- READY: kick-off
