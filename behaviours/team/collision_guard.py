@@ -98,9 +98,12 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
     want_f, want_l = forward, left
     ball_d = math.hypot(*ball_rel) if ball_rel is not None else math.inf
     held = False
+    lying = False          # a fallen teammate among them: only then is _lying_backoff entered
     for robot in robots_rel:
         ox, oy = robot[0], robot[1]
         reach = robot[2] if len(robot) > 2 else 0.0
+        if reach > 0.0:
+            lying = True
         d = math.hypot(ox, oy)
         slow = p.guard_slow_distance + reach
         if d >= slow or d < 1e-6:
@@ -124,7 +127,7 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
                 forward += side * nx * p.guard_sidestep
                 left += side * ny * p.guard_sidestep
                 held = True
-    back = _lying_backoff(robots_rel, p, forward, left)
+    back = _lying_backoff(robots_rel, p, forward, left) if lying else None
     if back is not None:
         forward, left = back
     elif not held and (forward, left) == (want_f, want_l):

@@ -40,8 +40,10 @@ class FieldHeadAction:
         self.params = params
         self.meter = 0
 
-    def choose(self, *, lost: bool, ball_seen: bool, balls_visible_to_team: int,
+    def choose(self, lost: bool, ball_seen: bool, balls_visible_to_team: int,
                enemy_ball_distance: float, striker_near_ball: bool, ball_on_our_side: bool) -> str:
+        """Positional or by keyword (the field player passes them positionally: no
+        keyword matching on every frame)."""
         p = self.params
         if lost:
             self.meter = 0

@@ -117,9 +117,10 @@ class FieldPlayer:
         mates = []
         if board.teammates:
             errors: list[str] = []
+            # positionally: (teammates, now, own_number, params, errors, ball_team,
+            # target_team, kick_angle, kept)
             mates = mate_views(board.teammates.values(), now, self.number, p, errors,
-                               ball_team=ball if ball_seen else None, target_team=target, kick_angle=kick,
-                               kept=self.heard)
+                               ball if ball_seen else None, target, kick, self.heard)
             if errors:
                 self.extra_errors = errors[-4:]
         state = game.state
@@ -321,10 +322,11 @@ class FieldPlayer:
         ball_rel = est.ball.rel
         if role == R.STRIKER and ball_rel is not None:
             near = math.hypot(ball_rel[0], ball_rel[1]) < self.params.striker_track_distance
-        return self.head_action.choose(
-            lost=est.pose.is_lost or pose is None, ball_seen=ball_seen,
-            balls_visible_to_team=est.team_ball.balls_visible_to_team, enemy_ball_distance=enemy,
-            striker_near_ball=near, ball_on_our_side=ball is not None and ball[0] < 0.0)
+        # choose(lost, ball_seen, balls_visible_to_team, enemy_ball_distance,
+        #        striker_near_ball, ball_on_our_side), positionally
+        return self.head_action.choose(est.pose.is_lost or pose is None, ball_seen,
+                                       est.team_ball.balls_visible_to_team, enemy, near,
+                                       ball is not None and ball[0] < 0.0)
 
 
 def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:

@@ -32,8 +32,12 @@ class SharedSkills:
                 if now - t.received_time <= limit:
                     points.append(t.message.pose_team[:2])      # a tuple's slice is a tuple
             mates = tuple(points)
-        return walk_to_point(board, tuple(target_team), urgency=max(0.05, min(1.0, urgency)),
-                             keep_facing=keep_facing, use_avoidance=use_avoidance, fixed_obstacles_team=mates)
+        # urgency kept in 0.05..1 (max(0.05, min(1.0, urgency)) written out); the walk's
+        # arguments positionally (board, target, urgency, keep_facing, use_avoidance,
+        # face_team, fixed_obstacles_team): no keyword matching on every frame
+        urgency = urgency if urgency < 1.0 else 1.0
+        urgency = urgency if urgency > 0.05 else 0.05
+        return walk_to_point(board, tuple(target_team), urgency, keep_facing, use_avoidance, None, mates)
 
     def strike(self, board: Blackboard, target_team, dribble: bool = False) -> MotionRequest:
         motion, self.last_strike_sub = self.striker.strike(board, target_team, dribble)
