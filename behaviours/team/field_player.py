@@ -240,8 +240,7 @@ class FieldPlayer:
         for m in mates:
             others.append((m.x, m.y))
         # spread from the teammates, legal, and (open play) out of the striker's way
-        spread = pos.field_post(post, others, ball if keep_out == 0.0 else None, dims, p)
-        goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
+        goal = pos.field_post(post, others, ball if keep_out == 0.0 else None, ball_or_centre, dims, p)
         if keep_out > 0.0 and ball is not None:
             kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)
             goal = (kept[0], kept[1], pos.facing(kept, ball))

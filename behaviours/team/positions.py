@@ -160,13 +160,14 @@ def defender_point(ball: Point, dims: FieldDims, params: TeamParams, index: int 
     return legal_target((gx + ux * d - uy * offset, 0.0 + uy * d + ux * offset), dims, params)
 
 
-def field_post(point: Point, others: Sequence[Point], ball: Point | None, dims: FieldDims,
-               params: TeamParams) -> Point:
-    """A defender's or supporter's post in open play: `point` spread from the teammates
-    (`others`) and made legal, then, with a ball, kept off it: off_the_ball(legal_target(
-    spread_from(point, others, teammate_spacing))), in one function because it is entered
-    on every frame of every defender and supporter. A post already `ball_clearance` from
-    the ball is returned as it is (off_the_ball would return its legal target: itself)."""
+def field_post(point: Point, others: Sequence[Point], ball: Point | None, face: Point, dims: FieldDims,
+               params: TeamParams) -> Pose:
+    """A defender's or supporter's post in open play, facing `face`: `point` spread from
+    the teammates (`others`) and made legal, then, with a ball, kept off it:
+    off_the_ball(legal_target(spread_from(point, others, teammate_spacing))) and facing, in
+    one function because it is entered on every frame of every defender and supporter. A
+    post already `ball_clearance` from the ball stays as it is (off_the_ball would return
+    its legal target: itself)."""
     x, y = point                              # spread_from, written out
     spacing = params.teammate_spacing
     for ox, oy in others:
@@ -175,10 +176,11 @@ def field_post(point: Point, others: Sequence[Point], ball: Point | None, dims: 
         if d < spacing:
             ux, uy = _unit(dx, dy, (0.0, 1.0))
             x, y = ox + ux * spacing, oy + uy * spacing
-    post = legal_target((x, y), dims, params)
-    if ball is None or math.hypot(post[0] - ball[0], post[1] - ball[1]) >= params.ball_clearance:
-        return post
-    return off_the_ball(post, ball, dims, params)
+    x, y = legal_target((x, y), dims, params)
+    if ball is not None and math.hypot(x - ball[0], y - ball[1]) < params.ball_clearance:
+        x, y = off_the_ball((x, y), ball, dims, params)
+    dx, dy = face[0] - x, face[1] - y          # facing((x, y), face), written out
+    return (x, y, math.atan2(dy, dx) if dx != 0.0 or dy != 0.0 else 0.0)
 
 
 # ---------------------------------------------------------------- READY: kick-off
