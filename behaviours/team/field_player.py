@@ -100,7 +100,7 @@ class FieldPlayer:
         own_ball = est.ball
         ball_seen = own_ball.valid and own_ball.team is not None and own_ball.age <= p.ball_age_limit
         ball = own_ball.team if ball_seen else est.team_ball.team
-        opponents = self._opponents(pose, est.robots)
+        opponents, enemy = self._opponents(pose, est.robots, ball)
         # open play: no set play, and not our kick-off while its secondary time runs
         open_play = board.game.set_play == SetPlay.NONE and not (board.game.secondary_time > 0
                                                                  and board.game.our_kick_off)
@@ -142,7 +142,15 @@ class FieldPlayer:
             known = known_robots_rel(board, p)
             motion = guard_walk(motion, known, p, ball_rel=own_ball.rel if ball_seen else None)
             guarded = motion is not wanted
-        head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
+        # the head action (field_head.py; seed 5.8 with the field player's addition: a
+        # striker near the ball tracks it), its inputs positionally (lost, ball_seen,
+        # balls_visible_to_team, enemy_ball_distance, striker_near_ball, ball_on_our_side)
+        ball_rel = own_ball.rel
+        near = (role == R.STRIKER and ball_rel is not None
+                and math.hypot(ball_rel[0], ball_rel[1]) < p.striker_track_distance)
+        head_name = self.head_action.choose(est.pose.is_lost or pose is None, ball_seen,
+                                            est.team_ball.balls_visible_to_team, enemy, near,
+                                            ball is not None and ball[0] < 0.0)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
         self._sent_claim = claims
@@ -268,18 +276,25 @@ class FieldPlayer:
                 return (m.x, m.y)        # m.pose_xy without the property's call
         return None
 
-    def _opponents(self, pose, robots):
-        """The opponent tracks in the team frame (as positions.obstacles_team)."""
+    def _opponents(self, pose, robots, ball):
+        """The opponent tracks in the team frame (as positions.obstacles_team), and the
+        nearest one's distance to `ball` (inf without a ball or an opponent: the head
+        action's enemy_ball_distance), in one loop."""
         if pose is None or not robots:
-            return []
+            return [], math.inf
         x, y, th = pose
         c, s = math.cos(th), math.sin(th)
-        out = []
+        out, enemy = [], math.inf
         for r in robots:
             if r.side == "opponent":
                 rx, ry = r.rel
-                out.append((x + c * rx - s * ry, y + s * rx + c * ry))
-        return out
+                ox, oy = x + c * rx - s * ry, y + s * rx + c * ry
+                out.append((ox, oy))
+                if ball is not None:
+                    d = math.hypot(ox - ball[0], oy - ball[1])
+                    if d < enemy:
+                        enemy = d
+        return out, enemy
 
     def _kick_target(self, ball, opponents, open_play: bool = True) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
@@ -307,25 +322,6 @@ class FieldPlayer:
         self._carrying = carry(ball, opponents, self._shot_key, target, carrying, open_play, p)
         self._dribble_shot = self._dribble_shot or self._carrying
         return target
-
-    def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
-        est = board.estimate
-        enemy = math.inf
-        if ball is not None and opponents:
-            bx, by = ball
-            for ox, oy in opponents:     # the nearest opponent to the ball (a loop: no comprehension)
-                d = math.hypot(ox - bx, oy - by)
-                if d < enemy:
-                    enemy = d
-        near = False
-        ball_rel = est.ball.rel
-        if role == R.STRIKER and ball_rel is not None:
-            near = math.hypot(ball_rel[0], ball_rel[1]) < self.params.striker_track_distance
-        # choose(lost, ball_seen, balls_visible_to_team, enemy_ball_distance,
-        #        striker_near_ball, ball_on_our_side), positionally
-        return self.head_action.choose(est.pose.is_lost or pose is None, ball_seen,
-                                       est.team_ball.balls_visible_to_team, enemy, near,
-                                       ball is not None and ball[0] < 0.0)
 
 
 def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
