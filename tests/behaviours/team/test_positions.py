@@ -159,3 +159,39 @@ def test_off_the_ball_keeps_defenders_and_supporters_out_of_the_strikers_way():
     assert in_front[0] < ball[0] + 0.1 and math.dist(in_front, ball) >= P.ball_clearance - 1e-9
     far = (0.0, 0.0)
     assert pos.off_the_ball(far, ball, dims, P) == pos.legal_target(far, dims, P)
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_field_post_is_the_spread_legal_clear_post_facing_the_ball(name):
+    """field_post (the field player's one call per frame) gives exactly what spread_from,
+    legal_target, off_the_ball and facing give one after the other, also for posts at the
+    ball, in the goal area, off the pitch, crowded by teammates and with no ball."""
+    import random
+    dims = preset(name).field
+    rng = random.Random(5)
+    hl, hw = dims.half_length + 0.5, dims.half_width + 0.5
+    at_ball = 0
+    for _ in range(3000):
+        ball = (rng.uniform(-hl, hl), rng.uniform(-hw, hw))
+        point = (ball[0] + rng.uniform(-1.0, 1.0), ball[1] + rng.uniform(-1.0, 1.0)) if rng.random() < 0.5 \
+            else (rng.uniform(-hl, hl), rng.uniform(-hw, hw))
+        others = [(point[0] + rng.uniform(-0.8, 0.8), point[1] + rng.uniform(-0.8, 0.8))
+                  for _ in range(rng.randrange(4))]
+        clear_of = ball if rng.random() < 0.8 else None
+        face = ball if clear_of is not None else (0.0, 0.0)
+        want = pos.legal_target(pos.spread_from(point, others, P.teammate_spacing), dims, P)
+        if clear_of is not None:
+            at_ball += math.dist(want, ball) < P.ball_clearance
+            want = pos.off_the_ball(want, clear_of, dims, P)
+        want = (want[0], want[1], pos.facing(want, face))
+        assert pos.field_post(point, others, clear_of, face, dims, P) == want
+    assert at_ball > 100     # the off-the-ball branch is exercised
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_defender_and_supporter_points_are_their_positions_without_the_facing(name):
+    dims = preset(name).field
+    for ball in grid(dims, step=0.7):
+        assert pos.defender_position(ball, dims, P, 1, 2)[:2] == pos.defender_point(ball, dims, P, 1, 2)
+        assert pos.supporter_position(ball, (0.3, -0.2), dims, P, 0.4)[:2] == \
+            pos.supporter_point(ball, (0.3, -0.2), dims, P, 0.4)
