@@ -12,7 +12,7 @@ Game states:
                wing when an opponent presses near the ball in the own half), searches
                when no ball is known; a ball in (or at the edge of) the own goal area is
                the goalie's: the striker holds at the area's edge and says so in its extra;
-    supporter  positions.supporter_position, away from teammates;
+    supporter  positions.supporter_position, away from teammates (positions.field_post);
     defender   positions.defender_position (side by side when there are two);
   set plays (kick-in, goal kick, corner, pushing free kick): ours, the striker (the
   fastest) takes it; theirs, the striker forms the wall (positions.set_play_wall_position)
@@ -100,7 +100,7 @@ class FieldPlayer:
         own_ball = est.ball
         ball_seen = own_ball.valid and own_ball.team is not None and own_ball.age <= p.ball_age_limit
         ball = own_ball.team if ball_seen else est.team_ball.team
-        opponents = self._opponents(pose, est.robots)
+        opponents, enemy = self._opponents(pose, est.robots, ball)
         # open play: no set play, and not our kick-off while its secondary time runs
         open_play = board.game.set_play == SetPlay.NONE and not (board.game.secondary_time > 0
                                                                  and board.game.our_kick_off)
@@ -117,9 +117,10 @@ class FieldPlayer:
         mates = []
         if board.teammates:
             errors: list[str] = []
+            # positionally: (teammates, now, own_number, params, errors, ball_team,
+            # target_team, kick_angle, kept)
             mates = mate_views(board.teammates.values(), now, self.number, p, errors,
-                               ball_team=ball if ball_seen else None, target_team=target, kick_angle=kick,
-                               kept=self.heard)
+                               ball if ball_seen else None, target, kick, self.heard)
             if errors:
                 self.extra_errors = errors[-4:]
         state = game.state
@@ -141,7 +142,15 @@ class FieldPlayer:
             known = known_robots_rel(board, p)
             motion = guard_walk(motion, known, p, ball_rel=own_ball.rel if ball_seen else None)
             guarded = motion is not wanted
-        head_name = self._head_name(board, role, pose, ball, ball_seen, opponents)
+        # the head action (field_head.py; seed 5.8 with the field player's addition: a
+        # striker near the ball tracks it), its inputs positionally (lost, ball_seen,
+        # balls_visible_to_team, enemy_ball_distance, striker_near_ball, ball_on_our_side)
+        ball_rel = own_ball.rel
+        near = (role == R.STRIKER and ball_rel is not None
+                and math.hypot(ball_rel[0], ball_rel[1]) < p.striker_track_distance)
+        head_name = self.head_action.choose(est.pose.is_lost or pose is None, ball_seen,
+                                            est.team_ball.balls_visible_to_team, enemy, near,
+                                            ball is not None and ball[0] < 0.0)
         claims = alloc.claims_striker if alloc is not None else False
         urgent = claims != self._sent_claim          # a claim taken or given up: send soon
         self._sent_claim = claims
@@ -229,19 +238,17 @@ class FieldPlayer:
                 if roles.get(m.number) == R.DEFENDER:
                     count += 1
                     below += m.number < self.number
-            goal = pos.defender_position(ball_or_centre, dims, p, below, count)
+            post = pos.defender_point(ball_or_centre, dims, p, below, count)
             sub, intention = "defend", "defend"
         else:
             striker_xy = self._striker_xy(alloc, mates, pose)
-            goal = pos.supporter_position(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
+            post = pos.supporter_point(ball_or_centre, striker_xy, dims, p, pose[1] if pose else 0.0)
             sub, intention = "support", "walk"
         others = []                                   # MateView.pose_xy of each (a loop, as above)
         for m in mates:
             others.append((m.x, m.y))
-        spread = pos.legal_target(pos.spread_from(goal[:2], others, p.teammate_spacing), dims, p)
-        if ball is not None and keep_out == 0.0:
-            spread = pos.off_the_ball(spread, ball, dims, p)     # out of the striker's way
-        goal = (spread[0], spread[1], pos.facing(spread, ball_or_centre))
+        # spread from the teammates, legal, and (open play) out of the striker's way
+        goal = pos.field_post(post, others, ball if keep_out == 0.0 else None, ball_or_centre, dims, p)
         if keep_out > 0.0 and ball is not None:
             kept = pos.keep_away_from_ball(goal[:2], ball, dims, p, keep_out)
             goal = (kept[0], kept[1], pos.facing(kept, ball))
@@ -269,18 +276,25 @@ class FieldPlayer:
                 return (m.x, m.y)        # m.pose_xy without the property's call
         return None
 
-    def _opponents(self, pose, robots):
-        """The opponent tracks in the team frame (as positions.obstacles_team)."""
+    def _opponents(self, pose, robots, ball):
+        """The opponent tracks in the team frame (as positions.obstacles_team), and the
+        nearest one's distance to `ball` (inf without a ball or an opponent: the head
+        action's enemy_ball_distance), in one loop."""
         if pose is None or not robots:
-            return []
+            return [], math.inf
         x, y, th = pose
         c, s = math.cos(th), math.sin(th)
-        out = []
+        out, enemy = [], math.inf
         for r in robots:
             if r.side == "opponent":
                 rx, ry = r.rel
-                out.append((x + c * rx - s * ry, y + s * rx + c * ry))
-        return out
+                ox, oy = x + c * rx - s * ry, y + s * rx + c * ry
+                out.append((ox, oy))
+                if ball is not None:
+                    d = math.hypot(ox - ball[0], oy - ball[1])
+                    if d < enemy:
+                        enemy = d
+        return out, enemy
 
     def _kick_target(self, ball, opponents, open_play: bool = True) -> tuple[float, float]:
         """From the own half with an opponent pressing near the ball, the wing on the ball's
@@ -308,24 +322,6 @@ class FieldPlayer:
         self._carrying = carry(ball, opponents, self._shot_key, target, carrying, open_play, p)
         self._dribble_shot = self._dribble_shot or self._carrying
         return target
-
-    def _head_name(self, board, role, pose, ball, ball_seen, opponents) -> str:
-        est = board.estimate
-        enemy = math.inf
-        if ball is not None and opponents:
-            bx, by = ball
-            for ox, oy in opponents:     # the nearest opponent to the ball (a loop: no comprehension)
-                d = math.hypot(ox - bx, oy - by)
-                if d < enemy:
-                    enemy = d
-        near = False
-        ball_rel = est.ball.rel
-        if role == R.STRIKER and ball_rel is not None:
-            near = math.hypot(ball_rel[0], ball_rel[1]) < self.params.striker_track_distance
-        return self.head_action.choose(
-            lost=est.pose.is_lost or pose is None, ball_seen=ball_seen,
-            balls_visible_to_team=est.team_ball.balls_visible_to_team, enemy_ball_distance=enemy,
-            striker_near_ball=near, ball_on_our_side=ball is not None and ball[0] < 0.0)
 
 
 def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
