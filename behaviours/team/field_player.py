@@ -135,8 +135,10 @@ class FieldPlayer:
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
         guarded = False
         known: list = []
-        if motion.kind == "walk" and (playing or state == GameState.READY):
-            # never walk into a robot it knows of (falls, PLAYER_PUSHING): collision_guard.py
+        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen)) \
+                and (playing or state == GameState.READY):
+            # never walk into a robot it knows of (falls, PLAYER_PUSHING), and step out of a
+            # fallen teammate's way when standing too (not while lying): collision_guard.py
             wanted = motion
             known = known_robots_rel(board, p)
             motion = guard_walk(motion, known, p, ball_rel=own_ball.rel if ball_seen else None)

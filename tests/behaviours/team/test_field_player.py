@@ -232,3 +232,28 @@ def test_a_wing_clearance_from_near_the_halfway_line_is_turned_forward():
     angle = math.atan2(ty - 0.1, tx + 0.3)
     assert 0.0 < angle <= math.radians(60.0) + 1e-3
     assert tx > 0.5                                    # forward, still towards the wing
+
+
+def test_standing_beside_a_fallen_teammate_it_steps_out_of_its_way():
+    # the ball in the own goal area, the striker at its hold spot outside it, the goalie
+    # lying 0.3 m away (match r002 of the 721320d check: the goalie's get-ups failed
+    # against the standing striker for 20 s)
+    P = TeamParams()
+    dims = RULES.field
+    ball = (-dims.half_length + 0.42, 0.0)
+    spot = pos.legal_target(ball, dims, P)
+    me = (spot[0], spot[1], pos.facing(spot, ball))
+    fp = FieldPlayer(4, rules=RULES)
+    b = board(4, me, ball)
+    assert fp.decide(b).motion.kind == "stand"          # at its spot: nothing to walk to
+    goalie = (spot[0] - 0.3, spot[1], 0.0)
+    b = board(4, me, ball, now=10.03)
+    b.teammates = {1: Teammate(TeamMessage(player_number=1, team_number=7, pose_team=goalie, fallen=True,
+                                           role="goalie", sim_time=9.0), 9.0)}
+    out = fp.decide(b)
+    assert out.decision.sub_state == "hold_goal_area" and out.motion.kind == "walk"
+    # its step is away from the goalie, in the robot frame
+    c, s = math.cos(me[2]), math.sin(me[2])
+    away = (c * (me[0] - goalie[0]) + s * (me[1] - goalie[1]), -s * (me[0] - goalie[0]) + c * (me[1] - goalie[1]))
+    f, l, _ = out.motion.walk
+    assert (f * away[0] + l * away[1]) / math.hypot(*away) == pytest.approx(P.guard_lying_backoff, abs=1e-6)
