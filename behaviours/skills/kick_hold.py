@@ -38,6 +38,11 @@ class KickHold:
         self._foot: str | None = None        # the kick asked for last frame
         self._kicked = False                 # ... and its kick motion has run
 
+    @property
+    def idle(self) -> bool:
+        """No kick was asked for last frame (a kick asked for now would be a new one)."""
+        return self._foot is None
+
     def apply(self, board: Blackboard, action: StrikerAction, target_team, allowed: bool = True,
               safe=None) -> StrikerAction:
         """`action`: the skill's this frame; `allowed`: whether a kick may be held at all
