@@ -14,7 +14,10 @@ Definitions (world frame; a team attacks +x in the first half when it is team 0)
 - a kick (world): a touch that leaves the ball at KICK_SPEED or more; blocked at the ball
   when the next touch is an opponent's within BLOCK_AT_BALL of where it was kicked.
   a kick decision (behaviour): the robot's debug `skill` turning to "kick"; a kick motion:
-  its active motion turning to a kick.
+  its active motion turning to a kick. A field player's kick (world) is `contested` when
+  an opponent's centre was within CONTESTED of the ball at that robot's last kick decision
+  up to DECISION_TO_KICK before it (`kicks_contested`: [kicks, blocked at the ball]; the
+  request to the foot at the ball takes about 2.2 s).
 - a shot: a touch by a team in its attacking half leaving the ball at SHOT_SPEED or more
   towards the opponent goal line, its straight path crossing that line within SHOT_AIM_Y of the goal centre.
   It ends at the next touch, the ball crossing a line, the ball stopping, or a goal:
@@ -60,6 +63,8 @@ STOP_SPEED = 0.05        # m/s: the ball stopped
 SCRUM_RADIUS = 0.5       # m
 BLOCK_AT_BALL = 0.5      # m from the kick: the next touch an opponent's there is a kick blocked at the ball
 GOALIE = 1
+CONTESTED = 0.5          # m ball to the nearest opponent's centre at the kick decision
+DECISION_TO_KICK = 3.0   # s: the decision a kick (world) came from is at most this old
 
 
 @dataclass
@@ -201,6 +206,25 @@ def _nearest(m: _Match, t: float, ball, team: int) -> float:
     return min(d) if d else math.inf
 
 
+def _contested_at_decision(m: _Match, kick: dict, team: int) -> bool:
+    """Whether an opponent's centre was within CONTESTED of the ball at the kicking robot's
+    last kick decision at most DECISION_TO_KICK before the kick (module docstring)."""
+    last = None
+    for row in m.debug.get(kick["who"], ()):
+        if row[0] > kick["t"]:
+            break
+        if row[4] == "kick" and kick["t"] - row[0] <= DECISION_TO_KICK:
+            if last is None or row[0] - last[1] > 0.15:      # a new decision (debug at 10 Hz)
+                last = (row[0], row[0])
+            else:
+                last = (last[0], row[0])
+    if last is None:
+        return False
+    frames = m.frames
+    i = min(bisect.bisect_left([f.t for f in frames], last[0]), len(frames) - 1)
+    return _nearest(m, last[0], frames[i].ball, 1 - team) < CONTESTED
+
+
 def _shares(samples: dict[str, float]) -> dict[str, float]:
     total = sum(samples.values())
     return {k: round(v / total, 3) for k, v in sorted(samples.items(), key=lambda kv: -kv[1])} if total else {}
@@ -237,12 +261,17 @@ def analyse(path: Path) -> dict:
             shots.append(shot)
         # every kick of the team: the next touch an opponent's within BLOCK_AT_BALL m of it
         kicks_blocked = 0
+        contested = [0, 0]
         for i, t in enumerate(touches):
             if t["who"] is None or t["who"][0] != team or t["speed"] < KICK_SPEED or i + 1 >= len(touches):
                 continue
             nxt = touches[i + 1]
-            if nxt["who"] is not None and nxt["who"][0] != team and math.dist(t["ball"], nxt["ball"]) <= BLOCK_AT_BALL:
-                kicks_blocked += 1
+            blocked = (nxt["who"] is not None and nxt["who"][0] != team
+                       and math.dist(t["ball"], nxt["ball"]) <= BLOCK_AT_BALL)
+            kicks_blocked += blocked
+            if t["who"][1] != GOALIE and _contested_at_decision(m, t, team):
+                contested[0] += 1
+                contested[1] += blocked
         outcomes: dict[str, int] = {}
         for s in shots:
             outcomes[s["outcome"]] = outcomes.get(s["outcome"], 0) + 1
@@ -275,7 +304,7 @@ def analyse(path: Path) -> dict:
             goals=sum(1 for _, g, _ in m.goals if g == team),
             own_goals_conceded=sum(1 for _, g, o in m.goals if g != team and o),
             touches=len(own), kicks_world=sum(1 for t in own if t["speed"] >= KICK_SPEED),
-            kicks_blocked_at_ball=kicks_blocked,
+            kicks_blocked_at_ball=kicks_blocked, kicks_contested=contested,
             kick_decisions=decisions, kick_motions=motions,
             shots=len(shots), shots_on_target=sum(1 for s in shots if s["on_target"]),
             shots_reaching=sum(1 for s in shots if s["reaches"]),
@@ -323,7 +352,8 @@ def analyse(path: Path) -> dict:
 
 def totals(matches: list[dict]) -> dict:
     """Sums over the matches and teams (every team's shots together)."""
-    out: dict = dict(matches=len(matches), goals=0, touches=0, kicks_world=0, kicks_blocked_at_ball=0, kick_decisions=0,
+    out: dict = dict(matches=len(matches), goals=0, touches=0, kicks_world=0, kicks_blocked_at_ball=0,
+                     kicks_contested=[0, 0], kick_decisions=0,
                      kick_motions=0, shots=0, shots_on_target=0, shots_reaching=0, shot_outcomes={},
                      playing_s=0.0, scrum_s=0.0)
     striker: dict[str, float] = {}
@@ -335,6 +365,7 @@ def totals(matches: list[dict]) -> dict:
             for k in ("goals", "touches", "kicks_world", "kicks_blocked_at_ball", "kick_decisions", "kick_motions", "shots",
                       "shots_on_target", "shots_reaching"):
                 out[k] += t[k]
+            out["kicks_contested"] = [a + b for a, b in zip(out["kicks_contested"], t.get("kicks_contested", (0, 0)))]
             for k, v in t["shot_outcomes"].items():
                 out["shot_outcomes"][k] = out["shot_outcomes"].get(k, 0) + v
             for k, v in t["striker_time_share"].items():
