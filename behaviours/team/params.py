@@ -101,7 +101,9 @@ class TeamParams:
     dribble_width: float = field(default=0.10, metadata=_r(0.01, 0.5))     # m: ... and this far to the side
     dribble_heading: float = field(default=0.40, metadata=_r(0.05, 1.5))   # rad: facing the target this well
     dribble_speed: float = field(default=0.25, metadata=_r(0.05, 0.35))    # m/s forward command
-    kick_contest_range: float = field(default=0.5, metadata=_r(0.0, 2.0))   # m ball to an opponent's centre: no new kick, a dribble (a kick's request to contact takes 2.2 s)
+    # m ball to an opponent's centre: no new kick, a dribble (a kick's request to contact
+    # takes 2.2 s); 0 = off: at 0.5 m a 3v3 match stalled in scrums (docs/team.md)
+    kick_contest_range: float = field(default=0.0, metadata=_r(0.0, 2.0))
     # the shot (behaviours/team/shot_target.py): past the opponents near the ball
     shot_block_range: float = field(default=1.1, metadata=_r(0.0, 9.0))     # m ahead of the ball: farther opponents do not block (their tracks are too noisy; the blocks seen were 0.5-1 m on)
     shot_block_near: float = field(default=0.35, metadata=_r(0.0, 2.0))    # m ahead of the ball: nearer tracks do not block

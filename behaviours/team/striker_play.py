@@ -34,7 +34,9 @@ more of 131 such requests never became a kick; with none within 1 m, 0 of 36 wer
 blocked (median gain 2.2 m). While an opponent is within `kick_contest_range` of the ball
 the striker does not ask for a new kick but dribbles (towards the shot target, which
 turns away from that opponent: shot_target.py); a kick already asked for is held as
-before.
+before. Off by default (`kick_contest_range` 0): in a 3v3 match with 0.5 m the two strikers
+dribbled face to face, 4 kicks instead of 16 and the ball in a scrum 59 % of PLAYING
+instead of 20 % (docs/team.md, "No new kick with an opponent at the ball").
 
 Why the kick is held: a kick asked for while walking starts only after the walk has
 stopped and the torso settled; in a 2 x 60 s 5v5 match 7 of 21 kick requests left the
@@ -76,7 +78,8 @@ class TeamStriker:
         now = board.sim_time
         params = self._aimed_params(board, target_team)
         action = striker(board, tuple(target_team), params)
-        if action.sub_state == "kick" and not dribble and self.hold.idle and self._kick_contested(board):
+        if action.sub_state == "kick" and not dribble and self.params.kick_contest_range > 0.0 \
+                and self.hold.idle and self._kick_contested(board):
             # an opponent at the ball reaches it before a new kick would (about 2.2 s from
             # the request to the foot at the ball): walk the ball away from it instead
             pushed = self._dribble(board, target_team)

@@ -149,22 +149,27 @@ def test_a_requested_kick_is_not_held_once_the_heading_is_too_uncertain():
     assert motion.kind != "kick"
 
 
+CONTEST = TeamParams(kick_contest_range=0.5)
+
+
 def test_no_new_kick_with_an_opponent_at_the_ball_but_a_dribble():
-    p = TeamParams()
+    p = CONTEST
     ball = (0.17, 0.05)
     at_ball = RobotObstacle(rel=(ball[0] + 0.30, ball[1] + 0.1), side="opponent", age=0.1)   # 0.32 m from it
-    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), ball, robots=[at_ball]), GOAL)
+    motion, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), ball, robots=[at_ball]), GOAL)
+    assert motion.kind == "kick"                      # off by default
+    motion, sub = TeamStriker(p).strike(board((0.0, 0.0, 0.0), ball, robots=[at_ball]), GOAL)
     assert sub == "dribble" and motion.kind == "walk" and motion.walk[0] > 0.1
     farther = RobotObstacle(rel=(ball[0] + p.kick_contest_range + 0.2, ball[1]), side="opponent", age=0.1)
-    motion, sub = TeamStriker().strike(board((0.0, 0.0, 0.0), ball, robots=[farther]), GOAL)
+    motion, sub = TeamStriker(p).strike(board((0.0, 0.0, 0.0), ball, robots=[farther]), GOAL)
     assert (motion.kind, sub) == ("kick", "kick")
     mate = RobotObstacle(rel=at_ball.rel, side="teammate", age=0.1)
-    motion, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), ball, robots=[mate]), GOAL)
+    motion, _ = TeamStriker(p).strike(board((0.0, 0.0, 0.0), ball, robots=[mate]), GOAL)
     assert motion.kind == "kick"                      # only an opponent contests the ball
 
 
 def test_a_kick_asked_for_is_held_when_an_opponent_comes_to_the_ball():
-    s = TeamStriker()
+    s = TeamStriker(CONTEST)
     ball = (0.17, 0.05)
     motion, _ = s.strike(board((0.0, 0.0, 0.0), ball), GOAL)
     assert motion.kind == "kick"
@@ -174,8 +179,8 @@ def test_a_kick_asked_for_is_held_when_an_opponent_comes_to_the_ball():
 
 
 def test_a_track_at_the_ball_does_not_contest_the_kick():
-    p = TeamParams()
+    p = CONTEST
     ball = (0.17, 0.05)
     ghost = RobotObstacle(rel=(ball[0] + 0.5 * p.guard_ball_ghost, ball[1]), side="opponent", age=0.1)
-    motion, _ = TeamStriker().strike(board((0.0, 0.0, 0.0), ball, robots=[ghost]), GOAL)
+    motion, _ = TeamStriker(p).strike(board((0.0, 0.0, 0.0), ball, robots=[ghost]), GOAL)
     assert motion.kind == "kick"
