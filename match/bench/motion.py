@@ -274,15 +274,22 @@ def kicks() -> dict:
         dadr = h.model.jnt_dofadr[jid]
         best = np.zeros(3)
         r.run(MotionRequest("stand"), 0.3)
-        for _ in range(400):
-            r.step(MotionRequest("kick", kick_foot=foot))
+        t_motion = t_contact = None
+        for i in range(400):
+            out_ = r.step(MotionRequest("kick", kick_foot=foot))
             v = h.data.qvel[dadr:dadr + 3]
+            if t_motion is None and out_.active_motion == f"kick_{foot}":
+                t_motion = i * DT
+            if t_contact is None and t_motion is not None and np.linalg.norm(v[:2]) > 0.1:
+                t_contact = (i + 1) * DT
             if np.linalg.norm(v[:2]) > np.linalg.norm(best[:2]):
                 best = v.copy()
         speed = float(np.linalg.norm(best[:2]))
         out[f"kick_{foot}_ball_speed_mps"] = speed
         out[f"kick_{foot}_direction_error_deg"] = math.degrees(math.atan2(best[1], best[0])) if speed > 0.05 else None
         out[f"kick_{foot}_robot_upright"] = h.upright()
+        # from the kick motion's first tick to the ball's first movement (match/bench/kick_timing.py)
+        out[f"kick_{foot}_motion_to_contact_s"] = (t_contact - t_motion) if t_contact is not None else None
     return out
 
 

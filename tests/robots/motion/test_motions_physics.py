@@ -71,6 +71,19 @@ def test_kick_keeps_the_robot_standing(foot):
     assert abs(h.pose2d()[2]) < math.radians(15)
 
 
+def test_kick_reaches_the_ball_within_0_8_s_of_its_start_at_2_m_s_straight_ahead():
+    """The kick frames (robots/motion/pos/kick_*.pos): the foot meets a ball 0.16 m ahead of
+    the torso, 5 cm out, within 0.8 s of the motion's first tick; the ball leaves at about
+    2 m/s within a few degrees of the robot's heading, and the robot stays up."""
+    from match.bench.motion import kicks
+    res = kicks()
+    for foot in ("left", "right"):
+        assert res[f"kick_{foot}_robot_upright"]
+        assert res[f"kick_{foot}_motion_to_contact_s"] <= 0.8
+        assert res[f"kick_{foot}_ball_speed_mps"] >= 1.9
+        assert abs(res[f"kick_{foot}_direction_error_deg"]) < 4.0
+
+
 def test_safety_drops_stiffness_when_pushed_over():
     h, r = stance_harness()
     r.run(MotionRequest("stand"), 0.5)
