@@ -164,19 +164,10 @@ def field_post(point: Point, others: Sequence[Point], ball: Point | None, face: 
                params: TeamParams) -> Pose:
     """A defender's or supporter's post in open play, facing `face`: `point` spread from
     the teammates (`others`) and made legal, then, with a ball, kept off it:
-    off_the_ball(legal_target(spread_from(point, others, teammate_spacing))) and facing, in
-    one function because it is entered on every frame of every defender and supporter. A
-    post already `ball_clearance` from the ball stays as it is (off_the_ball would return
+    off_the_ball(legal_target(spread_from(point, others, teammate_spacing))) and facing,
+    entered on every frame of every defender and supporter. A post already `ball_clearance` from the ball stays as it is (off_the_ball would return
     its legal target: itself)."""
-    x, y = point                              # spread_from, written out
-    spacing = params.teammate_spacing
-    for ox, oy in others:
-        dx, dy = x - ox, y - oy
-        d = math.hypot(dx, dy)
-        if d < spacing:
-            ux, uy = _unit(dx, dy, (0.0, 1.0))
-            x, y = ox + ux * spacing, oy + uy * spacing
-    x, y = legal_target((x, y), dims, params)
+    x, y = legal_target(spread_from(point, others, params.teammate_spacing), dims, params)
     if ball is not None and math.hypot(x - ball[0], y - ball[1]) < params.ball_clearance:
         x, y = off_the_ball((x, y), ball, dims, params)
     dx, dy = face[0] - x, face[1] - y          # facing((x, y), face), written out

@@ -59,9 +59,12 @@ def fallen(loss: float, seed: int) -> float | None:
     return None if t is None else t - 8.0
 
 
-def team(loss: float, seed: int, seconds: float) -> dict:
-    poses = {2: (-1.0, 0.5, 0.0), 3: (-2.0, -1.5, 0.0), 4: (-3.0, 1.0, 0.0), 5: (-0.5, -2.0, 0.0)}
-    sim = KinematicTeam(poses, (0.0, 0.0), loss=loss, seed=seed)
+TEAM_POSES = {2: (-1.0, 0.5, 0.0), 3: (-2.0, -1.5, 0.0), 4: (-3.0, 1.0, 0.0), 5: (-0.5, -2.0, 0.0)}
+
+
+def team_play(sim: KinematicTeam, seed: int, seconds: float):
+    """`sim` played for `seconds` with a hand sending the ball to a random spot every
+    6-12 s (seeded): its team-play metrics (behaviours/team/metrics.py)."""
     rng = random.Random(seed * 7919)
     samples = []
     start = sim.set_time
@@ -80,7 +83,12 @@ def team(loss: float, seed: int, seconds: float) -> dict:
                 out = sim.outputs[n]
                 samples.append((sim.now, 0, n, "striker" if r.claims else out.decision.role,
                                 out.decision.sub_state, sim.true_time_to_ball(n)))
-    m = team_play_metrics(samples, [(start, sim.now)])[0]
+    return team_play_metrics(samples, [(start, sim.now)])[0]
+
+
+def team(loss: float, seed: int, seconds: float) -> dict:
+    sim = KinematicTeam(TEAM_POSES, (0.0, 0.0), loss=loss, seed=seed)
+    m = team_play(sim, seed, seconds)
     return {"no_striker_share": m.no_striker_share, "multi_striker_share": m.multi_striker_share,
             "handoffs": m.handoffs, "best_changes": m.best_changes, "best_missed": m.best_missed,
             "best_to_striker_median_s": m.best_to_striker_median_s, "messages": sim.result.messages_sent}

@@ -15,11 +15,11 @@ if REPO not in sys.path:
     sys.path.insert(0, REPO)   # this checkout's code, also when run as a script
 
 from behaviours.team.kinematic_sim import KinematicTeam  # noqa: E402
-from behaviours.team.metrics import team_play_metrics  # noqa: E402
+from match.bench.handoff import TEAM_POSES, team_play  # noqa: E402
 from robots.representations import BallModel, Estimate, TeamBallModel  # noqa: E402
 
 POSES = {"two": {2: (-1.0, 0.5, 0.0), 3: (-2.0, -1.5, 0.0)},
-         "four": {2: (-1.0, 0.5, 0.0), 3: (-2.0, -1.5, 0.0), 4: (-3.0, 1.0, 0.0), 5: (-0.5, -2.0, 0.0)}}
+         "four": TEAM_POSES}
 
 
 class BiasedBallTeam(KinematicTeam):
@@ -53,24 +53,7 @@ class BiasedBallTeam(KinematicTeam):
 
 def run(poses, loss: float, seed: int, seconds: float, bias: float) -> dict:
     sim = BiasedBallTeam(poses, (0.0, 0.0), loss=loss, seed=seed, bias=bias)
-    rng = random.Random(seed * 7919)
-    samples, start = [], sim.set_time
-    next_move = start + rng.uniform(6.0, 12.0)
-    while sim.now < start + seconds:
-        sim.run(0.1)
-        if sim.now >= next_move:      # a hand sends the ball somewhere else
-            target = (rng.uniform(-3.5, 3.5), rng.uniform(-2.5, 2.5))
-            dx, dy = target[0] - sim.ball[0], target[1] - sim.ball[1]
-            d = max(1e-6, math.hypot(dx, dy))
-            v = (2.0 * 0.4 * d) ** 0.5   # rolls to a stop at the target (deceleration 0.4 m/s^2)
-            sim.kick_ball((v * dx / d, v * dy / d))
-            next_move = sim.now + rng.uniform(6.0, 12.0)
-        if sim.now >= start:
-            for n, r in sim.robots.items():
-                out = sim.outputs[n]
-                samples.append((sim.now, 0, n, "striker" if r.claims else out.decision.role,
-                                out.decision.sub_state, sim.true_time_to_ball(n)))
-    m = team_play_metrics(samples, [(start, sim.now)])[0]
+    m = team_play(sim, seed, seconds)
     return {"two_strikers": m.multi_striker_share, "no_striker": m.no_striker_share, "handoffs": m.handoffs,
             "messages": sim.result.messages_sent}
 
