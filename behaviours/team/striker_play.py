@@ -26,8 +26,9 @@ beside the goal. The kick now fires while the heading puts the ball at most
 skill's 0.25 rad at most): between the posts, as the issue asks.
 
 Why no new kick with an opponent at the ball: from the kick request to the foot at the
-ball takes about 2.2 s (the walk's stop and the torso's settling, median 1.1 s, then 1.2 s
-of the kick's weight shift, lift and swing). In the six 5v5 check matches on 721320d, of
+ball took about 2.2 s in those matches (the walk's stop and the torso's settling, median
+1.1 s, then 1.1 s of the kick's weight shift, lift and swing; 0.72 s with today's kick
+frames, docs/motion.md "Kick timing"). In the six 5v5 check matches on 721320d, of
 the kicks asked for with an opponent's centre within 0.4 m of the ball 31 of 53 were
 next touched by that opponent within 0.5 m (median gain 0.06-0.2 m up the pitch), and 55
 more of 131 such requests never became a kick; with none within 1 m, 0 of 36 were
@@ -80,8 +81,8 @@ class TeamStriker:
         action = striker(board, tuple(target_team), params)
         if action.sub_state == "kick" and not dribble and self.params.kick_contest_range > 0.0 \
                 and self.hold.idle and self._kick_contested(board):
-            # an opponent at the ball reaches it before a new kick would (about 2.2 s from
-            # the request to the foot at the ball): walk the ball away from it instead
+            # an opponent at the ball reaches it before a new kick would (1.6-2.0 s from
+            # the request to the foot at the ball after a walk): walk the ball away from it instead
             pushed = self._dribble(board, target_team)
             if pushed is not None:
                 self._align_since = None
