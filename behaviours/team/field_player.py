@@ -83,7 +83,7 @@ class FieldPlayer:
         self._dribble_shot = False             # ... and it is a dodge to dribble, not to kick
         self._carrying = False                 # the ball is carried on to shoot from closer (carry.py)
         self._conflict_sent = -math.inf
-        self._fallen_since: float | None = None  # s, sim time this robot was first seen fallen
+        self._lying_since: float | None = None   # s: since when it lies without a get-up running
         self.extra_errors: list[str] = []
 
     # ------------------------------------------------------------------ events
@@ -186,6 +186,8 @@ class FieldPlayer:
 
     def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb):
         game, p, dims = board.game, self.params, self.dims
+        if not board.estimate.fallen:
+            self._lying_since = None           # in any state: a fall in READY ends there too
         if game.penalized:
             return "penalized", STAND, "none"
         if state == GameState.READY:
@@ -198,15 +200,18 @@ class FieldPlayer:
         if state != GameState.PLAYING:
             return "stand", STAND, "none"
         if board.estimate.fallen:
-            if self._fallen_since is None:
-                self._fallen_since = board.sim_time
-            # a get-up already running is not stopped (the wait goes before it)
-            if (board.sim_time - self._fallen_since < self.params.getup_wait_max
-                    and not board.active_motion.startswith("getup")
+            if board.active_motion.startswith("getup"):
+                # a get-up already running is not stopped (the wait goes before it); if it
+                # falls back, the wait before the next attempt counts anew: two robots whose
+                # attempts fell back together would otherwise start again together
+                self._lying_since = None
+                return "fallen", STAND, "none"
+            if self._lying_since is None:
+                self._lying_since = board.sim_time
+            if (board.sim_time - self._lying_since < self.params.getup_wait_max
                     and lower_mate_lying_near(board, self.params)):
                 return "fallen_wait", WAIT_LYING, "none"
             return "fallen", STAND, "none"
-        self._fallen_since = None
         set_play = game.set_play
         theirs = set_play != SetPlay.NONE and not game.our_kick_off
         # their kick-off, the ball not free yet (the secondary time runs): out of the circle
@@ -332,7 +337,9 @@ def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
     other that get up at once knock each other's get-ups (18 of 64 failed get-ups in nine
     5v5 matches, 21 of 28 in scenarios/motion/getups_against_robot.toml seeds 1-4); alone
     each stands (match/bench/getups.py --starts: 12 of 12). Both read the same messages,
-    so the lower number goes and the other waits, at most `getup_wait_max`."""
+    so the lower number goes and the other waits, at most `getup_wait_max` before each of
+    its attempts (match r005 of the 6723055 check: two robots whose first attempts fell back
+    together, with the wait counted from the fall, started their next ones at the same tick)."""
     pose = board.estimate.pose.pose_team
     if pose is None:
         return False

@@ -82,7 +82,7 @@ class TeamParams:
     # judges it 6.9 s in, a back one 8.7 s (match/bench/getups.py), so a robot that waited
     # 6 s still has its own get-up inside the 20 s fallen-robot rule
     getup_wait_distance: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m between the torsos
-    getup_wait_max: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s a fallen robot waits at most
+    getup_wait_max: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s a fallen robot waits at most, before each get-up attempt
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
     guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from

@@ -202,6 +202,18 @@ def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
     # it waits at most getup_wait_max from its fall
     late = waiting.decide(lying(4, 10.0 + P.getup_wait_max + 0.1, [(3, (-1.5, 0.2), True)]))
     assert late.decision.sub_state == "fallen" and late.motion.kind == "stand"
+    # ... and again before its next attempt, when that one fell back while the lower robot
+    # still lies (the two would otherwise start again at the same tick)
+    t = 10.0 + P.getup_wait_max + 0.2
+    attempt = lying(4, t, [(3, (-1.5, 0.2), True)])
+    attempt.active_motion = "getup_back"
+    assert waiting.decide(attempt).decision.sub_state == "fallen"
+    again = lying(4, t + 5.0, [(3, (-1.5, 0.2), True)])
+    again.active_motion = "fallen"                         # fell back: lying again
+    assert waiting.decide(again).decision.sub_state == "fallen_wait"
+    over = lying(4, t + 5.0 + P.getup_wait_max + 0.1, [(3, (-1.5, 0.2), True)])
+    over.active_motion = "fallen"
+    assert waiting.decide(over).decision.sub_state == "fallen"
 
 
 def test_a_ball_in_the_own_goal_area_is_the_goalies():
