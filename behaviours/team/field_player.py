@@ -136,10 +136,11 @@ class FieldPlayer:
         sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
         guarded = False
         known: list = []
-        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen)) \
+        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and _mate_says_fallen(board))) \
                 and (playing or state == GameState.READY):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING), and step out of a
-            # fallen teammate's way when standing too (not while lying): collision_guard.py
+            # fallen teammate's way when standing too (not while lying; a stand changes only
+            # beside a fallen teammate, so without one the guard is not entered): collision_guard.py
             wanted = motion
             known = known_robots_rel(board, p)
             motion = guard_walk(motion, known, p, ball_rel=own_ball.rel if ball_seen else None)
@@ -329,6 +330,15 @@ class FieldPlayer:
         self._carrying = carry(ball, opponents, self._shot_key, target, carrying, open_play, p)
         self._dribble_shot = self._dribble_shot or self._carrying
         return target
+
+
+def _mate_says_fallen(board: Blackboard) -> bool:
+    """Whether any teammate's latest message says it is fallen (collision_guard.py judges
+    how fresh it is)."""
+    for mate in board.teammates.values():
+        if mate.message.fallen:
+            return True
+    return False
 
 
 def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
