@@ -38,6 +38,7 @@ from behaviours.team.collision_guard import guard_walk, known_robots_rel
 from behaviours.team.debug_values import FieldValues
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.carry import carry
+from behaviours.team.free_kick import least_turn_target
 from behaviours.team.shot_target import DRIBBLE_PREFIX, shot_target
 from behaviours.team.field_head import FieldHeadAction, FieldHeadParams
 from behaviours.team.local_skills import LocalHead, LocalSkills
@@ -82,6 +83,9 @@ class FieldPlayer:
         self._shot_key: str | None = None      # the shot target chosen last frame (shot_target.py)
         self._dribble_shot = False             # ... and it is a dodge to dribble, not to kick
         self._carrying = False                 # the ball is carried on to shoot from closer (carry.py)
+        self._wing_clear = False               # the kick target is the wing clear (own half, pressed)
+        self._free_key: str | None = None      # the free kick direction chosen last (free_kick.py)
+        self._free_now: tuple | None = None    # ... and this frame's (key, target), None: not used
         self._conflict_sent = -math.inf
         self._lying_since: float | None = None   # s: since when it lies without a get-up running
         self.extra_errors: list[str] = []
@@ -133,7 +137,11 @@ class FieldPlayer:
             self.allocator.drop_claim()
             alloc = None
             role = R.NONE if penalized else self._ready_role(mates)
-        sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb)
+        self._free_now = None
+        sub, motion, intention = self._act(board, state, role, pose, ball, target, mates, alloc, ttb,
+                                           opponents, open_play)
+        if self._free_now is not None:
+            target = self._free_now[1]                 # the kick the striker goes for, in its extra
         guarded = False
         known: list = []
         if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and _mate_says_fallen(board))) \
@@ -171,7 +179,9 @@ class FieldPlayer:
                                          p.goal_area_margin))
         # the debug values are built when the debug stream reads them (debug_values.py)
         values = FieldValues((finite_ttb, claims, alloc, claimants,
-                              (getattr(self.skills, "last_strike_sub", ""), self._shot_key or "", self._carrying,
+                              (getattr(self.skills, "last_strike_sub", ""),
+                               self._free_now[0] if self._free_now is not None else (self._shot_key or ""),
+                               self._carrying,
                                opponents)
                               if sub == "strike" else None,
                               known if guarded else None, self.extra_errors[-1] if self.extra_errors else ""))
@@ -185,7 +195,7 @@ class FieldPlayer:
 
     # ------------------------------------------------------------------ acting
 
-    def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb):
+    def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb, opponents, open_play):
         game, p, dims = board.game, self.params, self.dims
         if not board.estimate.fallen:
             self._lying_since = None           # in any state: a fall in READY ends there too
@@ -237,6 +247,15 @@ class FieldPlayer:
             if keep_out > 0.0:
                 goal = pos.set_play_wall_position(ball, dims, p, keep_out - p.set_play_extra_distance)
                 return "set_play_wall", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
+            if open_play and not (self._dribble_shot or self._wing_clear) and pose is not None:
+                # beyond shooting range: forward, the way it comes from (free_kick.py)
+                free = least_turn_target(ball, (pose[0], pose[1]), opponents, dims, self._free_key, p)
+                self._free_key = free[0] if free is not None else None
+                if free is not None:
+                    self._free_now = free
+                    target = forward_target(ball, free[1])      # the own-goal guard, as _kick_target
+            else:
+                self._free_key = None
             return "strike", self.skills.strike(board, target, self._dribble_shot), "kick"
         ball_or_centre = ball if ball is not None else (0.0, 0.0)
         if role == R.DEFENDER:
@@ -312,7 +331,7 @@ class FieldPlayer:
         In open play with no opponent near, a shot from beyond `carry_shot_distance` is
         dribbled on instead (carry.py)."""
         dims, p = self.dims, self.params
-        self._dribble_shot = False
+        self._dribble_shot = self._wing_clear = False
         carrying, self._carrying = self._carrying, False
         if ball is None:
             return pos.opponent_goal(dims)
@@ -322,6 +341,7 @@ class FieldPlayer:
             for ox, oy in opponents:
                 if math.hypot(ox - bx, oy - by) < pressure:
                     wing = (0.0, math.copysign(dims.half_width - 0.5, by if by != 0.0 else 1.0))
+                    self._wing_clear = True
                     return forward_target(ball, wing)      # the own-goal guard: kick_guard.py
         self._shot_key, target = shot_target(ball, opponents, dims, self._shot_key, p)
         self._dribble_shot = self._shot_key.startswith(DRIBBLE_PREFIX)   # shot_target.is_dribble

@@ -131,4 +131,12 @@ class TeamParams:
     carry_shot_distance: float = field(default=3.2, metadata=_r(0.0, 12.0))  # m ball to the target: shoot from within this (kicks of 1.7-2.1 m/s rolled 2.0-5.3 m, median 3.8 m: docs/team.md)
     carry_clear: float = field(default=1.2, metadata=_r(0.0, 5.0))           # m: no opponent this near the ball to start a carry
     carry_clear_margin: float = field(default=0.2, metadata=_r(0.0, 2.0))    # m: ... a carry goes on until one is within carry_clear minus this
+    # the free kick direction (behaviours/team/free_kick.py): beyond shooting range the
+    # striker kicks forward in the clear direction nearest to the one it comes from
+    free_kick_distance: float = field(default=3.2, metadata=_r(0.0, 12.0))   # m ball to the goal centre: beyond, the direction is free (carry_shot_distance: shots from within)
+    free_kick_span: float = field(default=1.05, metadata=_r(0.0, 1.5))       # rad either side of the line to the goal centre
+    free_kick_step: float = field(default=0.35, metadata=_r(0.05, 1.5))      # rad between two candidate directions
+    free_kick_turn_margin: float = field(default=0.3, metadata=_r(0.0, 3.0))  # rad: the previous direction is kept within this of the best
+    free_kick_roll: float = field(default=4.0, metadata=_r(0.5, 12.0))       # m: a candidate's roll stays on the pitch (kicks of 1.7-2.1 m/s rolled a median 3.8 m: carry_shot_distance)
+    free_kick_aim: float = field(default=1.0, metadata=_r(0.3, 5.0))         # m from the ball: the aim point (the skill's widest heading tolerance)
     striker_track_distance: float = field(default=1.0, metadata=_r(0.0, 5.0))  # m: a striker this near the ball only tracks it

@@ -91,7 +91,9 @@ def test_field_player_aims_past_an_opponent_in_front_of_the_ball():
                           robots=(RobotObstacle(rel=(1.5, 0.0), side="opponent", age=0.1),))
     b.game = GameInfo(state=GameState.PLAYING)
     out = fp.decide(b)
-    assert out.decision.values["shot"].startswith("dodge")
+    # beyond shooting range the direction is free (free_kick.py): one off the opponent's line
+    shot = out.decision.values["shot"]
+    assert shot.startswith(("dodge", "free_")) and shot != "free_+0"
 
 
 def test_a_dodge_that_would_roll_out_over_the_goal_line_is_dribbled():
