@@ -1,6 +1,6 @@
 """Today's FieldPlayer gives exactly the outputs an older tree gave (frozen in
-data/field_player_frozen.msgpack.gz by field_player_frozen.py --write on the tree of the free
-kick direction, 21 December): motion, head, intent with its extra bytes and decision with its debug values, on 100 mid-match calls
+data/field_player_frozen.msgpack.gz by field_player_frozen.py --write on 4bbdfad): motion,
+head, intent with its extra bytes and decision with its debug values, on 100 mid-match calls
 of each of the 8 field players of a recorded 5v5, under open play, a fixed supporter and
 their kick-in. Code changes meant to be pure (speed) must keep this test passing; a change
 meant to alter decisions refreshes the file on its own tree (and says so)."""

@@ -15,10 +15,9 @@ import field_player_golden as golden
 @pytest.fixture(scope="module")
 def GOLDEN(tmp_path_factory):
     path = str(tmp_path_factory.mktemp("golden") / "field_player_golden.pickle.gz")
-    # seed 6: its 1200 ticks hold a fall (test_recorded_streams_are_varied); since the free
-    # kick direction (free_kick.py) seeds 3-5 hold none, and since the shot target's
-    # opponent-at-the-ball block and the narrowed kick aim, seed 1's none
-    golden.save(golden.build(seed=6), path)
+    # seed 3: its 1200 ticks hold a fall (test_recorded_streams_are_varied); since the shot
+    # target's opponent-at-the-ball block and the narrowed kick aim, seed 1's hold none
+    golden.save(golden.build(seed=3), path)
     return golden.load(path)
 
 
