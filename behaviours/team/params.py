@@ -132,8 +132,11 @@ class TeamParams:
     carry_clear: float = field(default=1.2, metadata=_r(0.0, 5.0))           # m: no opponent this near the ball to start a carry
     carry_clear_margin: float = field(default=0.2, metadata=_r(0.0, 2.0))    # m: ... a carry goes on until one is within carry_clear minus this
     # the free kick direction (behaviours/team/free_kick.py): beyond shooting range the
-    # striker kicks forward in the clear direction nearest to the one it comes from
-    free_kick_distance: float = field(default=3.2, metadata=_r(0.0, 12.0))   # m ball to the goal centre: beyond, the direction is free (carry_shot_distance: shots from within)
+    # striker kicks forward in the clear direction nearest to the one it comes from. Off
+    # (12 m: no ball on the pitch is that far from the goal): with 3.2 m, six 5v5 check
+    # matches scored no more (docs/team.md, "Tried: the free kick direction and a second
+    # supporter"); a sweep variant can set it
+    free_kick_distance: float = field(default=12.0, metadata=_r(0.0, 12.0))  # m ball to the goal centre: beyond, the direction is free (3.2: carry_shot_distance, shots from within)
     free_kick_span: float = field(default=1.05, metadata=_r(0.0, 1.5))       # rad either side of the line to the goal centre
     free_kick_step: float = field(default=0.35, metadata=_r(0.05, 1.5))      # rad between two candidate directions
     free_kick_turn_margin: float = field(default=0.3, metadata=_r(0.0, 3.0))  # rad: the previous direction is kept within this of the best

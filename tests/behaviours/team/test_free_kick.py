@@ -1,6 +1,7 @@
 """The free kick direction beyond shooting range: forward, the clear direction nearest to
 the one the striker comes from, kept while clear and not much worse than the best."""
 import math
+from dataclasses import replace
 
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.free_kick import least_turn_target
@@ -12,7 +13,7 @@ from robots.representations import (BallModel, Blackboard, Estimate, GameInfo, P
                                     TeamBallModel)
 
 DIMS = preset("current").field
-P = TeamParams()
+P = replace(TeamParams(), free_kick_distance=3.2)     # on (off by default: params.py)
 
 
 def _heading(ball, target):
@@ -100,7 +101,5 @@ def test_the_field_player_strikes_the_free_direction_beyond_range_and_shoots_wit
     assert out.decision.values["shot"] in ("centre", "left_post", "right_post")
 
 
-def test_off_beyond_the_pitch():
-    from dataclasses import replace
-    off = replace(P, free_kick_distance=12.0)
-    assert least_turn_target((-4.0, 2.5), (-4.5, 2.0), [], DIMS, None, off) is None
+def test_off_by_default():
+    assert least_turn_target((-4.0, 2.5), (-4.5, 2.0), [], DIMS, None, TeamParams()) is None
