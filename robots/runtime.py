@@ -135,7 +135,8 @@ class RobotRuntime:
         output = self.output
         team_out = []
         game = board.game
-        if self.send_policy.step(board.sim_time, game, snapshot(output.intent, estimate, game), output.intent.urgent):
+        if self.send_policy.step(board.sim_time, game, snapshot(output.intent, estimate, game, self._down()),
+                                 output.intent.urgent):
             team_out.append(self._team_message(sensor))
         t = timer.start() if timer is not None else 0.0
         out = self.motion.step(output.motion, sensor, estimate.body, CONTROL_DT)
@@ -229,6 +230,14 @@ class RobotRuntime:
         self.sensing.on_teammate(msg, board.sim_time)
 
     # ---- outputs ------------------------------------------------------------------
+    def _down(self) -> bool:
+        """The team message's `fallen` (the SPL message's: the robot cannot play): fallen, or
+        a get-up still running. The torso is upright again (body_state's 30 deg) early in
+        a get-up, when the back get-up sits up, 2 s into its 9-10 s; a teammate lying
+        beside it that waits for it (behaviours/team/field_player.lower_mate_lying_near)
+        started then and knocked it (a 5v5 check match on 9636584, r005, docs/motion.md)."""
+        return self.board.estimate.fallen or self.board.active_motion.startswith("getup")
+
     def _team_message(self, sensor: SensorFrame) -> bytes:
         est, game, intent = self.board.estimate, self.board.game, self.output.intent
         pose = est.pose.pose_team if est.pose.pose_team is not None else (0.0, 0.0, 0.0)
@@ -241,7 +250,7 @@ class RobotRuntime:
             ball_team=tuple(max(-99.0, min(99.0, v)) for v in ball_team),
             ball_velocity_team=tuple(max(-49.0, min(49.0, v)) for v in ball.velocity_team),
             ball_age=max(0.0, min(ball.age, 1.0e6)), ball_valid=ball.team is not None,
-            fallen=est.fallen, penalized=game.penalized, role=intent.role,
+            fallen=self._down(), penalized=game.penalized, role=intent.role,
             intention=intent.intention, distance_to_ball=distance,
             time_to_ball=max(0.0, min(intent.time_to_ball, 1.0e6)),
             sim_time=sensor.sim_time, seq=self._seq, extra=bytes(intent.extra))   # bytes or a lazy extra

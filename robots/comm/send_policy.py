@@ -124,15 +124,16 @@ class SendSnapshot(msgspec.Struct, frozen=True):
     penalized: bool = False
 
 
-def snapshot(intent, estimate, game) -> SendSnapshot:
+def snapshot(intent, estimate, game, fallen: bool | None = None) -> SendSnapshot:
     """The snapshot of a robot's next message from its behaviour's TeamIntent, its Estimate
     and its GameInfo (robots/representations.py): the runtime's one call before `step`.
+    `fallen`: the message's (the runtime's: fallen or getting up), default the estimate's.
     The striker claim itself is in the behaviour's `extra`; the policy counts a robot whose
     intent role is "striker" as the claimant (the behaviour flags a claim change urgent)."""
     ball = estimate.ball
     return SendSnapshot(role=intent.role, claims_striker=intent.role == "striker",
                         ball_valid=ball.valid, ball_team=ball.team if ball.valid else None,
-                        fallen=estimate.fallen, penalized=game.penalized)
+                        fallen=estimate.fallen if fallen is None else fallen, penalized=game.penalized)
 
 
 class GameView(msgspec.Struct, frozen=True):

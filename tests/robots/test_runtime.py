@@ -1,5 +1,6 @@
 """RobotRuntime with the real stages: body sensing, the motion engine, the simple behaviour."""
 
+import msgspec
 import pytest
 
 from behaviours.simple import SimpleBehaviour
@@ -336,3 +337,26 @@ def test_the_motion_hears_of_the_referee_taking_the_robot_off_and_putting_it_bac
     for tick in range(6):
         rt.step(_sensor(tick), [], packets[tick])
     assert motion.placed_at == [1, 2, 5]
+
+
+def test_the_team_message_says_fallen_until_the_getup_has_ended():
+    """The SPL message's `fallen` is "cannot play": a get-up still running counts, though
+    the torso is upright again early in it."""
+    class GettingUp(StandMotion):
+        def __init__(self):
+            super().__init__()
+            self.name = "getup_back"
+
+        def step(self, request, sensor, body, dt):
+            return msgspec.structs.replace(super().step(request, sensor, body, dt), active_motion=self.name)
+    motion = GettingUp()
+    rt = RobotRuntime(player_number=2, team_number=TEAM, sensing=BodySensing(), behaviour=SimpleBehaviour(players=3),
+                      motion=motion, send_policy=FixedIntervalPolicy(0.01))
+    rt.step(_sensor(0), [], None)                  # the get-up runs from this tick on
+    _, out, _ = rt.step(_sensor(1), [], None)
+    assert not rt.board.estimate.fallen            # upright (the sensor frame stands)
+    assert team_message.decode(out[0]).fallen
+    motion.name = "stand"                          # ended
+    rt.step(_sensor(2), [], None)
+    _, out, _ = rt.step(_sensor(3), [], None)
+    assert not team_message.decode(out[0]).fallen
