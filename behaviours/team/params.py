@@ -80,11 +80,12 @@ class TeamParams:
     # two teammates lying together: the higher jersey number waits for the lower one's
     # get-up (field_player.lower_mate_lying_near; the lower one's message says fallen until
     # its get-up has ended, robots/runtime.py); a front get-up is up as the referee judges
-    # it 6.9 s in, a back one 8.7 s (match/bench/getups.py), so a robot that waited 8 s
-    # still has its own get-up inside the 20 s fallen-robot rule (the lower one's back
-    # get-up takes 9-10 s: a wait of 6 s, as until 21 December, ended inside it)
+    # it 6.9 s in, a back one 8.7 s (match/bench/getups.py), so a robot that waited 6 s
+    # still has its own get-up inside the 20 s fallen-robot rule (8 s was tried: in
+    # scenarios/motion/getups_against_robot.toml seed 4 the waiting robot lay 8 s against
+    # the lower one, whose five attempts all fell back on it, and both were removed)
     getup_wait_distance: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m between the torsos
-    getup_wait_max: float = field(default=8.0, metadata=_r(0.0, 20.0))       # s a fallen robot waits at most, before each get-up attempt
+    getup_wait_max: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s a fallen robot waits at most, before each get-up attempt
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
     guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from
