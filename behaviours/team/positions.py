@@ -165,8 +165,9 @@ def field_post(point: Point, others: Sequence[Point], ball: Point | None, face: 
     """A defender's or supporter's post in open play, facing `face`: `point` spread from
     the teammates (`others`) and made legal, then, with a ball, kept off it:
     off_the_ball(legal_target(spread_from(point, others, teammate_spacing))) and facing,
-    entered on every frame of every defender and supporter. A post already `ball_clearance` from the ball stays as it is (off_the_ball would return
-    its legal target: itself)."""
+    entered on every frame of every defender and supporter. A post already
+    `ball_clearance` from the ball stays as it is (off_the_ball would return its legal
+    target: itself)."""
     x, y = legal_target(spread_from(point, others, params.teammate_spacing), dims, params)
     if ball is not None and math.hypot(x - ball[0], y - ball[1]) < params.ball_clearance:
         x, y = off_the_ball((x, y), ball, dims, params)
