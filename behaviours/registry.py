@@ -37,6 +37,7 @@ class BehaviourContext:
     params: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)  # section -> key -> value
     role: str = ""                    # a fixed role (scenarios); "" lets the team allocate
     script: Mapping[str, Any] = field(default_factory=dict)  # a scripted behaviour's arguments
+    seed: int = 0                     # the robot's own random stream (match/robot_process.robot_seed)
 
     def section(self, name: str):
         """The parameter dataclass of section `name` with this team's values applied."""

@@ -31,4 +31,4 @@ def build(context: BehaviourContext):
                       striker_hold_margin=context.section("team").goal_area_margin)
     params = context.section("team")
     return FieldPlayer(context.player_number, params, context.rules, skills=SharedSkills(params),
-                       head=SharedHead(), fixed_role=context.role)
+                       head=SharedHead(), fixed_role=context.role, seed=context.seed)

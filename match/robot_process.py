@@ -51,7 +51,8 @@ def build_behaviour(args: argparse.Namespace):
     from behaviours import registry
     context = registry.BehaviourContext(
         player_number=args.number, team=args.team, team_number=args.team_number, players=args.players,
-        rules=rule_preset(args.preset), params=args.behaviour_params, role=args.role, script=args.script)
+        rules=rule_preset(args.preset), params=args.behaviour_params, role=args.role, script=args.script,
+        seed=robot_seed(args.seed, args.team, args.number))
     return registry.build(args.behaviour, context)
 
 

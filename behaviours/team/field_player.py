@@ -29,6 +29,7 @@ claim decoded per new teammate message, no numpy.
 from __future__ import annotations
 
 import math
+import random
 
 from behaviours.team import positions as pos
 from behaviours.team import roles as R
@@ -66,9 +67,10 @@ def _claim_extra(claims: bool, strength: float, held: float, target, ball, dims,
 class FieldPlayer:
     def __init__(self, number: int, params: TeamParams = TeamParams(), rules: RulePreset | None = None,
                  skills: Skills | None = None, head: HeadPolicy | None = None,
-                 head_params: FieldHeadParams = FieldHeadParams(), fixed_role: str = "") -> None:
+                 head_params: FieldHeadParams = FieldHeadParams(), fixed_role: str = "", seed: int = 0) -> None:
         """`fixed_role` (scenarios): play this role in PLAYING whatever the allocation says
-        (the allocation still runs, so the claims in the messages stay true)."""
+        (the allocation still runs, so the claims in the messages stay true). `seed`: the
+        robot's random stream (the coin before a get-up beside an opponent)."""
         self.number = number
         self.fixed_role = fixed_role
         self.params = params
@@ -88,6 +90,10 @@ class FieldPlayer:
         self._free_now: tuple | None = None    # ... and this frame's (key, target), None: not used
         self._conflict_sent = -math.inf
         self._lying_since: float | None = None   # s: since when it lies without a get-up running
+        self._fell_at: float | None = None       # s: when this fall began (get-ups that fell back included)
+        self._opponent_at_fall = False           # ... and a robot not of the team was by it then
+        self._yield = 0.0                        # s to lie still before this attempt (the coin, _yield_wait)
+        self._rng = random.Random(seed)
         self.extra_errors: list[str] = []
 
     # ------------------------------------------------------------------ events
@@ -195,10 +201,31 @@ class FieldPlayer:
 
     # ------------------------------------------------------------------ acting
 
+    def _opponent_by(self, board: Blackboard) -> bool:
+        """A robot-filter track not of the team within `getup_yield_distance` (TeamParams):
+        asked as the fall begins, while the tracks are young (lying, the cameras see little)."""
+        p = self.params
+        for t in board.estimate.robots:
+            if t.side != "team" and t.age <= p.getup_yield_age and math.hypot(*t.rel) < p.getup_yield_distance:
+                return True
+        return False
+
+    def _yield_wait(self, board: Blackboard, since_fall: float, retry: bool) -> float:
+        """The wait before this get-up attempt (TeamParams.getup_yield_*): a coin from the
+        robot's own stream, when a robot not of its team was by it as it fell or an
+        attempt has fallen back (alone, 1 in 14-20 does: something is in the way)."""
+        p = self.params
+        if not (retry or self._opponent_at_fall) or since_fall + p.getup_yield_wait + p.getup_time > p.getup_deadline \
+                or lower_mate_lying_near(board, p, below=1 << 30):
+            return 0.0        # no time for it, or teammates lying together go by jersey (below)
+        return p.getup_yield_wait if self._rng.random() >= p.getup_yield_chance else 0.0
+
     def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb, opponents, open_play):
         game, p, dims = board.game, self.params, self.dims
         if not board.estimate.fallen:
             self._lying_since = None           # in any state: a fall in READY ends there too
+            if not board.active_motion.startswith("getup"):
+                self._fell_at = None           # (a back get-up sits up long before it stands)
         if game.penalized:
             return "penalized", STAND, "none"
         if state == GameState.READY:
@@ -217,10 +244,16 @@ class FieldPlayer:
                 # attempts fell back together would otherwise start again together
                 self._lying_since = None
                 return "fallen", STAND, "none"
+            now = board.sim_time
+            if self._fell_at is None:
+                self._fell_at = now
+                self._opponent_at_fall = self._opponent_by(board)
             if self._lying_since is None:
-                self._lying_since = board.sim_time
-            if (board.sim_time - self._lying_since < self.params.getup_wait_max
-                    and lower_mate_lying_near(board, self.params)):
+                self._lying_since = now
+                self._yield = self._yield_wait(board, now - self._fell_at, retry=now > self._fell_at)
+            lying = now - self._lying_since
+            if lying < self._yield or (lying < self.params.getup_wait_max
+                                       and lower_mate_lying_near(board, self.params)):
                 return "fallen_wait", WAIT_LYING, "none"
             return "fallen", STAND, "none"
         set_play = game.set_play
@@ -361,7 +394,7 @@ def _mate_says_fallen(board: Blackboard) -> bool:
     return False
 
 
-def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
+def lower_mate_lying_near(board: Blackboard, p: TeamParams, below: int | None = None) -> bool:
     """A teammate with a lower jersey number reports itself fallen within
     `getup_wait_distance` of this robot: it gets up first. Two robots lying against each
     other that get up at once knock each other's get-ups (18 of 64 failed get-ups in nine
@@ -369,11 +402,12 @@ def lower_mate_lying_near(board: Blackboard, p: TeamParams) -> bool:
     each stands (match/bench/getups.py --starts: 12 of 12). Both read the same messages,
     so the lower number goes and the other waits, at most `getup_wait_max` before each of
     its attempts (match r005 of the 6723055 check: two robots whose first attempts fell back
-    together, with the wait counted from the fall, started their next ones at the same tick)."""
+    together, with the wait counted from the fall, started their next ones at the same tick).
+    `below`: a jersey number to compare with instead of the own (a large one: any teammate)."""
     pose = board.estimate.pose.pose_team
     if pose is None:
         return False
-    now, me = board.sim_time, board.player_number
+    now, me = board.sim_time, board.player_number if below is None else below
     for mate in board.teammates.values():
         msg = mate.message
         if (msg.fallen and not msg.penalized and msg.player_number < me

@@ -86,6 +86,21 @@ class TeamParams:
     # the lower one, whose five attempts all fell back on it, and both were removed)
     getup_wait_distance: float = field(default=0.8, metadata=_r(0.0, 3.0))   # m between the torsos
     getup_wait_max: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s a fallen robot waits at most, before each get-up attempt
+    # an opponent lying against the robot hears nothing of it, and the two start their
+    # get-ups at the same tick and knock each other over (scenarios/motion/
+    # getups_against_opponent.toml: 35 of 45 attempts touched by a lying opponent fell
+    # back). A robot that lies down with a robot-filter track not of its team this near,
+    # or whose get-up has fallen back (alone 1 in 14-20 does), tosses a coin (its own
+    # seeded stream): tails, it lies still `getup_yield_wait` first, so that of two such
+    # robots one gets up while the other waits half the time. Only while the wait and a
+    # back get-up (judged up 8.7 s in, match/bench/getups.py) still end inside the
+    # referee's 20 s from the fall; teammates lying together go by jersey (below)
+    getup_yield_distance: float = field(default=0.7, metadata=_r(0.0, 3.0))    # m robot centre to the track
+    getup_yield_age: float = field(default=2.0, metadata=_r(0.0, 30.0))        # s: tracks this young count
+    getup_yield_wait: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s: the first robot's get-up past its sit-up
+    getup_yield_chance: float = field(default=0.5, metadata=_r(0.0, 1.0))      # the coin
+    getup_time: float = field(default=8.7, metadata=_r(0.0, 20.0))             # s: a back get-up judged up
+    getup_deadline: float = field(default=20.0, metadata=_r(0.0, 60.0))        # s: the fallen-robot rule (gamecontroller/referee.py)
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at
     guard_ball_reach: float = field(default=0.45, metadata=_r(0.0, 2.0))      # m: the ball this near is "at the ball"
     guard_sidestep: float = field(default=0.10, metadata=_r(0.0, 0.35))      # m/s round a robot held back from

@@ -216,6 +216,64 @@ def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
     assert waiting.decide(over).decision.sub_state == "fallen"
 
 
+def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup():
+    P = TeamParams()
+
+    def lying(now, tracks=(RobotObstacle((0.4, 0.1), side="opponent"),), motion="fallen"):
+        b = board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=now)
+        b.estimate = msgspec.structs.replace(b.estimate, fallen=True, robots=tracks)
+        b.active_motion = motion
+        return b
+
+    def first_attempt_waits(seed):
+        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        first = fp.decide(lying(10.0)).decision.sub_state
+        later = fp.decide(lying(10.0 + P.getup_yield_wait + 0.05)).decision.sub_state
+        assert later == "fallen"                           # the wait is bounded
+        return first == "fallen_wait"
+
+    coins = [first_attempt_waits(seed) for seed in range(40)]
+    assert coins == [first_attempt_waits(seed) for seed in range(40)]   # seeded: the same again
+    assert 10 <= sum(coins) <= 30                                       # about half wait
+    # no wait: nobody near, a teammate's track, a track too old or too far
+    for tracks in [(), (RobotObstacle((0.4, 0.1), side="team"),),
+                   (RobotObstacle((0.4, 0.1), side="opponent", age=P.getup_yield_age + 0.5),),
+                   (RobotObstacle((P.getup_yield_distance + 0.1, 0.0), side="unknown"),)]:
+        assert not any(FieldPlayer(2, rules=RULES, seed=s).decide(lying(10.0, tracks)).decision.sub_state
+                       == "fallen_wait" for s in range(12))
+    # a teammate says it lies near: the jersey rule decides, not the coin
+    mate_near = lying(10.0, (RobotObstacle((0.4, 0.1), side="unknown"),))
+    mate_near.teammates = {5: Teammate(TeamMessage(player_number=5, team_number=7, pose_team=(-1.3, 0.2, 0.0),
+                                                   fallen=True, sim_time=9.0), 9.0)}
+    assert not any(FieldPlayer(2, rules=RULES, seed=s).decide(mate_near).decision.sub_state == "fallen_wait"
+                   for s in range(12))
+    # a get-up that fell back early: the coin again (something is in the way), though
+    # lying has aged the tracks
+    early = 0
+    for seed in range(40):
+        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        if fp.decide(lying(10.0)).decision.sub_state == "fallen_wait":
+            continue
+        fp.decide(lying(10.1, motion="getup_front"))
+        old = (RobotObstacle((0.4, 0.1), side="opponent", age=4.0),)
+        early += fp.decide(lying(14.0, old)).decision.sub_state == "fallen_wait"
+    assert 3 <= early <= 17
+    # after a get-up that fell back late in the fall, no wait: it would end past the 20 s rule
+    waits_late = 0
+    for seed in range(12):
+        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        t = 10.0
+        while fp.decide(lying(t)).decision.sub_state == "fallen_wait":
+            t += 0.1
+        fp.decide(lying(t + 0.1, motion="getup_back"))
+        # the back get-up sits up: the estimate says upright while it still runs
+        sitting = board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=t + 3.0)
+        sitting.active_motion = "getup_back"
+        fp.decide(sitting)
+        waits_late += fp.decide(lying(t + 6.0)).decision.sub_state == "fallen_wait"
+    assert waits_late == 0
+
+
 def test_a_ball_in_the_own_goal_area_is_the_goalies():
     dims = RULES.field
     ball = (-dims.half_length + 0.3, 0.2)
