@@ -215,10 +215,11 @@ class FieldPlayer:
         robot's own stream, when a robot not of its team was by it as it fell or an
         attempt has fallen back (alone, 1 in 14-20 does: something is in the way)."""
         p = self.params
-        if not (retry or self._opponent_at_fall) or since_fall + p.getup_yield_wait + p.getup_time > p.getup_deadline \
+        if p.getup_yield_share <= 0.0 or not (retry or self._opponent_at_fall) \
+                or since_fall + p.getup_yield_wait + p.getup_time > p.getup_deadline \
                 or lower_mate_lying_near(board, p, below=1 << 30):
-            return 0.0        # no time for it, or teammates lying together go by jersey (below)
-        return p.getup_yield_wait if self._rng.random() >= p.getup_yield_chance else 0.0
+            return 0.0        # off, nothing in the way, no time, or teammates (they go by jersey)
+        return p.getup_yield_wait if self._rng.random() < p.getup_yield_share else 0.0
 
     def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb, opponents, open_play):
         game, p, dims = board.game, self.params, self.dims

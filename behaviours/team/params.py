@@ -98,7 +98,10 @@ class TeamParams:
     getup_yield_distance: float = field(default=0.7, metadata=_r(0.0, 3.0))    # m robot centre to the track
     getup_yield_age: float = field(default=2.0, metadata=_r(0.0, 30.0))        # s: tracks this young count
     getup_yield_wait: float = field(default=6.0, metadata=_r(0.0, 20.0))       # s: the first robot's get-up past its sit-up
-    getup_yield_chance: float = field(default=0.5, metadata=_r(0.0, 1.0))      # the coin
+    # the coin's chance to wait; 0 = off (the default): in six 5v5 check matches with 0.5,
+    # 36 of 42 falls stood within 20 s against 33 of 34 without, the waiting robot
+    # removed in two of the five removals (docs/motion.md, "Opponents lying together")
+    getup_yield_share: float = field(default=0.0, metadata=_r(0.0, 1.0))
     getup_time: float = field(default=8.7, metadata=_r(0.0, 20.0))             # s: a back get-up judged up
     getup_deadline: float = field(default=20.0, metadata=_r(0.0, 60.0))        # s: the fallen-robot rule (gamecontroller/referee.py)
     guard_ball_stop_distance: float = field(default=0.34, metadata=_r(0.0, 2.0))  # m: ... beyond the ball the striker is at

@@ -217,7 +217,7 @@ def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
 
 
 def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup():
-    P = TeamParams()
+    P = TeamParams(getup_yield_share=0.5)      # off by default (TeamParams)
 
     def lying(now, tracks=(RobotObstacle((0.4, 0.1), side="opponent"),), motion="fallen"):
         b = board(2, (-1.0, 0.0, 0.0), (0.0, 0.0), now=now)
@@ -226,12 +226,15 @@ def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup()
         return b
 
     def first_attempt_waits(seed):
-        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        fp = FieldPlayer(2, P, rules=RULES, seed=seed)
         first = fp.decide(lying(10.0)).decision.sub_state
         later = fp.decide(lying(10.0 + P.getup_yield_wait + 0.05)).decision.sub_state
         assert later == "fallen"                           # the wait is bounded
         return first == "fallen_wait"
 
+    # off by default: no coin, no wait
+    assert not any(FieldPlayer(2, rules=RULES, seed=s).decide(lying(10.0)).decision.sub_state == "fallen_wait"
+                   for s in range(12))
     coins = [first_attempt_waits(seed) for seed in range(40)]
     assert coins == [first_attempt_waits(seed) for seed in range(40)]   # seeded: the same again
     assert 10 <= sum(coins) <= 30                                       # about half wait
@@ -239,19 +242,19 @@ def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup()
     for tracks in [(), (RobotObstacle((0.4, 0.1), side="team"),),
                    (RobotObstacle((0.4, 0.1), side="opponent", age=P.getup_yield_age + 0.5),),
                    (RobotObstacle((P.getup_yield_distance + 0.1, 0.0), side="unknown"),)]:
-        assert not any(FieldPlayer(2, rules=RULES, seed=s).decide(lying(10.0, tracks)).decision.sub_state
+        assert not any(FieldPlayer(2, P, rules=RULES, seed=s).decide(lying(10.0, tracks)).decision.sub_state
                        == "fallen_wait" for s in range(12))
     # a teammate says it lies near: the jersey rule decides, not the coin
     mate_near = lying(10.0, (RobotObstacle((0.4, 0.1), side="unknown"),))
     mate_near.teammates = {5: Teammate(TeamMessage(player_number=5, team_number=7, pose_team=(-1.3, 0.2, 0.0),
                                                    fallen=True, sim_time=9.0), 9.0)}
-    assert not any(FieldPlayer(2, rules=RULES, seed=s).decide(mate_near).decision.sub_state == "fallen_wait"
+    assert not any(FieldPlayer(2, P, rules=RULES, seed=s).decide(mate_near).decision.sub_state == "fallen_wait"
                    for s in range(12))
     # a get-up that fell back early: the coin again (something is in the way), though
     # lying has aged the tracks
     early = 0
     for seed in range(40):
-        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        fp = FieldPlayer(2, P, rules=RULES, seed=seed)
         if fp.decide(lying(10.0)).decision.sub_state == "fallen_wait":
             continue
         fp.decide(lying(10.1, motion="getup_front"))
@@ -261,7 +264,7 @@ def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup()
     # after a get-up that fell back late in the fall, no wait: it would end past the 20 s rule
     waits_late = 0
     for seed in range(12):
-        fp = FieldPlayer(2, rules=RULES, seed=seed)
+        fp = FieldPlayer(2, P, rules=RULES, seed=seed)
         t = 10.0
         while fp.decide(lying(t)).decision.sub_state == "fallen_wait":
             t += 0.1
