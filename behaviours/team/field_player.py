@@ -225,7 +225,7 @@ class FieldPlayer:
         game, p, dims = board.game, self.params, self.dims
         if not board.estimate.fallen:
             self._lying_since = None           # in any state: a fall in READY ends there too
-            if not board.active_motion.startswith("getup"):
+            if self._fell_at is not None and not board.active_motion.startswith("getup"):
                 self._fell_at = None           # (a back get-up sits up long before it stands)
         if game.penalized:
             return "penalized", STAND, "none"
@@ -248,7 +248,7 @@ class FieldPlayer:
             now = board.sim_time
             if self._fell_at is None:
                 self._fell_at = now
-                self._opponent_at_fall = self._opponent_by(board)
+                self._opponent_at_fall = self.params.getup_yield_share > 0.0 and self._opponent_by(board)
             if self._lying_since is None:
                 self._lying_since = now
                 self._yield = self._yield_wait(board, now - self._fell_at, retry=now > self._fell_at)
