@@ -1,6 +1,7 @@
 """The collision guard: a field player does not walk into a robot it knows of.
 
     known_robots_rel(board, params) -> [(x, y)]       robot frame
+    mate_says_fallen(board) -> bool
     guard_walk(motion, robots_rel, params, ball_rel) -> MotionRequest
 
 Walking into a robot is both the team's main cause of falls (in six 5v5 matches of 2 x 3
@@ -41,6 +42,15 @@ from robots.representations import Blackboard
 Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a lying robot
 _TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
+
+
+def mate_says_fallen(board: Blackboard) -> bool:
+    """Whether any teammate's latest message says it is fallen (known_robots_rel judges
+    how fresh it is)."""
+    for mate in board.teammates.values():
+        if mate.message.fallen:
+            return True
+    return False
 
 
 def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:

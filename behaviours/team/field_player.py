@@ -35,7 +35,7 @@ from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import LazyExtra, encode_claim_fields
-from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.collision_guard import guard_walk, known_robots_rel, mate_says_fallen
 from behaviours.team.debug_values import FieldValues
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.carry import carry
@@ -150,7 +150,7 @@ class FieldPlayer:
             target = self._free_now[1]                 # the kick the striker goes for, in its extra
         guarded = False
         known: list = []
-        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and _mate_says_fallen(board))) \
+        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and mate_says_fallen(board))) \
                 and (playing or state == GameState.READY):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING), and step out of a
             # fallen teammate's way when standing too (not while lying; a stand changes only
@@ -275,7 +275,7 @@ class FieldPlayer:
             if ball is None:
                 return "search", self.skills.search(board), "search"
             if pos.near_own_goal_area(ball, dims, p.goal_area_margin):
-                spot = pos.legal_target(ball, dims, p)
+                spot = pos.goal_area_hold_spot(ball, dims, p)
                 goal = (spot[0], spot[1], pos.facing(spot, ball))
                 return "hold_goal_area", self.skills.walk_to_point(board, goal, 1.0, True, True), "defend"
             if keep_out > 0.0:
@@ -384,15 +384,6 @@ class FieldPlayer:
         self._carrying = carry(ball, opponents, self._shot_key, target, carrying, open_play, p)
         self._dribble_shot = self._dribble_shot or self._carrying
         return target
-
-
-def _mate_says_fallen(board: Blackboard) -> bool:
-    """Whether any teammate's latest message says it is fallen (collision_guard.py judges
-    how fresh it is)."""
-    for mate in board.teammates.values():
-        if mate.message.fallen:
-            return True
-    return False
 
 
 def lower_mate_lying_near(board: Blackboard, p: TeamParams, below: int | None = None) -> bool:

@@ -109,6 +109,19 @@ def _unit(dx: float, dy: float, fallback: Point = (-1.0, 0.0)) -> Point:
 
 # ---------------------------------------------------------------- playing positions
 
+def goal_area_hold_spot(ball: Point, dims: FieldDims, params: TeamParams) -> Point:
+    """Where a field player holds off a ball it may not fetch by the own goal area (seed
+    5.2: the goalie's ball): the ball's legal target, then `goal_area_hold_back` farther
+    out on the line from the own goal's centre, back on the pitch. The legal target itself
+    is where the goalie coming out to clear (5.4.1 step 8) meets the ball: a striker held
+    there stood in the goalie's way, and a goalie that fell there lay against it."""
+    x, y = legal_target(ball, dims, params)
+    gx, gy = own_goal(dims)
+    ux, uy = _unit(x - gx, y - gy, (1.0, 0.0))
+    back = params.goal_area_hold_back
+    return legal_target((x + back * ux, y + back * uy), dims, params)
+
+
 def supporter_position(ball: Point, striker: Point | None, dims: FieldDims, params: TeamParams,
                        side_hint: float = 0.0) -> Pose:
     """Behind the striker (towards the own goal) and beside it, for rebounds, facing the

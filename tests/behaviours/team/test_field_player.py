@@ -314,7 +314,7 @@ def test_standing_beside_a_fallen_teammate_it_steps_out_of_its_way():
     P = TeamParams()
     dims = RULES.field
     ball = (-dims.half_length + 0.42, 0.0)
-    spot = pos.legal_target(ball, dims, P)
+    spot = pos.goal_area_hold_spot(ball, dims, P)
     me = (spot[0], spot[1], pos.facing(spot, ball))
     fp = FieldPlayer(4, rules=RULES)
     b = board(4, me, ball)

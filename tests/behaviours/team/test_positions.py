@@ -35,6 +35,22 @@ def test_every_target_is_on_the_pitch_and_out_of_the_own_goal_area(name):
 
 
 @pytest.mark.parametrize("name", PRESETS)
+def test_a_goalies_ball_is_held_off_farther_out_than_its_legal_target(name):
+    dims = preset(name).field
+    goal = pos.own_goal(dims)
+    area_x = -dims.half_length + dims.goal_area_length
+    # in front of the area: the full step out; by its side the pitch's touch line may clip it
+    for ball, clipped in [((area_x - 0.1, 0.0), False), ((area_x + 0.2, 0.4), False),
+                          ((-dims.half_length + 0.2, dims.goal_area_width / 2), True)]:
+        assert pos.near_own_goal_area(ball, dims, P.goal_area_margin)
+        spot, legal = pos.goal_area_hold_spot(ball, dims, P), pos.legal_target(ball, dims, P)
+        assert_legal(dims, spot)
+        out = math.dist(spot, goal) - math.dist(legal, goal)
+        assert out == pytest.approx(P.goal_area_hold_back, abs=1e-6) or (clipped and 0.0 < out < P.goal_area_hold_back)
+        assert math.dist(spot, ball) > math.dist(legal, ball)
+
+
+@pytest.mark.parametrize("name", PRESETS)
 def test_supporter_behind_and_beside_the_striker_facing_the_ball(name):
     dims = preset(name).field
     for ball in [(0.0, 0.0), (1.0, 1.5), (-1.0, -1.2), (2.0, 0.2)]:
