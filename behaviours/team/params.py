@@ -47,7 +47,7 @@ class TeamParams:
     # --- positions (behaviours/team/positions.py) ----------------------------------------
     pitch_margin: float = field(default=0.35, metadata=_r(0.0, 1.0))      # m inside the field lines: a robot falling (0.5 m tall) near a line gets up inside it
     goal_area_margin: float = field(default=0.30, metadata=_r(0.0, 1.0))  # m outside the own goal area (the referee counts a foot 0.08 m out)
-    goal_area_hold_back: float = field(default=0.35, metadata=_r(0.0, 2.0))  # m farther out a field player holds off the goalie's ball (goal_area_hold_spot)
+    goal_area_hold_back: float = field(default=0.0, metadata=_r(0.0, 2.0))  # m farther out a field player holds off the goalie's ball (goal_area_hold_spot; 0.35 tried, docs/motion.md)
     supporter_back: float = field(default=1.2, metadata=_r(0.0, 4.0))     # m behind the striker (toward the own goal)
     supporter_side: float = field(default=1.0, metadata=_r(0.0, 4.0))     # m beside it
     defender_fraction: float = field(default=0.45, metadata=_r(0.05, 0.95))  # of the goal-ball distance, from the goal

@@ -39,14 +39,17 @@ def test_a_goalies_ball_is_held_off_farther_out_than_its_legal_target(name):
     dims = preset(name).field
     goal = pos.own_goal(dims)
     area_x = -dims.half_length + dims.goal_area_length
+    # off by default: the hold spot is the ball's legal target
+    assert pos.goal_area_hold_spot((area_x - 0.1, 0.0), dims, P) == pos.legal_target((area_x - 0.1, 0.0), dims, P)
+    wide = TeamParams(goal_area_hold_back=0.35)
     # in front of the area: the full step out; by its side the pitch's touch line may clip it
     for ball, clipped in [((area_x - 0.1, 0.0), False), ((area_x + 0.2, 0.4), False),
                           ((-dims.half_length + 0.2, dims.goal_area_width / 2), True)]:
-        assert pos.near_own_goal_area(ball, dims, P.goal_area_margin)
-        spot, legal = pos.goal_area_hold_spot(ball, dims, P), pos.legal_target(ball, dims, P)
+        assert pos.near_own_goal_area(ball, dims, wide.goal_area_margin)
+        spot, legal = pos.goal_area_hold_spot(ball, dims, wide), pos.legal_target(ball, dims, wide)
         assert_legal(dims, spot)
         out = math.dist(spot, goal) - math.dist(legal, goal)
-        assert out == pytest.approx(P.goal_area_hold_back, abs=1e-6) or (clipped and 0.0 < out < P.goal_area_hold_back)
+        assert out == pytest.approx(wide.goal_area_hold_back, abs=1e-6) or (clipped and 0.0 < out < wide.goal_area_hold_back)
         assert math.dist(spot, ball) > math.dist(legal, ball)
 
 
