@@ -2,9 +2,9 @@
 out of a fallen teammate's way.
 
 The seed's goalie knows nothing of a teammate lying beside it, and it stands still for
-long spells (covering the goal, squatting). In four check matches on fresh seeds (docs/
-motion.md, "Standing teammates"), two of the three robots the referee removed for lying
-20 s were field players that fell in the goal area by the goalie: each get-up reached
+long spells (covering the goal, squatting). In four check matches on fresh seeds
+(docs/motion.md, "Standing teammates by a fallen robot"), two of the three robots removed
+for lying 20 s were field players that fell in the goal area by the goalie: each get-up reached
 into the standing goalie and fell back, three times each. So the team wraps the seed's
 goalie with the field players' lying-teammate guard (collision_guard.py), and only that
 part of it: in PLAYING and READY, the goalie's walk or stand is capped towards a
