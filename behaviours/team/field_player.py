@@ -248,7 +248,7 @@ class FieldPlayer:
             now = board.sim_time
             if self._fell_at is None:
                 self._fell_at = now
-                self._opponent_at_fall = self.params.getup_yield_share > 0.0 and self._opponent_by(board)
+                self._opponent_at_fall = self._opponent_by(board)   # once a fall: _yield_wait checks the share
             if self._lying_since is None:
                 self._lying_since = now
                 self._yield = self._yield_wait(board, now - self._fell_at, retry=now > self._fell_at)

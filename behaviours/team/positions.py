@@ -115,10 +115,13 @@ def goal_area_hold_spot(ball: Point, dims: FieldDims, params: TeamParams) -> Poi
     out on the line from the own goal's centre, back on the pitch. The legal target itself
     is where the goalie coming out to clear (5.4.1 step 8) meets the ball: a striker held
     there stood in the goalie's way, and a goalie that fell there lay against it."""
-    x, y = legal_target(ball, dims, params)
+    legal = legal_target(ball, dims, params)
+    back = params.goal_area_hold_back
+    if back <= 0.0:
+        return legal          # the default: no second clip, no unit vector on every frame
+    x, y = legal
     gx, gy = own_goal(dims)
     ux, uy = _unit(x - gx, y - gy, (1.0, 0.0))
-    back = params.goal_area_hold_back
     return legal_target((x + back * ux, y + back * uy), dims, params)
 
 
