@@ -23,6 +23,9 @@ rule (gamecontroller/referee.py fallen_timeout) and is still standing 1 s later.
   the robot: on the same side and parallel to it beside its left or right arm (torsos
   0.33 m apart, the arms touch), or across beyond its feet on its back (torso 0.45 m from
   the robot's torso);
+- `post_beside`, `post_at_head`, `post_at_feet`, `net_beside`: a goal post (field/pitch.py's
+  capsule and contact) beside the robot's torso, beyond its head or beyond its feet, or a
+  goal's side net along its side, `GAP` m from it (goalies down by their posts in matches);
 - `nao_standing_left`, `nao_standing_right`, `nao_standing_feet`: a second Nao standing in
   the walk's stance with its motors holding it (no balance), facing the robot, its torso
   0.27 m beside the robot's torso axis (its toes at the robot's arm) or 0.45 m beyond the
@@ -55,6 +58,8 @@ from robots.motion.sim_harness import EngineRunner, SimHarness
 from match.bench.output import print_result
 from match.recording.fall_episodes import FALLEN_LIMIT, UP_HOLD
 from match.world.truth import is_fallen
+from field.pitch import PitchParams
+from field.presets import CURRENT
 from robots.nao import kinematics as kin
 from robots.nao.joints import JOINT_NAMES
 from robots.nao.model import nao_spec
@@ -69,7 +74,11 @@ SCAN_PERIOD = 2.7              # s
 LYING_ROBOT = (0.45, 0.30, 0.12)   # m, a lying Nao's footprint and height
 GAP = 0.05                     # m between the lying robot and the obstacle robot
 NAO_CASES = tuple(f"nao_{pose}_{where}" for pose in ("lying", "standing") for where in ("left", "right", "feet"))
-CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robot_at_feet") + NAO_CASES
+GOAL_CASES = ("post_beside", "post_at_head", "post_at_feet", "net_beside")
+CASES = ("still", "head_scan_runtime", "head_scan_always", "robot_beside", "robot_at_feet") + NAO_CASES + GOAL_CASES
+HALF_WIDTH = 0.15        # m from a lying robot's torso axis to its side (arms at the side)
+TO_HEAD = 0.25           # m from a lying robot's torso centre to the top of its head
+TO_FEET = 0.30           # m from it to the soles
 LYING_BESIDE = 0.33      # m between the torsos of two robots lying side by side (arms touching)
 STANDING_BESIDE = 0.27   # m from the lying robot's torso axis to a standing robot's torso
 AT_FEET = 0.45           # m from the lying robot's torso to the other's, beyond its feet
@@ -77,25 +86,47 @@ WORLD_UP_HOLD = UP_HOLD  # s not fallen that end an episode (docs/motion.md, Get
 
 
 def _obstacle(case: str, side: str, yaw: float):
-    """extra_bodies for SimHarness: the box of a lying robot next to the robot lying at the
+    """extra_bodies for SimHarness: what lies or stands next to the robot lying at the
     origin with heading `yaw` (at yaw 0 on the back its feet point to +x, on the front to
-    -x; its body is about 0.15 m to each side of the x axis)."""
-    if case not in ("robot_beside", "robot_at_feet"):
-        return None
+    -x; its body is about 0.15 m to each side of the x axis): the box of a lying robot, or a
+    goal's post or side net (field/pitch.py's geometry and contact, `GAP` m from the robot)."""
+    feet = 1.0 if side == "back" else -1.0
     length, width, height = LYING_ROBOT
+    pr = CURRENT.field.post_diameter / 2
+    post_z = CURRENT.field.goal_height + pr
+    nt = PitchParams().net_thickness / 2
     if case == "robot_beside":
-        pos, half = (0.0, 0.15 + GAP + width / 2), (length / 2, width / 2, height / 2)
+        pos, half, kind = (0.0, HALF_WIDTH + GAP + width / 2), (length / 2, width / 2, height / 2), "box"
+    elif case == "robot_at_feet":
+        pos, half, kind = (feet * (TO_FEET + GAP + width / 2), 0.0), (width / 2, length / 2, height / 2), "box"
+    elif case == "post_beside":
+        pos, kind = (0.0, HALF_WIDTH + GAP + pr), "post"
+    elif case == "post_at_head":
+        pos, kind = (-feet * (TO_HEAD + GAP + pr), 0.0), "post"
+    elif case == "post_at_feet":
+        pos, kind = (feet * (TO_FEET + GAP + pr), 0.0), "post"
+    elif case == "net_beside":    # a goal's side net: 0.6 m deep along the robot's side
+        pos, half, kind = (0.0, HALF_WIDTH + GAP + nt), (0.3, nt, post_z / 2), "net"
     else:
-        feet = 1.0 if side == "back" else -1.0
-        pos, half = (feet * (0.30 + GAP + width / 2), 0.0), (width / 2, length / 2, height / 2)
+        return None
 
     c, s = math.cos(yaw), math.sin(yaw)
     pos = (c * pos[0] - s * pos[1], s * pos[0] + c * pos[1])
+    params = PitchParams()
 
     def add(world: mujoco.MjSpec) -> None:
-        b = world.worldbody.add_body(name="lying_robot", pos=(pos[0], pos[1], half[2]),
-                                     quat=(math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)))
-        b.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=half)
+        quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        if kind == "box":
+            b = world.worldbody.add_body(name="lying_robot", pos=(pos[0], pos[1], half[2]), quat=quat)
+            b.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=half)
+        elif kind == "post":
+            world.worldbody.add_geom(name="goal_post", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                                     fromto=[pos[0], pos[1], 0.0, pos[0], pos[1], post_z], size=[pr, 0, 0],
+                                     priority=3, solref=list(params.post_solref), condim=3)
+        else:
+            b = world.worldbody.add_body(name="goal_net", pos=(pos[0], pos[1], half[2]), quat=quat)
+            b.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=half, priority=3, solref=list(params.net_solref),
+                       condim=3, friction=[1.0, 0.005, 0.0001])
     return add
 
 

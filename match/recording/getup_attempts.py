@@ -10,7 +10,8 @@ a get-up (`getup_*`) and ends at the next motion: `ok` (the stance, a stand or a
 e.g. the referee's removal). Touches: every third world state (10 Hz) during the attempt
 is put into the recorded model (mj_forward) and its contacts read; a body of another robot
 touching this one is a touch by a `teammate` or an `opponent`, `standing` or `fallen` as the
-world counts it (match/world/truth.py). The start: the robot's root (position and
+world counts it (match/world/truth.py); a goal's post or crossbar a `goal post`, its net a
+`goal net` (goalies down by their posts: docs/motion.md, Get-ups in matches). The start: the robot's root (position and
 orientation quaternion, 7 values) and 25 joint angles from the last world state before it.
 """
 from __future__ import annotations
@@ -66,6 +67,14 @@ def attempts(rows) -> list[Attempt]:
     return out
 
 
+def goal_part(geom_name: str) -> str | None:
+    """The touch a goal geom of field/pitch.py stands for ("goal post": the posts and the
+    crossbar, "goal net": the net's boxes), None for any other geom. Pure."""
+    if not geom_name.startswith("goal_"):
+        return None
+    return "goal net" if "_net_" in geom_name else "goal post"
+
+
 def _touches(m, d, prefix: str, states, team: int) -> tuple[str, ...]:
     seen = set()
     for w in states:
@@ -78,10 +87,13 @@ def _touches(m, d, prefix: str, states, team: int) -> tuple[str, ...]:
             b = m.body(m.geom_bodyid[c.geom2]).name
             if a.startswith(prefix) == b.startswith(prefix):
                 continue                   # neither is this robot, or itself
-            other = b if a.startswith(prefix) else a
+            other, geom = (b, c.geom2) if a.startswith(prefix) else (a, c.geom1)
             head = other.split("/", 1)[0] + "/"
             if head not in fallen:
-                continue                   # the carpet, the goals, the ball
+                part = goal_part(m.geom(geom).name)   # the goal frame, or the carpet or ball
+                if part is not None:
+                    seen.add(part)
+                continue
             side = "teammate" if int(head[1]) == team else "opponent"
             seen.add(f"{side} {'fallen' if fallen[head] else 'standing'}")
     return tuple(sorted(seen))

@@ -1,5 +1,5 @@
 """Get-up attempts read from a robot's active motions (match/recording/getup_attempts.py)."""
-from match.recording.getup_attempts import Attempt, attempts, figures
+from match.recording.getup_attempts import Attempt, attempts, figures, goal_part
 
 
 def test_attempts_end_at_the_next_motion_and_say_how():
@@ -26,3 +26,14 @@ def test_figures_count_failures_by_what_touched_the_robot():
     assert f["by_touch"] == {"nothing": {"attempts": 1, "fell_back": 0},
                              "nothing (penalized, off the field)": {"attempts": 1, "fell_back": 1},
                              "teammate standing": {"attempts": 1, "fell_back": 1}}
+
+
+def test_the_goal_frame_is_a_touch_and_the_carpet_is_not():
+    from field.pitch import pitch_spec   # the names the pitch gives its goal geoms
+    from field.presets import preset
+    names = {g.name for g in pitch_spec(preset("current")).geoms if g.name}
+    goal = sorted(n for n in names if goal_part(n) is not None)
+    assert {goal_part(n) for n in goal} == {"goal post", "goal net"}
+    assert goal_part("goal_pos_post_left") == "goal post" and goal_part("goal_neg_crossbar") == "goal post"
+    assert goal_part("goal_pos_net_back") == "goal net"
+    assert all(goal_part(n) is None for n in names - set(goal))

@@ -178,3 +178,31 @@ def test_a_fallen_robot_at_rest_upright_is_no_longer_fallen():
     assert skill.state == "fallen"
     _settle(skill, 0.0, 0.2)
     assert skill.state == "ok"
+
+
+def test_the_goal_cases_put_the_post_or_net_where_they_say():
+    """The getups bench's goal cases (goalies down by their posts): the obstacle stands at
+    GAP from the lying robot's outline, beside its left arm, beyond its head or its feet."""
+    from field.pitch import PitchParams
+    from field.presets import CURRENT
+    from match.bench import getups
+    from robots.motion.sim_harness import SimHarness
+    stance = MotionEngine().stance()
+    yaw = 0.7
+    feet = np.array([math.cos(yaw), math.sin(yaw)])          # on the back, the feet point at yaw
+    left = np.array([-math.sin(yaw), math.cos(yaw)])
+    want = {"post_beside": (left, getups.HALF_WIDTH), "post_at_head": (-feet, getups.TO_HEAD),
+            "post_at_feet": (feet, getups.TO_FEET), "net_beside": (left, getups.HALF_WIDTH)}
+    for case, (direction, reach) in want.items():
+        h = SimHarness(pose=stance, lying="back", yaw=yaw, timestep=getups.WORLD_TIMESTEP,
+                       extra_bodies=getups._obstacle(case, "back", yaw))
+        m, d = h.model, h.data
+        geom = next(g for g in range(m.ngeom) if m.geom(g).name == "goal_post" or m.body(m.geom_bodyid[g]).name == "goal_net")
+        centre = d.geom_xpos[geom][:2]
+        along = float(np.dot(centre, direction))
+        off = float(np.linalg.norm(centre - along * direction))
+        face = CURRENT.field.post_diameter / 2 if case != "net_beside" else PitchParams().net_thickness / 2
+        assert abs(along - (reach + getups.GAP + face)) < 1e-6 and off < 1e-6, case
+        assert m.geom_priority[geom] == 3, case       # the pitch's goal contact
+    assert getups._obstacle("still", "back", yaw) is None
+
