@@ -69,6 +69,9 @@ class RobotPercept(msgspec.Struct, frozen=True):
     yaw: float           # rad, of the robot's foot point
     pitch: float
     team: int            # -1 unknown, else team index (0 home, 1 away); seed 5.4.1: <2 m only
+    # lying on the carpet (told within the team range, as B-Human's obstacle model tells
+    # fallen robots apart); False beyond it
+    fallen: bool = False
 
 
 class Percepts(msgspec.Struct, frozen=True):

@@ -52,6 +52,7 @@ class RobotObstacle(msgspec.Struct, frozen=True):
     side: str = "unknown"                                # OBSTACLE_SIDES
     age: float = 0.0                                     # s since last seen
     uncertainty: float = 0.5                             # m
+    fallen: bool = False                                 # lying on the carpet (seen within 2 m)
 
 
 class TeamBallModel(msgspec.Struct, frozen=True):

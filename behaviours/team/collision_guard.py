@@ -2,6 +2,7 @@
 
     known_robots_rel(board, params) -> [(x, y)]       robot frame
     mate_says_fallen(board) -> bool
+    lying_known(board) -> bool
     guard_walk(motion, robots_rel, params, ball_rel) -> MotionRequest
 
 Walking into a robot is both the team's main cause of falls (in six 5v5 matches of 2 x 3
@@ -28,6 +29,12 @@ farther: its point (or the track that is it) carries `guard_lying_reach`, added 
 stop and slow distances; that message counts for `guard_lying_age` (its next one, when it
 stands, is sent at once), and a robot inside a fallen teammate's stop distance steps back
 out of it at `guard_lying_backoff`, from a walk or a stand, so the get-up has room.
+A track the camera sees lying (within 2 m: RobotObstacle.fallen) of a teammate or of an
+unknown side carries the reach too, where the camera puts it: a lying robot's own report
+is where it believed it stood before it fell (median 0.3-0.4 m off, up to 1.4 m for a
+goalie in the sweep's matches), so a fallen teammate's report with a lying track within
+`_LYING_SAME` is that track. Lying opponents are left to the plain guard: backing out of
+their reach would keep a striker off a ball beside them for a whole get-up.
 Plain floats, no numpy.
 """
 from __future__ import annotations
@@ -42,6 +49,8 @@ from robots.representations import Blackboard
 Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a lying robot
 _TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
+_LYING_SAME = 1.2      # m: a fallen teammate's report this near a track seen lying is that track
+_OPPONENT = "opponent"
 
 
 def mate_says_fallen(board: Blackboard) -> bool:
@@ -49,6 +58,17 @@ def mate_says_fallen(board: Blackboard) -> bool:
     how fresh it is)."""
     for mate in board.teammates.values():
         if mate.message.fallen:
+            return True
+    return False
+
+
+def lying_known(board: Blackboard) -> bool:
+    """Whether a teammate's message says it is fallen or the camera sees a robot of the
+    own or an unknown side lying (the guard's lying points, known_robots_rel)."""
+    if mate_says_fallen(board):
+        return True
+    for t in board.estimate.robots:
+        if t.fallen and t.side != _OPPONENT:
             return True
     return False
 
@@ -62,15 +82,20 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     ball = est.ball.rel if est.ball.valid and est.ball.age <= max_age else None
     ghost = p.guard_ball_ghost
     out = []           # a loop, not a comprehension: one code object less on every frame
+    lying_seen = []
     for t in est.robots:
         if t.age <= max_age and (ball is None or math.dist(t.rel, ball) > ghost):
-            out.append(t.rel)
+            if t.fallen and t.side != _OPPONENT:
+                out.append((t.rel[0], t.rel[1], p.guard_lying_reach))
+                lying_seen.append(t.rel)
+            else:
+                out.append(t.rel)
     pose = est.pose.pose_team
     if pose is None or not board.teammates:
         return out
     x, y, th = pose
     c, s = math.cos(th), math.sin(th)
-    tracks = list(out)
+    tracks = [t[:2] for t in out]
     now, mate_age, lying_age = board.sim_time, p.guard_mate_age, p.guard_lying_age
     dist = math.dist
     for mate in board.teammates.values():
@@ -79,6 +104,8 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
             continue
         mx, my = msg.pose_team[0] - x, msg.pose_team[1] - y
         rel = (c * mx + s * my, -s * mx + c * my)
+        if msg.fallen and lying_seen and min(dist(rel, t) for t in lying_seen) <= _LYING_SAME:
+            continue                               # seen lying: the track is where it lies
         for i, t in enumerate(tracks):
             if not dist(rel, t) > _SAME_ROBOT:     # the same robot as a track
                 if msg.fallen:

@@ -35,7 +35,7 @@ from behaviours.team import positions as pos
 from behaviours.team import roles as R
 from behaviours.team.allocation import MessageParts, RoleAllocator, SelfView, mate_views
 from behaviours.team.claim_codec import LazyExtra, encode_claim_fields
-from behaviours.team.collision_guard import guard_walk, known_robots_rel, mate_says_fallen
+from behaviours.team.collision_guard import guard_walk, known_robots_rel, lying_known
 from behaviours.team.debug_values import FieldValues
 from behaviours.skills.kick_guard import forward_target
 from behaviours.team.carry import carry
@@ -150,7 +150,7 @@ class FieldPlayer:
             target = self._free_now[1]                 # the kick the striker goes for, in its extra
         guarded = False
         known: list = []
-        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and mate_says_fallen(board))) \
+        if (motion.kind == "walk" or (motion.kind == "stand" and not est.fallen and lying_known(board))) \
                 and (playing or state == GameState.READY):
             # never walk into a robot it knows of (falls, PLAYER_PUSHING), and step out of a
             # fallen teammate's way when standing too (not while lying; a stand changes only

@@ -8,7 +8,8 @@ for lying 20 s were field players that fell in the goal area by the goalie: each
 into the standing goalie and fell back, three times each. So the team wraps the seed's
 goalie with the field players' lying-teammate guard (collision_guard.py), and only that
 part of it: in PLAYING and READY, the goalie's walk or stand is capped towards a
-teammate whose message says it is fallen, and inside that teammate's stop distance
+teammate whose message says it is fallen (or a robot of its side the camera sees
+lying), and inside that teammate's stop distance
 (`guard_stop_distance` + `guard_lying_reach`, TeamParams) it steps back out; so does its
 squat (Anticipate, 5.6), which it otherwise holds for seconds beside the lying robot. Every
 other motion (a dive, a kick) and every decision of the seed's goalie is unchanged.
@@ -18,7 +19,7 @@ from __future__ import annotations
 import msgspec
 
 from behaviours.goalie import Goalie
-from behaviours.team.collision_guard import guard_walk, known_robots_rel, mate_says_fallen
+from behaviours.team.collision_guard import guard_walk, known_robots_rel, lying_known
 from behaviours.team.params import TeamParams
 from gamecontroller.wire import GameState
 from robots.motion.request import MotionRequest
@@ -40,7 +41,7 @@ class TeamGoalie(Goalie):
         out = super().decide(board)
         motion = out.motion
         if motion.kind not in _GUARDED_MOTIONS or board.estimate.fallen or board.game.penalized \
-                or board.game.state not in _GUARDED_STATES or not mate_says_fallen(board):
+                or board.game.state not in _GUARDED_STATES or not lying_known(board):
             return out
         lying = [r for r in known_robots_rel(board, self.team) if len(r) > 2]
         if not lying:

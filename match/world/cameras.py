@@ -38,6 +38,7 @@ from match.world.camera_geometry import ORIENTATION_ARM, feature_directions, lin
 from match.world.ids import RobotId
 from match.world.occlusion import Occlusion, OcclusionParams
 from match.world.perception_config import DetectionNoise, PerceptionConfig
+from match.world.truth import FALLEN_TILT, FALLEN_TORSO_HEIGHT
 from robots.interface import (BOTTOM_CAMERA, TOP_CAMERA, BallPercept, LinePercept, Percepts,
                               PostPercept, RobotPercept, camera_phase)
 from robots.nao.kinematics import CAMERA_FOV
@@ -49,6 +50,7 @@ _CAMERAS = ((TOP_CAMERA, "CameraTop"), (BOTTOM_CAMERA, "CameraBottom"))
 # Row categories of the point table (Cameras._build_rows)
 _TARGET, _SECOND, _CIRCLE, _LINE = 0, 1, 2, 3
 # Target kinds
+_COS_FALLEN_TILT = math.cos(FALLEN_TILT)
 _BALL, _ROBOT, _POST, _POINT = 0, 1, 2, 3
 _ORIENTED = ("L", "T", "X")
 _FIRST = np.zeros(1, dtype=np.int64)   # the first run starts at the first line sample
@@ -205,7 +207,12 @@ class Cameras:
         feet = (site_xpos.take(self._soles[:, 0], axis=0) + site_xpos.take(self._soles[:, 1], axis=0)) * 0.5
         feet[:, 2] = 0.0
         self._pts[1:1 + n] = feet
-        self._ray[1:1 + n] = d.xpos.take(self._torso, axis=0)
+        torso = d.xpos.take(self._torso, axis=0)
+        self._ray[1:1 + n] = torso
+        # lying as the world judges it (match/world/truth.py is_fallen): the torso's z axis
+        # tilted past FALLEN_TILT (its world z component, xmat[8]) or the torso low
+        up = d.xmat.take(self._torso, axis=0)[:, 8]
+        self._lying = ((up < _COS_FALLEN_TILT) | (torso[:, 2] < FALLEN_TORSO_HEIGHT)).tolist()
         moving = self._pts[:1 + n]
         self._pts_aug_t[:3, :1 + n] = moving.T
         self._pts_aug_t[4, :1 + n] = moving[:, 0] * moving[:, 0] + moving[:, 1] * moving[:, 1]
@@ -407,7 +414,8 @@ class Cameras:
                     rad *= 1.0 + cfg.ball_size_rel_std * n[2]
                 frame.balls.append(BallPercept(c, y, p, max(rad, 1e-4)))
             elif kind == _ROBOT:
-                frame.robots.append(RobotPercept(c, y, p, self._team_of(self._robot_ids[r - 1], ground[e], u_team, j)))
+                frame.robots.append(RobotPercept(c, y, p, self._team_of(self._robot_ids[r - 1], ground[e], u_team, j),
+                                                 bool(self._lying[r - 1] and (cfg.perfect or ground[e] <= cfg.team_range))))
             elif kind == _POST:
                 posts.append((c, y, p, self._posts[r - n_post0]))
             else:

@@ -242,7 +242,7 @@ class SensingPipeline:
         else:
             ball = BallModel()
         robots = tuple(RobotObstacle(rel=t.robot_rel, side=_SIDES[t.is_teammate], age=t.age,
-                                     uncertainty=t.uncertainty) for t in self.robots)
+                                     uncertainty=t.uncertainty, fallen=t.fallen) for t in self.robots)
         tb = self.team_ball
         team_ball = TeamBallModel(team=tb.ball_team if tb.valid else None, std=tb.std,
                                   balls_visible_to_team=tb.balls_visible_to_team,

@@ -77,6 +77,7 @@ class RobotObservation(msgspec.Struct, frozen=True):
     robot_rel: tuple[float, float]
     team: int
     camera: int = -1      # the image it was seen in (-1: not known); a robot shows once per image
+    fallen: bool = False  # the percept's: lying on the carpet (told within the team range)
 
 
 class GroundPercepts(msgspec.Struct, frozen=True):
@@ -329,5 +330,5 @@ class Projector:
         for r in percepts.robots:
             pt = _ray_ground(views[r.camera], *next(rays[r.camera]), 0.0, p)
             if pt is not None:
-                out.robots.append(RobotObservation(pt, r.team, r.camera))
+                out.robots.append(RobotObservation(pt, r.team, r.camera, r.fallen))
         return out

@@ -69,6 +69,7 @@ class RobotTrack(msgspec.Struct, frozen=True):
     team: int                         # -1 unknown, else team index
     is_teammate: bool | None          # None while the team is unknown
     age: float                        # s since last seen
+    fallen: bool = False              # lying, as its last observation within the team range said
 
 
 class _Track:
@@ -83,6 +84,7 @@ class _Track:
         self.confirmed = False
         self.view_misses = 0
         self.votes = {0: 0, 1: 0}
+        self.fallen = False
 
 
 def _first(pair: tuple) -> float:
@@ -162,8 +164,10 @@ class RobotFilter:
                 tr.view_misses = 0
             if tr.hits >= p.confirm_hits:
                 tr.confirmed = True
-            if ob.team in (0, 1) and d <= p.team_range:
-                tr.votes[ob.team] += 1
+            if d <= p.team_range:     # team and lying are told within it only
+                tr.fallen = ob.fallen
+                if ob.team in (0, 1):
+                    tr.votes[ob.team] += 1
         if in_view is not None:
             self._count_view_misses(in_view)
         self._tracks = [t for t in self._tracks if self.time - t.last < p.forget_after
@@ -211,5 +215,5 @@ class RobotFilter:
             v0, v1 = t.votes[0], t.votes[1]
             team = 0 if v0 >= v1 + p.vote_margin else (1 if v1 >= v0 + p.vote_margin else -1)
             out.append(RobotTrack((rx, ry), math.sqrt(t.var), team,
-                                  None if team < 0 else team == self.own_team, self.time - t.last))
+                                  None if team < 0 else team == self.own_team, self.time - t.last, t.fallen))
         return out

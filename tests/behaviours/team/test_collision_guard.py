@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from behaviours.team.collision_guard import guard_walk, known_robots_rel
+from behaviours.team.collision_guard import guard_walk, known_robots_rel, lying_known
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.params import TeamParams
 from field.presets import preset
@@ -115,6 +115,29 @@ def test_a_fallen_report_is_believed_until_the_referee_would_have_removed_the_ro
     assert lying == [pytest.approx((0.6, 0.0, P.guard_lying_reach))] and standing == []
     stale = 10.0 - P.guard_lying_age - 0.1
     assert known_robots_rel(_board((0.0, 0.0, 0.0), mates=[(3, (0.6, 0.0), stale)], fallen=(3,)), P) == []
+
+
+def test_a_robot_the_camera_sees_lying_is_kept_off_where_it_lies_not_where_it_reports():
+    # the teammate lies 0.5 m ahead (seen lying); its own report puts it 0.9 m off, where it
+    # believed it stood before the fall
+    seen = RobotObstacle(rel=(0.5, 0.0), side="team", age=0.1, fallen=True)
+    b = _board((0.0, 0.0, 0.0), tracks=[seen], mates=[(3, (0.5, 0.9), 9.8)], fallen=(3,))
+    assert known_robots_rel(b, P) == [(0.5, 0.0, P.guard_lying_reach)]    # no phantom at the report
+    assert lying_known(b)
+    # unknown side: the same; heard from as standing: still the lying track
+    unknown = RobotObstacle(rel=(0.5, 0.0), side="unknown", age=0.1, fallen=True)
+    assert known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[unknown]), P) == [(0.5, 0.0, P.guard_lying_reach)]
+    assert known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[seen], mates=[(3, (0.5, 0.1), 9.8)]), P) == \
+        [(0.5, 0.0, P.guard_lying_reach)]
+    # a fallen report far from any lying track is kept, as before
+    far = known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[seen], mates=[(4, (0.0, 2.0), 9.8)], fallen=(4,)), P)
+    assert far == [(0.5, 0.0, P.guard_lying_reach), pytest.approx((0.0, 2.0, P.guard_lying_reach))]
+
+
+def test_a_lying_opponent_gets_the_plain_guard_only():
+    opp = RobotObstacle(rel=(0.5, 0.0), side="opponent", age=0.1, fallen=True)
+    b = _board((0.0, 0.0, 0.0), tracks=[opp])
+    assert known_robots_rel(b, P) == [(0.5, 0.0)] and not lying_known(b)
 
 
 def test_inside_a_fallen_teammates_stop_distance_a_robot_steps_back_out():

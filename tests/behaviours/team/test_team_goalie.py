@@ -10,7 +10,7 @@ from behaviours.team.params import TeamParams
 from behaviours.team.team_goalie import TeamGoalie
 from gamecontroller.wire import GameState
 from robots.comm.team_message import TeamMessage
-from robots.representations import (BallModel, Blackboard, Estimate, GameInfo, PoseModel,
+from robots.representations import (BallModel, Blackboard, Estimate, GameInfo, PoseModel, RobotObstacle,
                                     TeamBallModel, Teammate)
 
 P = TeamParams()
@@ -50,6 +50,16 @@ def test_beside_a_fallen_teammate_the_goalie_steps_back_out():
     assert out.motion.kind == "walk"
     assert _closing(out.motion, rel) <= -P.guard_lying_backoff + 1e-9
     assert "lying_guard" in out.decision.values
+
+
+def test_beside_a_teammate_the_camera_sees_lying_the_goalie_steps_back_out_whatever_it_reports():
+    # the teammate's message says it stands 2 m off (its belief from before the fall); the
+    # camera sees it lying 0.3 m to the goalie's left
+    b = _board((GOALIE_POSE[0] + 2.0, GOALIE_POSE[1]), fallen=False)
+    b.estimate = msgspec.structs.replace(
+        b.estimate, robots=(RobotObstacle(rel=(0.0, 0.3), side="team", age=0.05, fallen=True),))
+    out = TeamGoalie().decide(b)
+    assert out.motion.kind == "walk" and _closing(out.motion, (0.0, 0.3)) <= -P.guard_lying_backoff + 1e-9
 
 
 def test_beside_a_standing_teammate_the_goalie_is_the_seeds():

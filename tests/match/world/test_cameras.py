@@ -293,3 +293,30 @@ def test_a_robot_facing_a_goal_reports_its_posts_with_sides_and_the_lines_in_fro
     kinds = {line.kind for line in p.lines}
     assert {"segment", "L", "T", "penalty_mark"} <= kinds
     assert p.balls == [] and p.robots == []        # both behind A
+
+
+def _lay_down(w: World, rid: RobotId, xy: tuple[float, float]) -> None:
+    """Puts `rid` on its back at `xy` (torso 0.1 m up, its z axis along the carpet)."""
+    import mujoco
+    m, d = w.model, w.data
+    q = m.jnt_qposadr[m.joint(rid.prefix + "root").id]
+    d.qpos[q:q + 3] = (xy[0], xy[1], 0.1)
+    d.qpos[q + 3:q + 7] = (math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0)
+    mujoco.mj_forward(m, d)
+
+
+def test_a_robot_lying_within_the_team_range_is_reported_fallen():
+    w = _world(ball=(3.0, 2.0), b_pose=(-0.2, 0.0, math.pi))          # B 0.8 m in front of A
+    for level in ("perfect", "simulated"):
+        seen = Cameras(w, seed=1, config=_no_fp(PerceptionConfig(level=level))).percepts(A).robots
+        assert seen and not any(r.fallen for r in seen), level      # standing
+    _lay_down(w, B, (-0.3, 0.0))
+    seen = Cameras(w, seed=1, config=_no_fp(PerceptionConfig(level="perfect"))).percepts(A).robots
+    assert len(seen) == 1 and seen[0].fallen is True
+    cams = Cameras(w, seed=1, config=_no_fp(PerceptionConfig(level="simulated")))
+    frames = [cams.percepts(A).robots for _ in range(20)]
+    assert any(frames) and all(r.fallen for f in frames for r in f)
+    _lay_down(w, B, (2.0, 0.0))                                       # 3 m away: beyond the team range
+    cams = Cameras(w, seed=1, config=_no_fp(PerceptionConfig(level="simulated")))
+    frames = [cams.percepts(A).robots for _ in range(20)]
+    assert any(frames) and not any(r.fallen for f in frames for r in f)

@@ -172,3 +172,17 @@ def test_a_false_detection_does_not_pull_an_unseen_robot_s_track_onto_itself():
         f.step([], (0.0, 0.0, 0.0), FRAME_DT)
     tracks = f.step([RobotObservation((1.4, -0.2), -1, BOTTOM_CAMERA)], (0.0, 0.0, 0.0), FRAME_DT)
     assert len(tracks) == 1 and math.dist(tracks[0].robot_rel, real) < 0.01
+
+
+def test_a_track_is_lying_as_its_last_observation_within_the_team_range_says():
+    f = RobotFilter(own_team=0)
+    tracks = []
+    for k in range(6):                       # seen standing, then lying, 1.2 m ahead
+        tracks = f.step([RobotObservation((1.2, 0.0), 0, TOP_CAMERA, fallen=k >= 4)], (0.0, 0.0, 0.0), FRAME_DT)
+        if k == 3:
+            assert len(tracks) == 1 and not tracks[0].fallen   # confirmed on its 4th hit, standing then
+    assert len(tracks) == 1 and tracks[0].fallen
+    far = RobotFilter(own_team=0)            # beyond the team range the percept cannot tell: not lying
+    for _ in range(5):
+        tracks = far.step([RobotObservation((3.0, 0.0), -1, TOP_CAMERA, fallen=True)], (0.0, 0.0, 0.0), FRAME_DT)
+    assert len(tracks) == 1 and not tracks[0].fallen
