@@ -30,10 +30,10 @@ stop and slow distances; that message counts for `guard_lying_age` (its next one
 stands, is sent at once), and a robot inside a fallen teammate's stop distance steps back
 out of it at `guard_lying_backoff`, from a walk or a stand, so the get-up has room.
 A track the camera sees lying (within 2 m: RobotObstacle.fallen) of a teammate or of an
-unknown side carries the reach too, where the camera puts it: a lying robot's own report
-is where it believed it stood before it fell (median 0.3-0.4 m off, up to 1.4 m for a
-goalie in the sweep's matches), so a fallen teammate's report with a lying track within
-`_LYING_SAME` is that track. Lying opponents are left to the plain guard: backing out of
+unknown side carries the reach too, where the camera puts it: a lying robot's own belief
+was a median 0.9 m off (0.15-3 m, mostly goalies) in 12 get-ups that a standing teammate
+knocked in the loss sweep's matches (docs/motion.md, "Lying robots seen by the camera"),
+so a fallen teammate's report with a lying track within `_LYING_SAME` is that track. Lying opponents are left to the plain guard: backing out of
 their reach would keep a striker off a ball beside them for a whole get-up.
 Plain floats, no numpy.
 """

@@ -50,8 +50,8 @@ _CAMERAS = ((TOP_CAMERA, "CameraTop"), (BOTTOM_CAMERA, "CameraBottom"))
 # Row categories of the point table (Cameras._build_rows)
 _TARGET, _SECOND, _CIRCLE, _LINE = 0, 1, 2, 3
 # Target kinds
-_COS_FALLEN_TILT = math.cos(FALLEN_TILT)
 _BALL, _ROBOT, _POST, _POINT = 0, 1, 2, 3
+_COS_FALLEN_TILT = math.cos(FALLEN_TILT)   # a lying robot's torso z axis: world z below this
 _ORIENTED = ("L", "T", "X")
 _FIRST = np.zeros(1, dtype=np.int64)   # the first run starts at the first line sample
 
@@ -98,6 +98,7 @@ class Cameras:
                            config.point.false_positive_rate, config.robot.false_positive_rate)
         self._layout = {ph: self._batch_layout(group) for ph, group in self._groups.items()}
         self._key = b""
+        self._lying: list[bool] = []          # per robot, this world state (_refresh)
         self._batches: dict[int, tuple[bytes, dict[int, Percepts]]] = {}   # phase -> (world key, frames)
 
     def _batch_layout(self, group: np.ndarray) -> "_BatchLayout":
