@@ -33,8 +33,9 @@ A track the camera sees lying (within 2 m: RobotObstacle.fallen) of a teammate o
 unknown side carries the reach too, where the camera puts it: a lying robot's own belief
 was a median 0.9 m off (0.15-3 m, mostly goalies) in 12 get-ups that a standing teammate
 knocked in the loss sweep's matches (docs/motion.md, "Lying robots seen by the camera"),
-so a fallen teammate's report with a lying track within `_LYING_SAME` is that track. Lying opponents are left to the plain guard: backing out of
-their reach would keep a striker off a ball beside them for a whole get-up.
+so a fallen teammate's report with a lying track within `_LYING_SAME` is that track.
+Lying opponents are left to the plain guard: backing out of their reach would keep a
+striker off a ball beside them for a whole get-up.
 Plain floats, no numpy.
 """
 from __future__ import annotations
@@ -82,9 +83,11 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     ball = est.ball.rel if est.ball.valid and est.ball.age <= max_age else None
     ghost = p.guard_ball_ghost
     out = []           # a loop, not a comprehension: one code object less on every frame
+    tracks = []        # the tracks' (x, y), in out's order
     lying_seen = []
     for t in est.robots:
         if t.age <= max_age and (ball is None or math.dist(t.rel, ball) > ghost):
+            tracks.append(t.rel)
             if t.fallen and t.side != _OPPONENT:
                 out.append((t.rel[0], t.rel[1], p.guard_lying_reach))
                 lying_seen.append(t.rel)
@@ -95,7 +98,6 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
         return out
     x, y, th = pose
     c, s = math.cos(th), math.sin(th)
-    tracks = [t[:2] for t in out]
     now, mate_age, lying_age = board.sim_time, p.guard_mate_age, p.guard_lying_age
     dist = math.dist
     for mate in board.teammates.values():

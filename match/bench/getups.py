@@ -94,7 +94,8 @@ def _obstacle(case: str, side: str, yaw: float):
     length, width, height = LYING_ROBOT
     pr = CURRENT.field.post_diameter / 2
     post_z = CURRENT.field.goal_height + pr
-    nt = PitchParams().net_thickness / 2
+    params = PitchParams()
+    nt = params.net_thickness / 2
     if case == "robot_beside":
         pos, half, kind = (0.0, HALF_WIDTH + GAP + width / 2), (length / 2, width / 2, height / 2), "box"
     elif case == "robot_at_feet":
@@ -112,7 +113,6 @@ def _obstacle(case: str, side: str, yaw: float):
 
     c, s = math.cos(yaw), math.sin(yaw)
     pos = (c * pos[0] - s * pos[1], s * pos[0] + c * pos[1])
-    params = PitchParams()
 
     def add(world: mujoco.MjSpec) -> None:
         quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))

@@ -11,8 +11,9 @@ e.g. the referee's removal). Touches: every third world state (10 Hz) during the
 is put into the recorded model (mj_forward) and its contacts read; a body of another robot
 touching this one is a touch by a `teammate` or an `opponent`, `standing` or `fallen` as the
 world counts it (match/world/truth.py); a goal's post or crossbar a `goal post`, its net a
-`goal net` (goalies down by their posts: docs/motion.md, Get-ups in matches). The start: the robot's root (position and
-orientation quaternion, 7 values) and 25 joint angles from the last world state before it.
+`goal net` (goalies down by their posts: docs/motion.md, Get-ups in matches). The start:
+the robot's root (position and orientation quaternion, 7 values) and 25 joint angles from
+the last world state before it.
 """
 from __future__ import annotations
 
