@@ -34,8 +34,14 @@ unknown side carries the reach too, where the camera puts it: a lying robot's ow
 was a median 0.9 m off (0.15-3 m, mostly goalies) in 12 get-ups that a standing teammate
 knocked in the loss sweep's matches (docs/motion.md, "Lying robots seen by the camera"),
 so a fallen teammate's report with a lying track within `_LYING_SAME` is that track.
-Lying opponents are left to the plain guard: backing out of their reach would keep a
-striker off a ball beside them for a whole get-up.
+A track seen lying of the opponents carries the reach too, unless the robot's own seen
+ball lies within `guard_lying_ball` of it: backing out of its reach there would keep a
+striker off a ball beside it for a whole get-up, so there the contest keeps the plain
+guard. Elsewhere nothing is gained by standing over a lying opponent: in the loss sweep's
+first 14 matches on 1b6eb5a an opponent stood in contact in 15 of the 47 get-up attempts
+that fell back (15 of the 22 attempts it touched fell back; 6 of 50 untouched ones did),
+one of them a striker walking to its READY position (docs/motion.md, "Lying opponents seen
+by the camera").
 Plain floats, no numpy.
 """
 from __future__ import annotations
@@ -64,12 +70,13 @@ def mate_says_fallen(board: Blackboard) -> bool:
 
 
 def lying_known(board: Blackboard) -> bool:
-    """Whether a teammate's message says it is fallen or the camera sees a robot of the
-    own or an unknown side lying (the guard's lying points, known_robots_rel)."""
+    """Whether a teammate's message says it is fallen or the camera sees a robot lying
+    (a superset of the guard's lying points, known_robots_rel: it does not ask where the
+    ball is)."""
     if mate_says_fallen(board):
         return True
     for t in board.estimate.robots:
-        if t.fallen and t.side != _OPPONENT:
+        if t.fallen:
             return True
     return False
 
@@ -82,15 +89,17 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     max_age = p.guard_track_age
     ball = est.ball.rel if est.ball.valid and est.ball.age <= max_age else None
     ghost = p.guard_ball_ghost
+    contest = p.guard_lying_ball
     out = []           # a loop, not a comprehension: one code object less on every frame
     tracks = []        # the tracks' (x, y), in out's order
     lying_seen = []
     for t in est.robots:
         if t.age <= max_age and (ball is None or math.dist(t.rel, ball) > ghost):
             tracks.append(t.rel)
-            if t.fallen and t.side != _OPPONENT:
+            if t.fallen and (t.side != _OPPONENT or ball is None or math.dist(t.rel, ball) > contest):
                 out.append((t.rel[0], t.rel[1], p.guard_lying_reach))
-                lying_seen.append(t.rel)
+                if t.side != _OPPONENT:
+                    lying_seen.append(t.rel)
             else:
                 out.append(t.rel)
     pose = est.pose.pose_team

@@ -78,6 +78,10 @@ class TeamParams:
     # after guard_mate_age and closed to the plain stop distance.
     guard_lying_age: float = field(default=20.0, metadata=_r(0.0, 60.0))     # s: a teammate's "fallen" this young counts
     guard_lying_backoff: float = field(default=0.12, metadata=_r(0.0, 0.35)) # m/s away from a fallen teammate inside its stop distance
+    # an opponent seen lying is kept off like a fallen teammate unless the own seen ball is
+    # this near it (the contest for a ball beside it keeps the plain guard): a lying Nao's
+    # reach, 0.3 m, plus a ball's radius and a step's length
+    guard_lying_ball: float = field(default=0.5, metadata=_r(0.0, 3.0))      # m, ball to a lying opponent
     # two teammates lying together: the higher jersey number waits for the lower one's
     # get-up (field_player.lower_mate_lying_near; the lower one's message says fallen until
     # its get-up has ended, robots/runtime.py); a front get-up is up as the referee judges

@@ -134,10 +134,24 @@ def test_a_robot_the_camera_sees_lying_is_kept_off_where_it_lies_not_where_it_re
     assert far == [(0.5, 0.0, P.guard_lying_reach), pytest.approx((0.0, 2.0, P.guard_lying_reach))]
 
 
-def test_a_lying_opponent_gets_the_plain_guard_only():
+def test_a_lying_opponent_is_kept_off_unless_the_ball_is_beside_it():
     opp = RobotObstacle(rel=(0.5, 0.0), side="opponent", age=0.1, fallen=True)
+    # no ball seen (or far from it): kept off like a lying teammate, and the stand is guarded
     b = _board((0.0, 0.0, 0.0), tracks=[opp])
-    assert known_robots_rel(b, P) == [(0.5, 0.0)] and not lying_known(b)
+    assert known_robots_rel(b, P) == [(0.5, 0.0, P.guard_lying_reach)] and lying_known(b)
+    far = _board((0.0, 0.0, 0.0), tracks=[opp])
+    far.estimate = Estimate(pose=far.estimate.pose, robots=(opp,), team_ball=TeamBallModel(),
+                            ball=BallModel(valid=True, rel=(1.5, 1.0), age=0.0))
+    assert known_robots_rel(far, P) == [(0.5, 0.0, P.guard_lying_reach)]
+    # the ball beside it: the contest for it keeps the plain guard
+    near = _board((0.0, 0.0, 0.0), tracks=[opp])
+    near.estimate = Estimate(pose=near.estimate.pose, robots=(opp,), team_ball=TeamBallModel(),
+                             ball=BallModel(valid=True, rel=(0.5, P.guard_lying_ball - 0.05), age=0.0))
+    assert known_robots_rel(near, P) == [(0.5, 0.0)]
+    # a teammate's fallen report beside a lying opponent is not taken for that opponent
+    heard = known_robots_rel(_board((0.0, 0.0, 0.0), tracks=[opp], mates=[(3, (0.5, 0.8), 9.8)],
+                                    fallen=(3,)), P)
+    assert heard == [(0.5, 0.0, P.guard_lying_reach), pytest.approx((0.5, 0.8, P.guard_lying_reach))]
 
 
 def test_inside_a_fallen_teammates_stop_distance_a_robot_steps_back_out():
