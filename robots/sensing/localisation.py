@@ -54,6 +54,13 @@ class LocalisationParams:
     tracking_std_xy: float = 0.25       # m: tight enough to track with fewer particles
     odom_trans_noise: float = 0.10      # 1-sigma, fraction of the distance walked per tick
     odom_rot_noise: float = 0.10        # fraction of the rotation
+    # after a fall and get-up (on_fall, moved by the fall odometry): what the gyro's turn and
+    # the get-up's bench shift leave unknown. On the bench (match/bench/fall_odometry.py) the
+    # turn was a median 4-6 deg off (at most 12), the shift 0.05-0.2 m after falls forward,
+    # backward and right, 0.5 m after falls to the left; before the fall odometry the spread
+    # was 0.1 m and 0.4 rad round no motion at all
+    fall_std_xy: float = 0.15
+    fall_std_theta: float = 0.2
     odom_rot_per_metre: float = 0.05    # rad of heading noise per metre walked
     diffusion_xy: float = 0.02          # m per resampling, keeps the cloud alive (no collapse
     diffusion_theta: float = 0.01       # rad per resampling   onto a slightly wrong pose)
@@ -249,16 +256,27 @@ class Localisation:
         self._confirmed = 0            # which touch line is not known yet
         self._own_half_prior = True
 
-    def on_fall(self) -> None:
-        """A fall turns and shifts the robot by unknown amounts."""
+    def on_fall(self, dtheta: float = 0.0, shift: tuple[float, float] = (0.0, 0.0)) -> None:
+        """A fall and get-up turned the robot by `dtheta` (rad) and moved its feet by `shift`
+        (m, the robot frame before the fall): robots/sensing/fall_odometry.py, from the
+        gyro. Each particle moves by it in its own frame, then spreads by what that estimate
+        leaves unknown (`fall_std_xy`, `fall_std_theta`)."""
         self._apply_odometry()
+        prm = self.params
         n = len(self.p)
-        self.p[:, :2] += self.rng.normal(0, 0.1, (n, 2))
-        self.p[:, 2] = wrap_angle(self.p[:, 2] + self.rng.normal(0, 0.4, n))
+        th = self.p[:, 2].copy()
+        c, s = np.cos(th), np.sin(th)
+        self.p[:, 0] += c * shift[0] - s * shift[1] + self.rng.normal(0, prm.fall_std_xy, n)
+        self.p[:, 1] += s * shift[0] + c * shift[1] + self.rng.normal(0, prm.fall_std_xy, n)
+        self.p[:, 2] = wrap_angle(th + dtheta + self.rng.normal(0, prm.fall_std_theta, n))
         self._rot_valid = False
-        if self._anchor is not None:
-            self._anchor.std_xy += 0.1
-            self._anchor.std_theta += 0.4
+        a = self._anchor
+        if a is not None:   # the side belief moves with the robot, less sure
+            ax, ay, at = a.pose
+            ca, sa = math.cos(at), math.sin(at)
+            a.pose = (ax + ca * shift[0] - sa * shift[1], ay + sa * shift[0] + ca * shift[1], at + dtheta)
+            a.std_xy += prm.fall_std_xy
+            a.std_theta += prm.fall_std_theta
         self._estimate = self._compute_estimate()
 
     # ---- odometry -------------------------------------------------------------------

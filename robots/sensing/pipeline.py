@@ -31,6 +31,7 @@ from robots.representations import (
 )
 from robots.sensing.ball_filter import BallEstimate, BallFilter, BallFilterParams
 from robots.sensing.body_state import BodyState, BodyStateEstimator, BodyStateParams
+from robots.sensing.fall_odometry import FallOdometry, FallOdometryParams
 from robots.sensing.localisation import Localisation, LocalisationEstimate, LocalisationParams
 from robots.sensing.projection import Projector, point_in_view
 from robots.sensing.robot_filter import RobotFilter, RobotFilterParams, RobotTrack
@@ -45,6 +46,7 @@ class SensingParams:
     localisation: LocalisationParams = field(default_factory=LocalisationParams)
     robots: RobotFilterParams = field(default_factory=RobotFilterParams)
     team_ball: TeamBallParams = field(default_factory=TeamBallParams)
+    fall: FallOdometryParams = field(default_factory=FallOdometryParams)
     unstable_camera_speed: float = 0.15   # m/s of camera height change: a posture transition
     unstable_torso_rate: float = 1.0      # rad/s of torso roll/pitch rate
     blur_std_per_rad_s: float = 0.01      # rad of extra angle error per rad/s of camera rotation
@@ -81,7 +83,7 @@ class SensingPipeline:
         self._camera_dt = 0.0
         self._last_camera_height: float | None = None
         self._last_head: tuple[float, float] | None = None
-        self._was_fallen = False
+        self.fall_odometry = FallOdometry(params.fall)
         self._now = 0.0
         self._fields = self._frame_fields()
 
@@ -135,9 +137,12 @@ class SensingPipeline:
         if timer is not None:
             timer.stop("body_state", t)
         self.body = body
-        if self._was_fallen and not body.fallen:
-            self.localisation.on_fall()
-        self._was_fallen = body.fallen
+        off = body.gyro_offset
+        g = sensor.gyro
+        fall = self.fall_odometry.step((g[0] - off[0], g[1] - off[1], g[2] - off[2]),
+                                       body.roll, body.pitch, body.fallen, dt, odometry_delta[2])
+        if fall is not None:     # up again after a fall: what it turned and moved
+            self.localisation.on_fall(fall.dtheta, fall.shift)
         t = timer.start() if timer is not None else 0.0
         self.localisation.predict(odometry_delta, dt)
         if timer is not None:
