@@ -87,3 +87,14 @@ def test_a_turn_the_motions_odometry_gave_during_the_fall_is_not_counted_twice()
                     (1.0, "body", (0.0, quarter, 0.0))])
     assert len(out) == 1
     assert out[0].dtheta == pytest.approx(math.radians(5.0), abs=math.radians(2.0))
+
+
+def test_in_physics_a_forward_fall_and_front_getup_turns_the_belief_with_the_robot():
+    # the bench's trial (match/bench/fall_odometry.py): pushed over forward, up again; the
+    # front get-up turns the robot about 90-110 deg, which the gyro's turn follows
+    from match.bench.fall_odometry import trial
+    r = trial("front", np.random.default_rng(5))
+    assert r["fell"] and r["stood"]
+    assert r["heading_err_without_deg"] > 60.0          # the case: without, the belief is far off
+    assert r["heading_err_deg"] < 20.0
+    assert r["shift_err"] < r["shift_err_without"]
