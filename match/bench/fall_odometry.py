@@ -65,8 +65,8 @@ def trial(direction: str, rng: np.random.Generator) -> dict:
         body = r.estimator.step(sf, DT)
         off = body.gyro_offset
         m = fo.step(tuple(g - o for g, o in zip(sf.gyro, off)), body.roll, body.pitch, body.fallen, DT)
-        if fo._lying is not None and first is None:
-            first = fo._lying
+        if fo.lying is not None and first is None:
+            first = fo.lying
         if m is not None:   # composed in the frame before the fall (each span's own start)
             c, s = math.cos(dtheta), math.sin(dtheta)
             shift += (c * m.shift[0] - s * m.shift[1], s * m.shift[0] + c * m.shift[1])

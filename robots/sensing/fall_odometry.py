@@ -4,21 +4,23 @@ the gyro (issue 18, docs/sensing.md "Fall odometry").
     FallOdometry(params).step(gyro, roll, pitch, fallen, dt, odometry_dtheta) -> FallMotion | None
 
 The walk's odometry says nothing while the robot falls, lies and gets up, and the
-localisation used to treat a fall as an unknown turn of zero mean. But the front get-up
-turns the robot: pushed over forward and up again on the bench, it stood 104-108 deg to the
-right of where it had faced and 0.6-0.8 m away; after front get-ups in the loss sweep's
-matches the belief was 60-100 deg off in 7 of 13, and still 3-5 m off 8 s later in 4.
+localisation used to treat a fall as an unknown turn of zero mean. But the get-ups turn the
+robot: pushed over forward and up again on the bench, it stood a median 94 deg to the right
+of where it had faced and 0.72 m away (match/bench/fall_odometry.py); after front get-ups in
+the loss sweep's matches the belief was 60-100 deg off in 7 of 13, and still 2.6-4.9 m off
+8 s later in 4.
 
-The gyro measures the whole turn. While the torso is nearly upright (`anchor_tilt`) the
-core only keeps the last roll and pitch. Once it tilts further, it integrates the torso's
+The gyro measures the whole turn. While the torso is nearly upright (`anchor_tilt`) the core
+only keeps the last roll and pitch. Once it tilts further, it integrates the torso's
 orientation from the gyro (body rates, torso frame), starting from that roll and pitch and a
 heading of zero. When the body state reports the robot upright again after a fall, it
 returns the heading change (the torso x axis on the ground) and, for the translation, the
 head's direction on the ground at the first lying tick (`lying_tilt`) with the side it lay
 on. The shift of the feet from before the fall to standing, in that lying frame, is a
-constant of the get-up, measured on the bench (`shift_front`, `shift_back`), as the seed's 5.7.2 adds a
-constant angle after a dive. A get-up that sits up and then leans over its feet ends two
-such spans; the second, with no lying tick in it, turns but does not shift. A tilt that comes back without a fall (a stumble) returns nothing: the walk's odometry
+constant of the get-up, measured on the bench (`shift_front`, `shift_back`), as the seed's
+5.7.2 adds a constant angle after a dive. A get-up that sits up and then leans over its
+feet ends two such spans; the second, with no lying tick in it, turns but does not shift.
+A tilt that comes back without a fall (a stumble) returns nothing: the walk's odometry
 covers it. A turn the motion's own odometry reported inside the span (the seed's constant
 after a side dive, 5.7.2: robots/motion/engine.py DIVE_HEADING_CHANGE) is taken off the
 gyro's, so it is not counted twice. Pure: stepped with explicit time, no I/O.
@@ -71,6 +73,12 @@ class FallOdometry:
         self._fell = False
         self._lying: tuple[float, str] | None = None   # head direction (rad), side at the first lying tick
         self._odometry_turn = 0.0          # rad the motion's odometry turned inside the span
+
+    @property
+    def lying(self) -> tuple[float, str] | None:
+        """The span's first lying tick so far: the head's direction on the ground (rad, the
+        frame before the fall) and the side; None before it (or while upright)."""
+        return self._lying
 
     def step(self, gyro, roll: float, pitch: float, fallen: bool, dt: float,
              odometry_dtheta: float = 0.0) -> FallMotion | None:
