@@ -21,7 +21,10 @@ from match.zenoh_session import free_port, open_session
 
 
 def make_config(tmp_path, match_id: str, **sections) -> mc.MatchConfig:
-    raw = {"match": {"id": match_id, "dead_timeout": 5.0, "startup_timeout": 120.0},
+    # a robot silent for dead_timeout s of wall time is dead: 5 s was too short beside two
+    # 5v5 matches and the suite (the robots run at nice 19 and starved; the 3v3 WiFi test
+    # ended without a result on 22 December); tests of the dead robot set their own
+    raw = {"match": {"id": match_id, "dead_timeout": 30.0, "startup_timeout": 120.0},
            "network": {"port": free_port()},
            "output": {"event_log": str(tmp_path / f"{match_id}.events.jsonl")}}
     for section, table in sections.items():

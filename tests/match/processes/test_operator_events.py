@@ -25,9 +25,15 @@ def test_manual_decisions_reach_the_events_of_a_running_match(tmp_path, capsys):
         assert first.data["state"] == "standby"
         gc = ["gc", "--match-id", "opev", "--connect", conf.loopback_endpoint,
               "--reason", REASON, "--timeout", "10"]
-        # pause first: the automatic operator then waits while the person clicks
-        for command in (["pause"], ["penalize", "away", "1", "--penalty", "manual"],
-                        ["state", "ready"], ["state", "set"], ["state", "playing"],
+        # pause first: the automatic operator then waits while the person clicks. It may
+        # have left STANDBY already (1 s of game time at pace 1, while the command's own
+        # session opens on a busy machine): the state buttons go on from where it stands
+        assert main(gc + ["pause"]) == 0, capsys.readouterr()
+        paused_in = capsys.readouterr().out.split("(state ")[-1].split(",")[0].lower()
+        steps = ["standby", "ready", "set", "playing"]
+        assert paused_in in steps[:-1], f"paused in {paused_in!r}: no state button left to press"
+        for command in (["penalize", "away", "1", "--penalty", "manual"],
+                        *(["state", st] for st in steps[steps.index(paused_in) + 1:]),
                         ["goal", "home"], ["resume"]):
             assert main(gc + command) == 0, (command, capsys.readouterr())
         seen: list = []
