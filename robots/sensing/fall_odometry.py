@@ -23,7 +23,10 @@ feet ends two such spans; the second, with no lying tick in it, turns but does n
 A tilt that comes back without a fall (a stumble) returns nothing: the walk's odometry
 covers it. A turn the motion's own odometry reported inside the span (the seed's constant
 after a side dive, 5.7.2: robots/motion/engine.py DIVE_HEADING_CHANGE) is taken off the
-gyro's, so it is not counted twice. Pure: stepped with explicit time, no I/O.
+gyro's, so it is not counted twice. A robot the referee lifts off while it lies turns
+without the gyro seeing it: its span ends with a meaningless turn when it is set down
+upright, and the penalty return resets the localisation after it (Localisation.
+penalty_return). Pure: stepped with explicit time, no I/O.
 """
 from __future__ import annotations
 
