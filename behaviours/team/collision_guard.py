@@ -94,11 +94,13 @@ def known_robots_rel(board: Blackboard, params: TeamParams) -> list[Point]:
     tracks = []        # the tracks' (x, y), in out's order
     lying_seen = []
     for t in est.robots:
-        if t.age <= max_age and (ball is None or math.dist(t.rel, ball) > ghost):
+        to_ball = math.inf if ball is None else math.dist(t.rel, ball)
+        if t.age <= max_age and to_ball > ghost:
             tracks.append(t.rel)
-            if t.fallen and (t.side != _OPPONENT or ball is None or math.dist(t.rel, ball) > contest):
+            mate = t.side != _OPPONENT
+            if t.fallen and (mate or to_ball > contest):
                 out.append((t.rel[0], t.rel[1], p.guard_lying_reach))
-                if t.side != _OPPONENT:
+                if mate:
                     lying_seen.append(t.rel)
             else:
                 out.append(t.rel)

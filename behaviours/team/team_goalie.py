@@ -8,8 +8,8 @@ for lying 20 s were field players that fell in the goal area by the goalie: each
 into the standing goalie and fell back, three times each. So the team wraps the seed's
 goalie with the field players' lying-teammate guard (collision_guard.py), and only that
 part of it: in PLAYING and READY, the goalie's walk or stand is capped towards a
-teammate whose message says it is fallen (or a robot of its side the camera sees
-lying), and inside that teammate's stop distance
+teammate whose message says it is fallen or a robot the camera sees lying (an opponent
+only away from the ball: known_robots_rel), and inside that robot's stop distance
 (`guard_stop_distance` + `guard_lying_reach`, TeamParams) it steps back out; so does its
 squat (Anticipate, 5.6), which it otherwise holds for seconds beside the lying robot. Every
 other motion (a dive, a kick) and every decision of the seed's goalie is unchanged.

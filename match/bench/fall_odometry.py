@@ -63,8 +63,7 @@ def trial(direction: str, rng: np.random.Generator) -> dict:
     for _ in range(int(22.0 / DT)):
         sf = h.sensor_frame()
         body = r.estimator.step(sf, DT)
-        off = body.gyro_offset
-        m = fo.step(tuple(g - o for g, o in zip(sf.gyro, off)), body.roll, body.pitch, body.fallen, DT)
+        m = fo.step(sf.gyro, body.gyro_offset, body.roll, body.pitch, body.fallen, DT)
         if fo.lying is not None and first is None:
             first = fo.lying
         if m is not None:   # composed in the frame before the fall (each span's own start)

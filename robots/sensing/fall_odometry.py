@@ -1,7 +1,8 @@
 """Fall odometry: how far a fall and the get-up after it turned and moved the robot, from
 the gyro (issue 18, docs/sensing.md "Fall odometry").
 
-    FallOdometry(params).step(gyro, roll, pitch, fallen, dt, odometry_dtheta) -> FallMotion | None
+    FallOdometry(params).step(gyro, gyro_offset, roll, pitch, fallen, dt, odometry_dtheta)
+        -> FallMotion | None
 
 The walk's odometry says nothing while the robot falls, lies and gets up, and the
 localisation used to treat a fall as an unknown turn of zero mean. But the get-ups turn the
@@ -83,11 +84,12 @@ class FallOdometry:
         frame before the fall) and the side; None before it (or while upright)."""
         return self._lying
 
-    def step(self, gyro, roll: float, pitch: float, fallen: bool, dt: float,
+    def step(self, gyro, gyro_offset, roll: float, pitch: float, fallen: bool, dt: float,
              odometry_dtheta: float = 0.0) -> FallMotion | None:
-        """One tick: the calibrated gyro (rad/s, torso frame), the body state's roll, pitch
-        and fallen flag, and the turn (rad) the motion's odometry gave this tick. Returns
-        the fall's motion on the tick it ends, else None."""
+        """One tick: the gyro (rad/s, torso frame) and the calibration's offset (subtracted
+        only while a span is integrated: an upright tick costs one comparison), the body
+        state's roll, pitch and fallen flag, and the turn (rad) the motion's odometry gave
+        this tick. Returns the fall's motion on the tick it ends, else None."""
         p = self.params
         if self._rot is None:
             if max(abs(roll), abs(pitch)) < p.anchor_tilt and not fallen:
@@ -96,7 +98,7 @@ class FallOdometry:
             self._rot = rpy_to_matrix(self._anchor[0], self._anchor[1], 0.0)
             self._fell, self._lying, self._odometry_turn = False, None, 0.0
         self._odometry_turn += odometry_dtheta
-        r = self._rot = self._rot @ _skew_exp(np.asarray(gyro, float), dt)
+        r = self._rot = self._rot @ _skew_exp(np.subtract(gyro, gyro_offset, dtype=float), dt)
         up = r[2]                              # the level frame's z in the torso frame: row 2
         tilt = math.acos(max(-1.0, min(1.0, float(up[2]))))
         if fallen:

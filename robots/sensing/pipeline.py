@@ -137,10 +137,8 @@ class SensingPipeline:
         if timer is not None:
             timer.stop("body_state", t)
         self.body = body
-        off = body.gyro_offset
-        g = sensor.gyro
-        fall = self.fall_odometry.step((g[0] - off[0], g[1] - off[1], g[2] - off[2]),
-                                       body.roll, body.pitch, body.fallen, dt, odometry_delta[2])
+        fall = self.fall_odometry.step(sensor.gyro, body.gyro_offset, body.roll, body.pitch,
+                                       body.fallen, dt, odometry_delta[2])
         if fall is not None:     # up again after a fall: what it turned and moved
             self.localisation.on_fall(fall.dtheta, fall.shift)
         t = timer.start() if timer is not None else 0.0

@@ -29,7 +29,8 @@ def _run(fo, phases):
             roll, pitch, _ = matrix_to_rpy(rot)
             tilt = math.acos(max(-1.0, min(1.0, rot[2, 2])))
             fallen = tilt > math.radians(30.0) if fallen else tilt > math.radians(50.0)
-            m = fo.step(tuple(w_body), roll, pitch, fallen, DT, odometry[0] if odometry and i == 0 else 0.0)
+            m = fo.step(tuple(w_body), (0.0, 0.0, 0.0), roll, pitch, fallen, DT,
+                        odometry[0] if odometry and i == 0 else 0.0)
             if m is not None:
                 out.append(m)
     return out
