@@ -51,6 +51,10 @@ class StrikerParams:
     align_gain: float = 1.2               # (m/s) per m of ball offset while aligning
     max_kick_heading_team: float = math.pi  # rad; the goalie: below pi/2 (never towards the own goal)
     ball_age: float = 1.0                 # s: an older own ball is not used to align
+    # rad: the ball at most this far off the heading while approaching (skills/head.py: the
+    # bottom camera sees a ball near the feet up to a bearing of near_yaw_max 0.7 rad plus
+    # its half field of view 0.49 rad; beyond, the shoulder hides it)
+    ball_view: float = 0.9
 
 
 STRIKER = StrikerParams()
@@ -95,13 +99,15 @@ def striker(board: Blackboard, target_team: tuple[float, float], params: Striker
     ax, ay = ball_team[0] - ux * p.approach_distance, ball_team[1] - uy * p.approach_distance
     if along > -p.behind_margin:
         side = 1.0 if across >= 0.0 else -1.0          # go round on the robot's side
-        target = (ax - uy * side * p.circle_offset, ay + ux * side * p.circle_offset, kick_heading)
+        target = (ax - uy * side * p.circle_offset, ay + ux * side * p.circle_offset,
+                  _keeping_ball(kick_heading, pose, ball_team, p.ball_view))
         return StrikerAction(walk_to_point(board, target, use_avoidance=False, params=walk), "approach")
     to_approach = math.hypot(pose[0] - ax, pose[1] - ay)
     close_line = abs(across) < p.approach_distance
     if not close_line or (to_approach > p.align_distance and -along > p.approach_distance + p.align_distance) \
             or abs(heading_error) > p.align_heading:
-        return StrikerAction(walk_to_point(board, (ax, ay, kick_heading), params=walk), "approach")
+        return StrikerAction(walk_to_point(board, (ax, ay, _keeping_ball(kick_heading, pose, ball_team, p.ball_view)),
+                                           params=walk), "approach")
     bx, by = ball.rel
     foot = "left" if by >= 0.0 else "right"
     foot_y = p.kick_y if foot == "left" else -p.kick_y
@@ -115,3 +121,15 @@ def striker(board: Blackboard, target_team: tuple[float, float], params: Striker
     turn = clamp(heading_error * walk.turn_gain, walk.max_turn)
     return StrikerAction(MotionRequest(kind="walk", walk=(forward, left, turn), speed=0.6), "align")
 
+
+
+def _keeping_ball(heading: float, pose, ball_team, limit: float) -> float:
+    """`heading`, turned towards the ball just enough that the ball stays within `limit` of
+    it. Going round the ball facing the kick line, the ball passed beside the robot beyond
+    the bottom camera's reach: in `ttk_front` (a robot between the ball and the goal, facing
+    the ball) it was lost at the robot's feet 0.25 m away and the striker searched for 8 s,
+    three seeds of three (docs/team.md, "Going round the ball")."""
+    off = wrap_angle(math.atan2(ball_team[1] - pose[1], ball_team[0] - pose[0]) - heading)
+    if abs(off) <= limit:
+        return heading
+    return wrap_angle(heading + off - math.copysign(limit, off))

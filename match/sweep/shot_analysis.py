@@ -29,7 +29,8 @@ Definitions (world frame; a team attacks +x in the first half when it is team 0)
   the carpet's deceleration it would get there.
 - the striker's time: its debug samples (10 Hz) in PLAYING with role striker, by
   sub-state, and for `strike` by the skill's step (approach, align, kick, dribble) and
-  whether the shot target was a dodge (key dodge_* / dribble_*).
+  whether the shot target was a dodge (key dodge_* / dribble_*); of its approach, the share
+  with its centre within APPROACH_NEAR of the ball and its mean ground speed there.
 - ball thirds: of PLAYING time, the ball in the team's attacking third (|x| beyond
   length/6 on the side it attacks), middle, defending third.
 - a scrum: PLAYING time with at least one robot of each team within SCRUM_RADIUS of the
@@ -58,6 +59,7 @@ TOUCH_RADIUS = 0.50      # m robot centre to ball: the robot touched it (a falle
 MERGE_S = 0.5            # s: one robot's touches this close are one
 KICK_SPEED = 1.0         # m/s after the touch: a kick (the kick gives 1.85-2.0 m/s, a dribble < 0.6)
 SHOT_SPEED = 0.5         # m/s: a shot, not a nudge
+APPROACH_NEAR = 0.8      # m robot centre to ball: the striker's approach is near the ball
 SHOT_AIM_Y = 1.5         # m from the goal centre where the path crosses the goal line
 STOP_SPEED = 0.05        # m/s: the ball stopped
 SCRUM_RADIUS = 0.5       # m
@@ -225,6 +227,19 @@ def _contested_at_decision(m: _Match, kick: dict, team: int) -> bool:
     return _nearest(m, last[0], frames[i].ball, 1 - team) < CONTESTED
 
 
+def _near_ball_walk(m: _Match, frame_t: list[float], key, t: float) -> float | None:
+    """The ground distance (m) robot `key` covered in the 0.1 s from `t`, if it was within
+    APPROACH_NEAR of the ball at `t` (world truth), else None."""
+    i = bisect.bisect_left(frame_t, t)
+    j = bisect.bisect_left(frame_t, t + 0.1)
+    if j >= len(frame_t) or j <= i:
+        return None
+    a, b = m.frames[i], m.frames[j]
+    if key not in a.robots or key not in b.robots or math.dist(a.robots[key], a.ball) >= APPROACH_NEAR:
+        return None
+    return math.dist(a.robots[key], b.robots[key]) * 0.1 / (b.t - a.t)
+
+
 def _shares(samples: dict[str, float]) -> dict[str, float]:
     total = sum(samples.values())
     return {k: round(v / total, 3) for k, v in sorted(samples.items(), key=lambda kv: -kv[1])} if total else {}
@@ -279,6 +294,8 @@ def analyse(path: Path) -> dict:
         decisions = motions = 0
         striker_time: dict[str, float] = {}
         dodge = strike_total = 0.0
+        near_s = near_m = 0.0          # the approach within APPROACH_NEAR of the ball: time, path
+        frame_t = [f.t for f in m.frames]
         for (tm, _n), rows in m.debug.items():
             if tm != team:
                 continue
@@ -299,9 +316,18 @@ def analyse(path: Path) -> dict:
                     strike_total += 0.1
                     if shot_key.startswith(("dodge_", "dribble_")):
                         dodge += 0.1
+                    if skill == "approach" and not fallen:
+                        walked = _near_ball_walk(m, frame_t, (tm, _n), t)
+                        if walked is not None:
+                            near_s += 0.1
+                            near_m += walked
         teams[team] = dict(
             team=team,
             goals=sum(1 for _, g, _ in m.goals if g == team),
+            # sim times (s) of the team's first kick and first goal, None: none (a scenario's
+            # time to kick, docs/team.md "Going round the ball")
+            first_kick_t=next((round(t["t"], 2) for t in own if t["speed"] >= KICK_SPEED), None),
+            first_goal_t=next((round(gt, 2) for gt, g, _ in m.goals if g == team), None),
             own_goals_conceded=sum(1 for _, g, o in m.goals if g != team and o),
             touches=len(own), kicks_world=sum(1 for t in own if t["speed"] >= KICK_SPEED),
             kicks_blocked_at_ball=kicks_blocked, kicks_contested=contested,
@@ -310,7 +336,11 @@ def analyse(path: Path) -> dict:
             shots_reaching=sum(1 for s in shots if s["reaches"]),
             shot_outcomes=dict(sorted(outcomes.items())), shot_list=shots,
             striker_time_s=round(sum(striker_time.values()), 1), striker_time_share=_shares(striker_time),
-            strike_dodge_share=round(dodge / strike_total, 3) if strike_total else 0.0)
+            strike_dodge_share=round(dodge / strike_total, 3) if strike_total else 0.0,
+            # of the striker's approach: the share within APPROACH_NEAR of the ball, and its
+            # mean ground speed there (m/s)
+            approach_near_share=round(near_s / (striker_time.get("strike:approach", 0.0) or 1.0), 3),
+            approach_near_speed=round(near_m / near_s, 3) if near_s else None)
     # ball thirds and scrums over PLAYING time
     third = dims.length / 6.0
     thirds = {0: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}, 1: {"attacking": 0.0, "middle": 0.0, "defending": 0.0}}
@@ -357,7 +387,7 @@ def totals(matches: list[dict]) -> dict:
                      kick_motions=0, shots=0, shots_on_target=0, shots_reaching=0, shot_outcomes={},
                      playing_s=0.0, scrum_s=0.0)
     striker: dict[str, float] = {}
-    attacking = 0.0
+    attacking = near_s = near_m = 0.0
     for mt in matches:
         out["playing_s"] += mt["playing_s"]
         out["scrum_s"] += mt["scrum_s"]
@@ -371,7 +401,13 @@ def totals(matches: list[dict]) -> dict:
             for k, v in t["striker_time_share"].items():
                 striker[k] = striker.get(k, 0.0) + v * t["striker_time_s"]
             attacking += t["ball_zone_share"]["attacking"] * mt["playing_s"]
+            approach = t["striker_time_share"].get("strike:approach", 0.0) * t["striker_time_s"]
+            near_s += t.get("approach_near_share", 0.0) * approach
+            near_m += (t.get("approach_near_speed") or 0.0) * t.get("approach_near_share", 0.0) * approach
     out["striker_time_share"] = _shares(striker)
+    approach = striker.get("strike:approach", 0.0)
+    out["approach_near_share"] = round(near_s / approach, 3) if approach else 0.0
+    out["approach_near_speed"] = round(near_m / near_s, 3) if near_s else None
     out["scrum_share"] = round(out["scrum_s"] / out["playing_s"], 3) if out["playing_s"] else 0.0
     out["ball_in_attacking_third_share"] = (round(attacking / (2 * out["playing_s"]), 3)
                                             if out["playing_s"] else 0.0)

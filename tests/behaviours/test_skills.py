@@ -79,6 +79,25 @@ def test_striker_approaches_from_behind_then_kicks_with_the_foot_on_the_balls_si
     assert align.sub_state == "align" and align.motion.kind == "walk" and align.motion.walk[0] > 0.0
 
 
+def test_striker_going_round_the_ball_keeps_it_in_the_bottom_cameras_view():
+    """A robot beside or in front of the ball turns its walk's heading towards the ball just
+    enough that the ball stays within `ball_view` of it: facing the kick line, the ball
+    passed beside the robot where the shoulder hides it, and it was lost at the feet."""
+    target, ball = (4.5, 0.0), (0.0, 0.0)
+    for pose in ((0.1, 0.3, -math.pi / 2), (0.3, 0.25, math.pi), (-0.05, 0.5, 0.0), (0.0, -0.35, 0.0)):
+        action = striker(board(pose=pose, ball=ball), target)
+        assert action.sub_state == "approach" and action.motion.kind == "walk"
+        turn = action.motion.walk[2]
+        # the heading the walk turns towards (it turns at a bounded rate, so test its sign)
+        bearing = math.atan2(ball[1] - pose[1], ball[0] - pose[0])
+        off = math.remainder(bearing - pose[2], math.tau)
+        if abs(off) > STRIKER.ball_view:
+            assert turn * off > 0.0, (pose, turn, off)      # turns towards the ball
+    # behind the ball on the kick line the heading is the kick's, untouched
+    behind = striker(board(pose=(-0.6, 0.0, 0.0), ball=ball), target)
+    assert behind.sub_state == "approach" and abs(behind.motion.walk[2]) < 1e-6
+
+
 def test_striker_honours_the_kick_heading_limit():
     import dataclasses
     target = (-4.5, 0.0)                                     # straight at the own goal

@@ -54,3 +54,18 @@ def test_a_ball_that_stops_before_the_line_is_short_and_a_placement_no_touch():
     touches = sa._touches(m)
     assert len(touches) == 1
     assert sa._shot_outcome(m, touches[0], None, None, 0, 1, DIMS) == "short"
+
+
+def test_the_approach_near_the_ball_counts_the_robots_ground_speed_there():
+    m = sa._Match()
+    # robot 0/2 walks at 0.15 m/s towards a still ball, from 1.2 m to 0.3 m
+    t, x = 0.0, -1.2
+    while x < -0.3:
+        m.frames.append(sa._Frame(t, (0.0, 0.0), (0.0, 0.0), {(0, 2): (x, 0.0)}))
+        t, x = t + DT, x + 0.15 * DT
+    times = [f.t for f in m.frames]
+    far = sa._near_ball_walk(m, times, (0, 2), 0.5)                  # 1.1 m from the ball
+    near = sa._near_ball_walk(m, times, (0, 2), 5.0)                 # 0.45 m from it
+    assert far is None
+    assert abs(near - 0.015) < 1e-6                                  # 0.15 m/s over 0.1 s
+    assert sa._near_ball_walk(m, times, (0, 3), 5.0) is None         # no such robot
