@@ -122,13 +122,13 @@ def striker(board: Blackboard, target_team: tuple[float, float], params: Striker
     return StrikerAction(MotionRequest(kind="walk", walk=(forward, left, turn), speed=0.6), "align")
 
 
-
 def _keeping_ball(heading: float, pose, ball_team, limit: float) -> float:
     """`heading`, turned towards the ball just enough that the ball stays within `limit` of
     it. Going round the ball facing the kick line, the ball passed beside the robot beyond
-    the bottom camera's reach: in `ttk_front` (a robot between the ball and the goal, facing
-    the ball) it was lost at the robot's feet 0.25 m away and the striker searched for 8 s,
-    three seeds of three (docs/team.md, "Going round the ball")."""
+    the bottom camera's reach: in scenarios/team/striker_scores_from_in_front_of_the_ball.toml
+    (a robot between the ball and the goal, facing the ball) it was lost at the robot's feet
+    0.25 m away and the striker searched for 8 s, three seeds of three (docs/team.md, "Going
+    round the ball")."""
     off = wrap_angle(math.atan2(ball_team[1] - pose[1], ball_team[0] - pose[0]) - heading)
     if abs(off) <= limit:
         return heading

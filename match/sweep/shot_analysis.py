@@ -252,6 +252,7 @@ def analyse(path: Path) -> dict:
     touches = [t for t in _touches(m) if _in(playing, t["t"])]
     post_y = dims.goal_inner_width / 2.0
     teams: dict[int, dict] = {}
+    frame_t = [f.t for f in m.frames]
     for team in (0, 1):
         own = [t for t in touches if t["who"] is not None and t["who"][0] == team]
         shots = []
@@ -295,8 +296,7 @@ def analyse(path: Path) -> dict:
         striker_time: dict[str, float] = {}
         dodge = strike_total = 0.0
         near_s = near_m = 0.0          # the approach within APPROACH_NEAR of the ball: time, path
-        frame_t = [f.t for f in m.frames]
-        for (tm, _n), rows in m.debug.items():
+        for (tm, num), rows in m.debug.items():
             if tm != team:
                 continue
             prev_skill = prev_motion = ""
@@ -317,7 +317,7 @@ def analyse(path: Path) -> dict:
                     if shot_key.startswith(("dodge_", "dribble_")):
                         dodge += 0.1
                     if skill == "approach" and not fallen:
-                        walked = _near_ball_walk(m, frame_t, (tm, _n), t)
+                        walked = _near_ball_walk(m, frame_t, (tm, num), t)
                         if walked is not None:
                             near_s += 0.1
                             near_m += walked
