@@ -9,7 +9,8 @@ Definitions (world frame; a team attacks +x in the first half when it is team 0)
 - a touch: the ball's velocity changes between two world states (30 Hz) by more than
   TOUCH_DV beyond the carpet's rolling deceleration, with a robot's centre within
   TOUCH_RADIUS; the nearest robot touched it. Touches by one robot within MERGE_S are one.
-  A change with no robot near is a frame touch (post, net); a referee's ball placement
+  A change with no robot near is a frame touch (post, net) within FRAME_REACH of a goal
+  line, and none elsewhere (the ball landing after a kick); a referee's ball placement
   is none.
 - a kick (world): a touch that leaves the ball at KICK_SPEED or more; blocked at the ball
   when the next touch is an opponent's within BLOCK_AT_BALL of where it was kicked.
@@ -63,6 +64,7 @@ APPROACH_NEAR = 0.8      # m robot centre to ball: the striker's approach is nea
 SHOT_AIM_Y = 1.5         # m from the goal centre where the path crosses the goal line
 STOP_SPEED = 0.05        # m/s: the ball stopped
 SCRUM_RADIUS = 0.5       # m
+FRAME_REACH = 0.5        # m inside a goal line: a touch with no robot near can be the goal frame
 BLOCK_AT_BALL = 0.5      # m from the kick: the next touch an opponent's there is a kick blocked at the ball
 GOALIE = 1
 CONTESTED = 0.5          # m ball to the nearest opponent's centre at the kick decision
@@ -137,8 +139,12 @@ def _in(intervals, t: float) -> bool:
     return any(a <= t < b for a, b in intervals)
 
 
-def _touches(m: _Match) -> list[dict]:
-    """Every touch (see the module docstring), merged per robot within MERGE_S."""
+def _touches(m: _Match, dims=None) -> list[dict]:
+    """Every touch (see the module docstring), merged per robot within MERGE_S. With `dims`
+    (the field), a velocity change with no robot near is a touch only within FRAME_REACH of
+    a goal line: elsewhere nothing but a robot can touch the ball, and the change is the
+    ball landing after a kick lifted it (in the check matches on cc44be8 two blocked shots
+    read as `frame` for it: a landing 0.2 s after the kick, the defender's block 0.6 s later)."""
     out: list[dict] = []
     placements = m.placements
     for prev, cur in zip(m.frames, m.frames[1:]):
@@ -156,6 +162,8 @@ def _touches(m: _Match) -> list[dict]:
             continue
         near = sorted((math.dist(xy, cur.ball), key) for key, xy in cur.robots.items())
         who = near[0][1] if near and near[0][0] <= TOUCH_RADIUS else None
+        if who is None and dims is not None and abs(cur.ball[0]) < dims.half_length - FRAME_REACH:
+            continue                      # the ball landing in the open, not a post or net
         speed = math.hypot(*cur.vel)
         last = out[-1] if out else None
         if last is not None and last["who"] == who and cur.t - last["t_end"] <= MERGE_S:
@@ -249,7 +257,7 @@ def analyse(path: Path) -> dict:
     m, info = _load(path)
     dims = rule_preset(info.preset if info is not None else "current").field
     playing = m.playing
-    touches = [t for t in _touches(m) if _in(playing, t["t"])]
+    touches = [t for t in _touches(m, dims) if _in(playing, t["t"])]
     post_y = dims.goal_inner_width / 2.0
     teams: dict[int, dict] = {}
     frame_t = [f.t for f in m.frames]

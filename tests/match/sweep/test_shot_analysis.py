@@ -69,3 +69,18 @@ def test_the_approach_near_the_ball_counts_the_robots_ground_speed_there():
     assert far is None
     assert abs(near - 0.015) < 1e-6                                  # 0.15 m/s over 0.1 s
     assert sa._near_ball_walk(m, times, (0, 3), 5.0) is None         # no such robot
+
+
+def test_a_ball_landing_in_the_open_is_no_touch_and_the_block_after_it_ends_the_shot():
+    m = sa._Match()
+    robots = {(0, 5): (-1.0, 0.0), (1, 4): (1.75, 0.0)}
+    _roll(m, 0.0, (-0.8, 0.0), (0.0, 0.0), robots, 0.5)
+    _roll(m, 0.5, (-0.8, 0.0), (2.0, 0.0), robots, 0.7)             # kicked towards +x
+    (x, y), _v = _roll(m, 0.7, (-0.4, 0.0), (1.5, 0.0), robots, 2.3)   # lands 0.2 s on: 0.4 m/s lost
+    _roll(m, 2.3, (x, y), (-0.3, 0.0), robots, 3.0)                 # stopped at the defender's feet
+    plain = sa._touches(m)
+    assert [t["who"] for t in plain] == [(0, 5), None, (1, 4)]
+    touches = sa._touches(m, DIMS)
+    assert [t["who"] for t in touches] == [(0, 5), (1, 4)]
+    nxt = touches[1]
+    assert sa._shot_outcome(m, touches[0], nxt, None, 0, 1, DIMS) == "blocked"
