@@ -129,7 +129,6 @@ def _keeping_ball(heading: float, pose, ball_team, limit: float) -> float:
     (a robot between the ball and the goal, facing the ball) it was lost at the robot's feet
     0.25 m away and the striker searched for 8 s, three seeds of three (docs/team.md, "Going
     round the ball")."""
-    off = wrap_angle(math.atan2(ball_team[1] - pose[1], ball_team[0] - pose[0]) - heading)
-    if abs(off) <= limit:
-        return heading
-    return wrap_angle(heading + off - math.copysign(limit, off))
+    bearing = math.atan2(ball_team[1] - pose[1], ball_team[0] - pose[0])
+    off = wrap_angle(bearing - heading)
+    return heading if abs(off) <= limit else wrap_angle(bearing - math.copysign(limit, off))
