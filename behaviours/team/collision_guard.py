@@ -55,6 +55,9 @@ from robots.representations import Blackboard
 
 Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a lying robot
 _TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
+_LEFT_SPEED = 0.15     # m/s: ... its sideways limit
+_BACK_FRACTION = 0.6   # backwards: this share of the forward limit (walk_engine._clip_request)
+_DIAMOND_MARGIN = 0.9  # the step out fills this share of the command diamond
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
 _LYING_SAME = 1.2      # m: a fallen teammate's report this near a track seen lying is that track
 _OPPONENT = "opponent"
@@ -141,7 +144,7 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
         back = _lying_backoff(robots_rel, p, 0.0, 0.0)
         if back is None:
             return motion
-        return MotionRequest(kind="walk", walk=(back[0], back[1], 0.0), speed=motion.speed)
+        return MotionRequest(kind="walk", walk=(back[0], back[1], 0.0), speed=1.0)
     if motion.kind != "walk" or motion.walk is None:
         return motion
     forward, left, turn = motion.walk
@@ -179,7 +182,8 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
                 held = True
     back = _lying_backoff(robots_rel, p, forward, left) if lying else None
     if back is not None:
-        forward, left = back
+        if back != (forward, left):        # stepping out: the walk's whole speed, no turn
+            return MotionRequest(kind="walk", walk=(back[0], back[1], 0.0), speed=1.0)
     elif not held and (forward, left) == (want_f, want_l):
         return motion
     return MotionRequest(kind="walk", walk=(forward, left, turn), speed=motion.speed)
@@ -187,9 +191,18 @@ def guard_walk(motion: MotionRequest, robots_rel: Sequence[Point], params: TeamP
 
 def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, left: float
                    ) -> tuple[float, float] | None:
-    """(forward, left) with a step back out of every fallen teammate's stop distance it is
-    inside (`guard_lying_backoff` away from it), or None when it is inside none."""
-    out = None
+    """(forward, left) out of every fallen teammate's stop distance it is inside, or None
+    when it is inside none. A walk already leaving each of them at the escape speed is kept;
+    otherwise the step goes straight away from them (the sum of the directions away), at
+    `guard_lying_backoff` or the most the walk's command diamond allows that way
+    (`escape_speed`), and the caller drops the turn and walks at full urgency. Why: the step
+    back was added to the wanted walk and scaled by its urgency and turn, so a robot walking
+    round a fallen teammate left it at 0.05-0.08 m/s; with the lying robot's own belief
+    0.15-0.35 m off, it stood 0.15-0.3 m from it for 8 s and knocked three get-ups in a row
+    (docs/motion.md, "Stepping out of a get-up's way")."""
+    ax = ay = 0.0
+    leaving = True
+    inside = False
     for robot in robots_rel:
         if len(robot) < 3 or robot[2] <= 0.0:
             continue
@@ -197,10 +210,29 @@ def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, l
         d = math.hypot(ox, oy)
         if d >= p.guard_stop_distance + robot[2] or d < 1e-6:
             continue
-        closing = forward * ox / d + left * oy / d
-        if closing > -p.guard_lying_backoff:      # not already leaving it that fast
-            step = p.guard_lying_backoff + closing
-            forward -= step * ox / d
-            left -= step * oy / d
-        out = (forward, left)
-    return out
+        inside = True
+        ux, uy = ox / d, oy / d
+        ax -= ux
+        ay -= uy
+        if forward * ux + left * uy > -escape_speed(-ux, -uy, p) + 1e-9:
+            leaving = False
+    if not inside:
+        return None
+    if leaving:
+        return forward, left
+    norm = math.hypot(ax, ay)
+    if norm < 1e-6:                      # between two: away from the nearest
+        nearest = min((r for r in robots_rel if len(r) > 2 and r[2] > 0.0), key=lambda r: math.hypot(r[0], r[1]))
+        ax, ay, norm = -nearest[0], -nearest[1], math.hypot(nearest[0], nearest[1])
+    ux, uy = ax / norm, ay / norm
+    v = escape_speed(ux, uy, p)
+    return v * ux, v * uy
+
+
+def escape_speed(ux: float, uy: float, p: TeamParams) -> float:
+    """The speed (m/s) of the step out of a fallen teammate's way along the robot-frame unit
+    direction (ux, uy): `guard_lying_backoff`, or less where the walk's command diamond
+    (|f|/F + |l|/L <= 1, backwards F at 0.6 of forwards: robots/motion/walk_engine.py
+    _clip_request) allows less, with a 10 % margin so that the engine does not scale it."""
+    f_limit = _TOP_SPEED if ux >= 0.0 else _BACK_FRACTION * _TOP_SPEED
+    return min(p.guard_lying_backoff, _DIAMOND_MARGIN / (abs(ux) / f_limit + abs(uy) / _LEFT_SPEED))

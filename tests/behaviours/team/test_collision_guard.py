@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from behaviours.team.collision_guard import guard_walk, known_robots_rel, lying_known
+from behaviours.team.collision_guard import escape_speed, guard_walk, known_robots_rel, lying_known
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.params import TeamParams
 from field.presets import preset
@@ -158,13 +158,34 @@ def test_inside_a_fallen_teammates_stop_distance_a_robot_steps_back_out():
     lying = [(0.45, 0.0, P.guard_lying_reach)]          # inside 0.42 + 0.25 m
     stand = MotionRequest(kind="stand")
     out = guard_walk(stand, lying, P)
-    assert out.kind == "walk" and closing(out, lying[0][:2]) == pytest.approx(-P.guard_lying_backoff)
-    assert closing(guard_walk(walk(0.0, 0.2), lying, P), lying[0][:2]) == pytest.approx(-P.guard_lying_backoff)
+    back = escape_speed(-1.0, 0.0, P)                    # straight back, inside the diamond
+    assert out.kind == "walk" and closing(out, lying[0][:2]) == pytest.approx(-back)
+    assert closing(guard_walk(walk(0.0, 0.2), lying, P), lying[0][:2]) == pytest.approx(-back)
     leaving = walk(-0.3)                                 # already leaving faster: left alone
     assert guard_walk(leaving, lying, P).walk == leaving.walk
     # a standing robot there, or a fallen one beyond its stop distance: no step back
     assert guard_walk(stand, [(0.45, 0.0)], P) is stand
     assert guard_walk(stand, [(0.70, 0.0, P.guard_lying_reach)], P) is stand
+
+
+def test_the_step_out_of_a_fallen_teammates_way_is_the_walks_whole_speed_with_no_turn():
+    # walking round a teammate lying 0.2 m to the left, turning, at half urgency (a robot
+    # keeping away from a set play's ball): the step out is not scaled by that walk
+    lying = [(0.05, 0.2, P.guard_lying_reach)]
+    out = guard_walk(MotionRequest(kind="walk", walk=(0.2, 0.05, 0.8), speed=0.5), lying, P)
+    d = math.hypot(0.05, 0.2)
+    ux, uy = -0.05 / d, -0.2 / d                         # straight away from it
+    assert out.walk[2] == 0.0 and out.speed == 1.0
+    assert out.walk[0] == pytest.approx(escape_speed(ux, uy, P) * ux)
+    assert out.walk[1] == pytest.approx(escape_speed(ux, uy, P) * uy)
+    # the walk engine runs it unscaled: inside its command diamond, backwards at 0.6 of forwards
+    f, l = out.walk[:2]
+    assert abs(f) / (0.6 * 0.35) + abs(l) / 0.15 < 1.0
+    # between two lying teammates it leaves along the sum of the ways out; forwards it goes
+    # at guard_lying_backoff
+    two = [(-0.2, 0.3, P.guard_lying_reach), (-0.2, -0.3, P.guard_lying_reach)]
+    out = guard_walk(walk(0.0), two, P)
+    assert out.walk[0] == pytest.approx(P.guard_lying_backoff) and out.walk[1] == pytest.approx(0.0, abs=1e-9)
 
 
 def test_field_player_does_not_walk_into_a_teammate_on_its_way():

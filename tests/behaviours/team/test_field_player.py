@@ -6,6 +6,7 @@ import msgspec
 import pytest
 
 from behaviours.team.claim_codec import decode_claim
+from behaviours.team.collision_guard import escape_speed
 from behaviours.team.field_player import FieldPlayer
 from behaviours.team.params import TeamParams
 from behaviours.team.shared_skills import SharedSkills
@@ -329,4 +330,5 @@ def test_standing_beside_a_fallen_teammate_it_steps_out_of_its_way():
     c, s = math.cos(me[2]), math.sin(me[2])
     away = (c * (me[0] - goalie[0]) + s * (me[1] - goalie[1]), -s * (me[0] - goalie[0]) + c * (me[1] - goalie[1]))
     f, l, _ = out.motion.walk
-    assert (f * away[0] + l * away[1]) / math.hypot(*away) == pytest.approx(P.guard_lying_backoff, abs=1e-6)
+    n = math.hypot(*away)
+    assert (f * away[0] + l * away[1]) / n == pytest.approx(escape_speed(away[0] / n, away[1] / n, P), abs=1e-6)

@@ -6,6 +6,7 @@ import msgspec
 from behaviours.goalie import Goalie
 from behaviours.goalie.goalie import SQUAT
 from behaviours.registry import BehaviourContext, build
+from behaviours.team.collision_guard import escape_speed
 from behaviours.team.params import TeamParams
 from behaviours.team.team_goalie import TeamGoalie
 from gamecontroller.wire import GameState
@@ -48,7 +49,7 @@ def test_beside_a_fallen_teammate_the_goalie_steps_back_out():
     rel = (0.0, 0.3)
     out = TeamGoalie().decide(_board(mate, fallen=True))
     assert out.motion.kind == "walk"
-    assert _closing(out.motion, rel) <= -P.guard_lying_backoff + 1e-9
+    assert _closing(out.motion, rel) <= -escape_speed(0.0, -1.0, P) + 1e-9
     assert "lying_guard" in out.decision.values
 
 
@@ -59,7 +60,7 @@ def test_beside_a_teammate_the_camera_sees_lying_the_goalie_steps_back_out_whate
     b.estimate = msgspec.structs.replace(
         b.estimate, robots=(RobotObstacle(rel=(0.0, 0.3), side="team", age=0.05, fallen=True),))
     out = TeamGoalie().decide(b)
-    assert out.motion.kind == "walk" and _closing(out.motion, (0.0, 0.3)) <= -P.guard_lying_backoff + 1e-9
+    assert out.motion.kind == "walk" and _closing(out.motion, (0.0, 0.3)) <= -escape_speed(0.0, -1.0, P) + 1e-9
 
 
 def test_beside_a_standing_teammate_the_goalie_is_the_seeds():
@@ -92,5 +93,5 @@ def test_squatting_beside_a_fallen_teammate_the_goalie_steps_back_out_and_squats
     g = _AnticipatingTeamGoalie()
     near = g.decide(_board((GOALIE_POSE[0], GOALIE_POSE[1] + 0.3), fallen=True))
     far = g.decide(_board((GOALIE_POSE[0] + 1.5, GOALIE_POSE[1]), fallen=True))
-    assert near.motion.kind == "walk" and _closing(near.motion, (0.0, 0.3)) <= -P.guard_lying_backoff + 1e-9
+    assert near.motion.kind == "walk" and _closing(near.motion, (0.0, 0.3)) <= -escape_speed(0.0, -1.0, P) + 1e-9
     assert far.motion == SQUAT
