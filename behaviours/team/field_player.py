@@ -221,6 +221,29 @@ class FieldPlayer:
             return 0.0        # off, nothing in the way, no time, or teammates (they go by jersey)
         return p.getup_yield_wait if self._rng.random() < p.getup_yield_share else 0.0
 
+    def _fallen_act(self, board: Blackboard) -> tuple[str, MotionRequest, str]:
+        """Lying, in READY or PLAYING: (sub-state, motion, intention). A get-up running goes
+        on; before an attempt the robot may wait (the yield coin; a lower jersey lying near
+        gets up first: lower_mate_lying_near)."""
+        p = self.params
+        if board.active_motion.startswith("getup"):
+            # a get-up already running is not stopped (the wait goes before it); if it
+            # falls back, the wait before the next attempt counts anew: two robots whose
+            # attempts fell back together would otherwise start again together
+            self._lying_since = None
+            return "fallen", STAND, "none"
+        now = board.sim_time
+        if self._fell_at is None:
+            self._fell_at = now
+            self._opponent_at_fall = self._opponent_by(board)   # once a fall: _yield_wait checks the share
+        if self._lying_since is None:
+            self._lying_since = now
+            self._yield = self._yield_wait(board, now - self._fell_at, retry=now > self._fell_at)
+        lying = now - self._lying_since
+        if lying < self._yield or (lying < p.getup_wait_max and lower_mate_lying_near(board, p)):
+            return "fallen_wait", WAIT_LYING, "none"
+        return "fallen", STAND, "none"
+
     def _act(self, board, state, role, pose, ball, target, mates, alloc, ttb, opponents, open_play):
         game, p, dims = board.game, self.params, self.dims
         if not board.estimate.fallen:
@@ -229,6 +252,10 @@ class FieldPlayer:
                 self._fell_at = None           # (a back get-up sits up long before it stands)
         if game.penalized:
             return "penalized", STAND, "none"
+        if board.estimate.fallen and state in (GameState.READY, GameState.PLAYING):
+            # READY too: after a goal two teammates lying together got up at once, again and
+            # again, for 20 s (docs/motion.md, "Stepping out of a get-up's way")
+            return self._fallen_act(board)
         if state == GameState.READY:
             slot = self._ready_slot(mates)
             if game.set_play == SetPlay.PENALTY_KICK:
@@ -238,25 +265,6 @@ class FieldPlayer:
             return "ready_position", self.skills.walk_to_point(board, goal, 1.0, True, True), "walk"
         if state != GameState.PLAYING:
             return "stand", STAND, "none"
-        if board.estimate.fallen:
-            if board.active_motion.startswith("getup"):
-                # a get-up already running is not stopped (the wait goes before it); if it
-                # falls back, the wait before the next attempt counts anew: two robots whose
-                # attempts fell back together would otherwise start again together
-                self._lying_since = None
-                return "fallen", STAND, "none"
-            now = board.sim_time
-            if self._fell_at is None:
-                self._fell_at = now
-                self._opponent_at_fall = self._opponent_by(board)   # once a fall: _yield_wait checks the share
-            if self._lying_since is None:
-                self._lying_since = now
-                self._yield = self._yield_wait(board, now - self._fell_at, retry=now > self._fell_at)
-            lying = now - self._lying_since
-            if lying < self._yield or (lying < self.params.getup_wait_max
-                                       and lower_mate_lying_near(board, self.params)):
-                return "fallen_wait", WAIT_LYING, "none"
-            return "fallen", STAND, "none"
         set_play = game.set_play
         theirs = set_play != SetPlay.NONE and not game.our_kick_off
         # their kick-off, the ball not free yet (the secondary time runs): out of the circle

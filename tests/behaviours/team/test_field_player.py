@@ -217,6 +217,26 @@ def test_lying_beside_a_lower_numbered_fallen_teammate_it_waits_for_its_getup():
     assert waiting.decide(over).decision.sub_state == "fallen"
 
 
+def test_in_ready_too_a_robot_lying_beside_a_lower_numbered_fallen_teammate_waits():
+    # after a goal (READY) two teammates lying together got up at once and knocked each
+    # other's get-ups until the referee removed one; the wait was PLAYING's only
+    def lying(number, mate_fallen):
+        b = board(number, (-1.0, 0.0, 0.0), (0.0, 0.0), state=GameState.READY)
+        b.estimate = msgspec.structs.replace(b.estimate, fallen=True)
+        b.teammates = {3: Teammate(TeamMessage(player_number=3, team_number=7, pose_team=(-1.5, 0.2, 0.0),
+                                               fallen=mate_fallen, sim_time=9.0), 9.0)}
+        return b
+
+    out = FieldPlayer(4, rules=RULES).decide(lying(4, True))
+    assert out.decision.sub_state == "fallen_wait" and out.motion.kind == "limp"
+    # with the teammate standing it lies for the motion's get-up, not walking to its READY pose
+    out = FieldPlayer(4, rules=RULES).decide(lying(4, False))
+    assert out.decision.sub_state == "fallen" and out.motion.kind == "stand"
+    # standing in READY it walks to its pose as before
+    up = board(4, (-1.0, 0.0, 0.0), (0.0, 0.0), state=GameState.READY)
+    assert FieldPlayer(4, rules=RULES).decide(up).decision.sub_state == "ready_position"
+
+
 def test_lying_by_an_opponent_it_tosses_a_seeded_coin_to_wait_before_its_getup():
     P = TeamParams(getup_yield_share=0.5)      # off by default (TeamParams)
 
