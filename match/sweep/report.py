@@ -64,6 +64,13 @@ def cell_stats(rows: list[dict]) -> list[dict]:
                           ("goal_diff", "goal_diff")):
             mean, low, high = bootstrap_mean([r[key] for r in ok])
             entry[name] = {"mean": mean, "low": low, "high": high}
+        # both teams' goals: what a loss shared by both teams changes (the goal
+        # difference of two teams under the same loss is 0 by symmetry)
+        totals = [r["score_home"] + r["score_away"] for r in ok]
+        mean, low, high = bootstrap_mean(totals)
+        entry["goals_total"] = {"mean": mean, "low": low, "high": high,
+                                "p_vs_reference": _p_vs(c, cells, totals,
+                                                        [r["score_home"] + r["score_away"] for r in reference])}
         diffs = [r["goal_diff"] for r in ok]
         entry["p_goal_diff_zero"] = sign_flip_test(diffs)
         entry["p_vs_reference"] = (math.nan if c == cells[0] else
@@ -71,12 +78,13 @@ def cell_stats(rows: list[dict]) -> list[dict]:
         behaviour = {}
         for metric in BEHAVIOUR_METRICS:
             for side in SIDES:
-                vals = [r.get(f"{metric}_{side}") for r in ok]
-                vals = [v for v in vals if v is not None]
+                vals = _present(r.get(f"{metric}_{side}") for r in ok)
                 if vals:
                     mean, low, high = bootstrap_mean(vals)
+                    ref = _present(r.get(f"{metric}_{side}") for r in reference)
                     behaviour[f"{metric}_{side}"] = {"mean": mean, "low": low, "high": high,
-                                                     "n": len(vals)}
+                                                     "n": len(vals),
+                                                     "p_vs_reference": _p_vs(c, cells, vals, ref)}
         for shares in ("goalie_states",):
             for side in SIDES:
                 maps = [json.loads(r[f"{shares}_{side}"]) for r in ok if r.get(f"{shares}_{side}")]
@@ -92,6 +100,18 @@ def cell_stats(rows: list[dict]) -> list[dict]:
     return out
 
 
+def _present(values) -> list:
+    return [v for v in values if v is not None]
+
+
+def _p_vs(cell: int, cells: list[int], values: list, reference: list) -> float:
+    """The permutation test of equal means against the reference cell (c0); nan for c0
+    itself or without data."""
+    if cell == cells[0] or not values or not reference:
+        return math.nan
+    return permutation_test(values, reference)
+
+
 def _fmt_share(s: dict) -> str:
     if math.isnan(s["share"]):
         return "-"
@@ -102,6 +122,10 @@ def _fmt_mean(s: dict, digits: int = 2) -> str:
     if s["mean"] is None or math.isnan(s["mean"]):
         return "-"
     return f"{s['mean']:.{digits}f} [{s['low']:.{digits}f}, {s['high']:.{digits}f}]"
+
+
+def _star(p: float) -> str:
+    return " *" if p < ALPHA else ""
 
 
 def _fmt_p(p: float) -> str:
@@ -161,22 +185,31 @@ def plot_goals(cells: list[dict], path: Path) -> None:
 
 
 def plot_goal_diff_vs_loss(cells: list[dict], loss: str, model: str | None, path: Path) -> None:
+    """Two panels against the loss axis, one line per value of the other axes: the goal
+    difference (what a loss on one team costs it) and both teams' goals per match (what a
+    loss both teams share changes)."""
     groups: dict[str, list[dict]] = defaultdict(list)
     for c in cells:
         rest = {k: v for k, v in c["values"].items() if k != loss}
         groups[", ".join(f"{k}={v}" for k, v in rest.items()) or "all"].append(c)
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
-    for name, members in groups.items():
+    fig, (ax, ax_total) = plt.subplots(1, 2, figsize=(11.0, 4.0))
+    span = max(c["values"][loss] for c in cells) - min(c["values"][loss] for c in cells) or 1.0
+    for i, (name, members) in enumerate(groups.items()):
         members = sorted(members, key=lambda c: c["values"][loss])
-        xs = [c["values"][loss] for c in members]
+        dodge = (i - (len(groups) - 1) / 2.0) * 0.015 * span   # lines side by side, not on top
+        xs = [c["values"][loss] + dodge for c in members]
         n = sum(c["n"] for c in members)
         _errorbars(ax, xs, [c["goal_diff"] for c in members], fmt="-o", label=f"{name} (n={n})")
+        _errorbars(ax_total, xs, [c["goals_total"] for c in members], fmt="-o", label=f"{name} (n={n})")
     ax.axhline(0.0, color="black", lw=0.6)
-    ax.set_xlabel(loss)
     ax.set_ylabel("goal difference, home - away")
-    ax.set_title("goal difference against packet loss" + (f" per {model}" if model else "")
-                 + ", 95 % bootstrap")
-    ax.legend(fontsize=7)
+    ax.set_title("goal difference" + (f" per {model}" if model else "") + ", 95 % bootstrap", fontsize=10)
+    ax_total.set_ylabel("goals per match, both teams")
+    ax_total.set_ylim(bottom=0.0)
+    ax_total.set_title("both teams' goals, 95 % bootstrap", fontsize=10)
+    for a in (ax, ax_total):
+        a.set_xlabel(loss)
+        a.legend(fontsize=7)
     _save(fig, path)
 
 
@@ -233,15 +266,19 @@ def write_report(out: str | Path) -> Path:
              f"significant at p < {ALPHA}, marked *, not corrected for multiple comparisons): "
              "`p(diff=0)` is the sign-flip permutation test of mean goal difference = 0 within the "
              "cell (exact up to 16 matches); `p(vs c0)` is the permutation test (20000 relabellings) "
-             "of equal mean goal difference in this cell and cell c0.", "",
+             "of equal mean goal difference in this cell and cell c0 (the same test, on each "
+             "figure below, marks a cell that differs from c0 with *). Goals both: both teams' "
+             "goals per match (a loss that both teams share changes it, not the goal "
+             "difference).", "",
              "| cell | values | n | win | draw | loss | goals for | goals against | goal diff | "
-             "p(diff=0) | p(vs c0) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "p(diff=0) | p(vs c0) | goals both |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cells:
         lines.append(f"| c{c['cell']} | {c['label']} | {c['n']} | {_fmt_share(c['win'])} | "
                      f"{_fmt_share(c['draw'])} | {_fmt_share(c['loss'])} | {_fmt_mean(c['goals_for'])} | "
                      f"{_fmt_mean(c['goals_against'])} | {_fmt_mean(c['goal_diff'])} | "
-                     f"{_fmt_p(c['p_goal_diff_zero'])} | {_fmt_p(c['p_vs_reference'])} |")
+                     f"{_fmt_p(c['p_goal_diff_zero'])} | {_fmt_p(c['p_vs_reference'])} | "
+                     f"{_fmt_mean(c['goals_total'])}{_star(c['goals_total']['p_vs_reference'])} |")
     significant = [c for c in cells if c["p_goal_diff_zero"] < ALPHA or c["p_vs_reference"] < ALPHA]
     lines += ["", "Significant at p < 0.05: " + (", ".join(
         f"c{c['cell']}" + (f" goal difference != 0 (p = {c['p_goal_diff_zero']:.3f})"
@@ -250,19 +287,31 @@ def write_report(out: str | Path) -> Path:
         for c in significant) or "none of the differences above") + ".", "",
         "![outcomes](plots/outcomes.png)", "", "![goals](plots/goals.png)", ""]
     if loss:
-        lines += [f"Goal difference against `{loss}`" + (f", one line per `{model}`" if model else "")
-                  + " (n per line in the legend):", "", "![goal difference](plots/goal_diff_vs_loss.png)", ""]
+        lines += [f"Goal difference and both teams' goals per match against `{loss}`"
+                  + (f", one line per `{model}`" if model else "") + " (n per line in the legend):", "", "![goal difference](plots/goal_diff_vs_loss.png)", ""]
     if metrics:
-        lines += ["## Per-team figures (mean per match [95 % bootstrap], n matches)", "",
-                  "| cell | " + " | ".join(f"{m} {s}" for m in metrics for s in SIDES) + " |",
-                  "|---|" + "---|" * (2 * len(metrics))]
-        for c in cells:
-            cols = []
-            for m in metrics:
-                for s in SIDES:
+        # one row a figure and side, one column a cell: 14 figures x 2 sides side by side
+        # made a table too wide to read
+        lines += ["## Per-team figures", "",
+                  "Mean per match [95 % bootstrap interval]; * where the cell's matches differ from "
+                  f"c0's (the permutation test above, p < {ALPHA}, not corrected for the "
+                  f"{len(metrics) * len(SIDES)} figures); n matches per cell as in the first table "
+                  "unless given. Msgs lost counts copies: a message sent to four teammates can "
+                  "be lost up to four times.", "",
+                  "| figure | team | " + " | ".join(f"c{c['cell']}" for c in cells) + " |",
+                  "|---|---|" + "---|" * len(cells)]
+        for m in metrics:
+            for s in SIDES:
+                cols = []
+                for c in cells:
                     b = c["behaviour"].get(f"{m}_{s}")
-                    cols.append(_fmt_mean(b) + f" (n={b['n']})" if b else "-")
-            lines.append(f"| c{c['cell']} | " + " | ".join(cols) + " |")
+                    if not b:
+                        cols.append("-")
+                        continue
+                    digits = 3 if m.endswith("share") else 2
+                    text = _fmt_mean(b, digits) + _star(b["p_vs_reference"])
+                    cols.append(text if b["n"] == c["n"] else f"{text} (n={b['n']})")
+                lines.append(f"| {m.replace('_', ' ')} | {s} | " + " | ".join(cols) + " |")
         lines += ["", "![per-team figures](plots/behaviour.png)", ""]
     shares = [(c, k) for c in cells for k in c["behaviour"] if k.startswith("goalie_states")]
     if shares:

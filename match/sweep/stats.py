@@ -11,6 +11,7 @@
 """
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 
@@ -65,6 +66,16 @@ def sign_flip_test(differences, seed: int = STATS_SEED, permutations: int = PERM
     return float(np.mean(means >= observed - 1e-12))
 
 
+@functools.lru_cache(maxsize=8)
+def _relabellings(seed: int, permutations: int, size: int) -> np.ndarray:
+    """The permutations' index arrays: they depend on the seed and sizes alone, and a
+    report runs this test on every figure of every cell (the same sizes each time)."""
+    rng = np.random.default_rng(seed)
+    idx = np.argsort(rng.random((permutations, size)), axis=1)
+    idx.flags.writeable = False
+    return idx
+
+
 def permutation_test(a, b, seed: int = STATS_SEED, permutations: int = PERMUTATIONS) -> float:
     """p-value of mean(a) = mean(b) against !=, by relabelling the pooled values."""
     x = np.asarray([v for v in a if v is not None], dtype=float)
@@ -73,9 +84,7 @@ def permutation_test(a, b, seed: int = STATS_SEED, permutations: int = PERMUTATI
         return math.nan
     pooled = np.concatenate([x, y])
     observed = abs(x.mean() - y.mean())
-    rng = np.random.default_rng(seed)
-    idx = np.argsort(rng.random((permutations, pooled.size)), axis=1)
-    perm = pooled[idx]
+    perm = pooled[_relabellings(seed, permutations, pooled.size)]
     diffs = np.abs(perm[:, :x.size].mean(axis=1) - perm[:, x.size:].mean(axis=1))
     # the observed labelling counts as one of the permutations (p is never 0)
     return float((np.sum(diffs >= observed - 1e-12) + 1) / (permutations + 1))

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -10,7 +11,7 @@ from match.sweep.player import base_row, task_of
 from match.sweep.report import write_report
 from match.sweep.rows import STATUS_CRASH, STATUS_OK, result_fields
 from match.sweep.spec import load
-from match.sweep.stats import bootstrap_mean, wilson
+from match.sweep.stats import bootstrap_mean, permutation_test, wilson
 
 SWEEP = """
 [sweep]
@@ -90,7 +91,25 @@ def test_report_numbers_equal_the_rows(folder):
         assert cell["behaviour"]["handoffs_home"]["mean"] == pytest.approx(
             sum(r["handoffs_home"] for r in ok) / len(ok))
         assert cell["behaviour"]["goalie_states_home"]["guard"]["mean"] == pytest.approx(0.9)
+        totals = [r["score_home"] + r["score_away"] for r in ok]
+        assert cell["goals_total"]["mean"] == pytest.approx(sum(totals) / len(ok))
+        reference = [r for r in rows if r["cell"] == 0 and r["status"] == STATUS_OK]
+        if cell["cell"] == 0:
+            assert math.isnan(cell["behaviour"]["handoffs_home"]["p_vs_reference"])
+        else:   # the stated test on the rows' own values
+            assert cell["behaviour"]["handoffs_home"]["p_vs_reference"] == pytest.approx(permutation_test(
+                [r["handoffs_home"] for r in ok], [r["handoffs_home"] for r in reference]))
+            assert cell["goals_total"]["p_vs_reference"] == pytest.approx(permutation_test(
+                totals, [r["score_home"] + r["score_away"] for r in reference]))
     text = path.read_text()
+    # the per-team figures: a row a figure and team, a column a cell
+    assert "| figure | team | " + " | ".join(f"c{c['cell']}" for c in report["cells"]) + " |" in text
+    row = next(line for line in text.splitlines() if line.startswith("| handoffs | home | "))
+    cols = row.split(" | ")[2:]
+    for cell, col in zip(report["cells"], cols):
+        b = cell["behaviour"]["handoffs_home"]
+        assert col.strip(" |").startswith(f"{b['mean']:.2f} [{b['low']:.2f}, {b['high']:.2f}]")
+        assert col.strip(" |").endswith("*") == (b["p_vs_reference"] < 0.05)
     for cell in report["cells"]:
         assert f"| c{cell['cell']} | {cell['label']} | {cell['n']} |" in text
     assert "Wilson" in text and "bootstrap" in text and "permutation test" in text
