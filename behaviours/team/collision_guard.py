@@ -57,7 +57,7 @@ Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a
 _TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
 _LEFT_SPEED = 0.15     # m/s: ... its sideways limit
 _BACK_FRACTION = 0.6   # backwards: this share of the forward limit (walk_engine._clip_request)
-_DIAMOND_MARGIN = 0.9  # the step out fills this share of the command diamond
+_CLAMP_MARGIN = 0.9    # the step out fills this share of the walk's command volume
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
 _LYING_SAME = 1.2      # m: a fallen teammate's report this near a track seen lying is that track
 _OPPONENT = "opponent"
@@ -194,7 +194,7 @@ def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, l
     """(forward, left) out of every fallen teammate's stop distance it is inside, or None
     when it is inside none. A walk already leaving each of them at the escape speed is kept;
     otherwise the step goes straight away from them (the sum of the directions away), at
-    `guard_lying_backoff` or the most the walk's command diamond allows that way
+    `guard_lying_backoff` or the most the walk's command volume allows that way
     (`escape_speed`), and the caller drops the turn and walks at full urgency. Why: the step
     back was added to the wanted walk and scaled by its urgency and turn, so a robot walking
     round a fallen teammate left it at 0.05-0.08 m/s; with the lying robot's own belief
@@ -231,8 +231,9 @@ def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, l
 
 def escape_speed(ux: float, uy: float, p: TeamParams) -> float:
     """The speed (m/s) of the step out of a fallen teammate's way along the robot-frame unit
-    direction (ux, uy): `guard_lying_backoff`, or less where the walk's command diamond
-    (|f|/F + |l|/L <= 1, backwards F at 0.6 of forwards: robots/motion/walk_engine.py
-    _clip_request) allows less, with a 10 % margin so that the engine does not scale it."""
+    direction (ux, uy): `guard_lying_backoff`, or less where the walk's command volume
+    ((f/F)^2 + (l/L)^2 <= 1, backwards F at 0.6 of forwards: robots/motion/walk_engine.py
+    _clip_request, WalkParameters.command_clamp) allows less, with a 10 % margin so that the
+    engine does not scale it."""
     f_limit = _TOP_SPEED if ux >= 0.0 else _BACK_FRACTION * _TOP_SPEED
-    return min(p.guard_lying_backoff, _DIAMOND_MARGIN / (abs(ux) / f_limit + abs(uy) / _LEFT_SPEED))
+    return min(p.guard_lying_backoff, _CLAMP_MARGIN / math.hypot(ux / f_limit, uy / _LEFT_SPEED))

@@ -77,7 +77,7 @@ class TeamParams:
     # at the goal area beside a goalie down after a dive), which had forgotten the fall
     # after guard_mate_age and closed to the plain stop distance.
     guard_lying_age: float = field(default=20.0, metadata=_r(0.0, 60.0))     # s: a teammate's "fallen" this young counts
-    guard_lying_backoff: float = field(default=0.25, metadata=_r(0.0, 0.35)) # m/s at most away from a fallen teammate inside its stop distance (collision_guard.escape_speed: less where the walk's diamond allows less)
+    guard_lying_backoff: float = field(default=0.25, metadata=_r(0.0, 0.35)) # m/s at most away from a fallen teammate inside its stop distance (collision_guard.escape_speed: less where the walk's command volume allows less)
     # an opponent seen lying is kept off like a fallen teammate unless the own seen ball is
     # this near it (the contest for a ball beside it keeps the plain guard): a lying Nao's
     # reach, 0.3 m, plus a ball's radius and a step's length

@@ -38,6 +38,9 @@ ARM_NAMES = ("LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWri
 _I = JOINT_INDEX
 
 
+COMMAND_CLAMPS = ("ellipsoid", "diamond")   # WalkParameters.command_clamp
+
+
 @dataclass(frozen=True)
 class WalkParameters:
     # seed 4.6.1, 2012 "Walk": step period 0.5 s, knee bend 20 deg. The period is for both
@@ -51,6 +54,15 @@ class WalkParameters:
     max_forward: float = 0.35           # m/s -> about 0.27 m/s walked
     max_left: float = 0.15              # m/s -> about 0.13 m/s walked
     max_turn: float = 100.0 * DEG       # rad/s -> about 70 deg/s turned
+    # The combined request's limit: "ellipsoid", (f/F)^2 + (l/L)^2 + (t/T)^2 <= 1, as the
+    # rUNSWift walks clamp it (their behaviour adapter's and walk generators'
+    # ellipsoidClampWalk onto a walk volume; B-Human's walks likewise), or "diamond",
+    # |f|/F + |l|/L + |t|/T <= 1, this walk's clamp until 22 December. Along one axis the two
+    # are the same; a diagonal step or a step with a turn keeps up to 1/sqrt(2) of each limit
+    # instead of 1/2: on the motion bench the ellipsoid walked 0.186 m/s diagonally against
+    # 0.142 (command 0.25 forward, 0.25 left) and 0 falls in 2 x 300 s of random requests
+    # with either (docs/motion.md, "The command's limit")
+    command_clamp: str = "ellipsoid"
     # Ramp towards the request, per step. Without the bend the 2010-2011 walk needed 2.2 s
     # to full speed (seed 4.2.1); the bend is what lets the 2012 walk ramp faster. The ramp
     # and the bend are switched separately, so that the bend's benefit is measured
@@ -102,6 +114,11 @@ class WalkParameters:
     # measured slip at full speed (travelled / the support foot's motion: forward over the
     # motion bench's 22.5 s walk, sideways and turning over 12.5 s each way; docs/motion.md)
     odometry_scale: tuple[float, float, float] = (0.83, 0.87, 0.755)
+
+    def __post_init__(self) -> None:
+        if self.command_clamp not in COMMAND_CLAMPS:
+            raise ValueError(f"WalkParameters.command_clamp: {self.command_clamp!r} is not allowed; "
+                             f"allowed: {', '.join(COMMAND_CLAMPS)}")
 
     def with_set(self, name: str) -> "WalkParameters":
         return replace(self, **PARAMETER_SETS[name])
@@ -216,8 +233,11 @@ class WalkEngine:
         f = min(max(f, -0.6 * p.max_forward), p.max_forward) * speed
         l = min(max(l, -p.max_left), p.max_left) * speed
         t = min(max(t, -p.max_turn), p.max_turn) * speed
-        # combined request inside the diamond |f|/F + |l|/L + |t|/T <= 1 (rUNSWift-like)
-        s = abs(f) / p.max_forward + abs(l) / p.max_left + abs(t) / p.max_turn
+        # the combined request inside the walk volume (WalkParameters.command_clamp)
+        if p.command_clamp == "diamond":
+            s = abs(f) / p.max_forward + abs(l) / p.max_left + abs(t) / p.max_turn
+        else:
+            s = math.sqrt((f / p.max_forward) ** 2 + (l / p.max_left) ** 2 + (t / p.max_turn) ** 2)
         if s > 1.0:
             f, l, t = f / s, l / s, t / s
         return f, l, t

@@ -11,6 +11,7 @@ from field.presets import preset
 from gamecontroller.wire import GameState
 from robots.comm.team_message import TeamMessage
 from robots.motion.request import MotionRequest
+from robots.motion.walk_engine import WalkEngine
 from robots.representations import (BallModel, Blackboard, Estimate, PoseModel, RobotObstacle,
                                     TeamBallModel, Teammate, GameInfo)
 
@@ -158,7 +159,7 @@ def test_inside_a_fallen_teammates_stop_distance_a_robot_steps_back_out():
     lying = [(0.45, 0.0, P.guard_lying_reach)]          # inside 0.42 + 0.25 m
     stand = MotionRequest(kind="stand")
     out = guard_walk(stand, lying, P)
-    back = escape_speed(-1.0, 0.0, P)                    # straight back, inside the diamond
+    back = escape_speed(-1.0, 0.0, P)                    # straight back, inside the walk's volume
     assert out.kind == "walk" and closing(out, lying[0][:2]) == pytest.approx(-back)
     assert closing(guard_walk(walk(0.0, 0.2), lying, P), lying[0][:2]) == pytest.approx(-back)
     leaving = walk(-0.3)                                 # already leaving faster: left alone
@@ -178,9 +179,10 @@ def test_the_step_out_of_a_fallen_teammates_way_is_the_walks_whole_speed_with_no
     assert out.walk[2] == 0.0 and out.speed == 1.0
     assert out.walk[0] == pytest.approx(escape_speed(ux, uy, P) * ux)
     assert out.walk[1] == pytest.approx(escape_speed(ux, uy, P) * uy)
-    # the walk engine runs it unscaled: inside its command diamond, backwards at 0.6 of forwards
+    # the walk engine runs it unscaled: inside its command volume, backwards at 0.6 of forwards
+    assert WalkEngine()._clip_request(out.walk, out.speed) == pytest.approx(out.walk)
     f, l = out.walk[:2]
-    assert abs(f) / (0.6 * 0.35) + abs(l) / 0.15 < 1.0
+    assert (f / (0.6 * 0.35)) ** 2 + (l / 0.15) ** 2 < 1.0
     # between two lying teammates it leaves along the sum of the ways out; forwards it goes
     # at guard_lying_backoff
     two = [(-0.2, 0.3, P.guard_lying_reach), (-0.2, -0.3, P.guard_lying_reach)]
