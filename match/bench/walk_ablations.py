@@ -1,7 +1,7 @@
 """Walk ablations: each seed-chapter-4 mechanism switched on and off in physics, with
 repeated trials and their spread, printed as JSON (docs/motion.md, Walk ablations).
 
-python -m match.bench walk_ablations --json [--only accel,arms,gyro,rock,residual] [--trials N]
+python -m match.bench walk_ablations --json [--only accel,arms,gyro,rock,clamp,residual] [--trials N]
 
 Single robot on a plane (robots/motion/sim_harness.py, the world's 2.5 ms physics step), the
 MotionEngine through the robot's own body-state estimate; truth is read only to measure.
@@ -21,6 +21,10 @@ Trials differ by the start heading and a small random joint offset at the start.
   sagittal sway (SD of true torso pitch, deg) walking at 0.2 m/s.
 - `rock` (seed 4.3): coronal rock on and off: falls over random requests, and the highest
   forward command (the command limit raised) walked for 8 s without falling, with its speed.
+- `clamp` (not in the seed): the combined request's limit, the ellipsoid of the rUNSWift
+  walks (the default) against the diamond this walk had before: the ground speed and turn
+  rate walked for 5 s (after 3 s of start) at four combined commands, falls over them and
+  over random requests.
 - `knee` (seed 4.6.1): the 20 deg knee bend read as the stance knee angle (the default) or
   as the thigh's tilt (a knee of 40 deg): forward speed at the full command, falls over
   random requests, the stance's hip height.
@@ -46,7 +50,11 @@ from match.bench.output import print_result
 
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025      # s, the world's physics step
-ENTRIES = ("accel", "residual", "arms", "gyro", "rock", "knee")
+ENTRIES = ("accel", "residual", "arms", "gyro", "rock", "clamp", "knee")
+# the clamp entry's combined commands (forward m/s, left m/s, turn rad/s), each beyond the
+# limit of both clamps along no axis: diagonal; diagonal turning; sideways turning; forward turning
+CLAMP_COMMANDS = {"diagonal": (0.25, -0.25, 0.0), "diagonal_turning": (0.2, 0.15, 0.6),
+                  "sideways_turning": (0.0, 0.15, 0.8), "forward_turning": (0.35, 0.0, 1.0)}
 
 
 def _runner(params: WalkParameters, rng: np.random.Generator):
@@ -252,6 +260,39 @@ def rock(trials: int, rng: np.random.Generator, random_s: float = 60.0) -> dict:
     return out
 
 
+# ----------------------------------------------------------------------------- clamp
+def clamp(trials: int, rng: np.random.Generator, random_s: float = 60.0) -> dict:
+    out = {}
+    for tag in ("ellipsoid", "diamond"):
+        p = replace(WalkParameters(), command_clamp=tag)
+        falls = 0
+        for name, walk in CLAMP_COMMANDS.items():
+            speeds, turns = [], []
+            for _ in range(trials):
+                h, r = _runner(p, rng)
+                req = MotionRequest("walk", walk=walk)
+                r.run(req, 3.0)
+                start, yaw, turned, ok = h.torso_pos.copy(), h.torso_rpy()[2], 0.0, True
+                for _ in range(int(5.0 / DT)):
+                    r.step(req)
+                    now = h.torso_rpy()[2]
+                    turned += (now - yaw + math.pi) % (2.0 * math.pi) - math.pi   # unwrapped
+                    yaw = now
+                    if not h.upright():
+                        ok = False
+                        break
+                falls += not ok
+                speeds.append(_heading_speed(h, start, 5.0) if ok else None)
+                turns.append(math.degrees(abs(turned)) / 5.0 if ok else None)
+            s, t = _stats(speeds), _stats(turns)
+            out[f"clamp_{tag}_{name}_speed_mps_mean"], out[f"clamp_{tag}_{name}_speed_mps_sd"] = s["mean"], s["sd"]
+            out[f"clamp_{tag}_{name}_turn_dps_mean"] = t["mean"]
+        out[f"clamp_{tag}_command_falls"] = falls
+        out[f"clamp_{tag}_random_falls"] = sum(_random_falls(p, rng, random_s) for _ in range(trials))
+        out[f"clamp_{tag}_random_s"] = trials * random_s
+    return out
+
+
 # ----------------------------------------------------------------------------- knee
 def _random_falls(p: WalkParameters, rng, seconds: float) -> int:
     h, r = _runner(p, rng)
@@ -305,7 +346,7 @@ def main(argv=None) -> int:
     only = comma_choices(ap, "--only", args.only, ENTRIES)
     at_least_one(ap, "--trials", args.trials)
     rng = np.random.default_rng(args.seed)
-    fns = {"accel": accel, "residual": residual, "arms": arms, "gyro": gyro, "rock": rock, "knee": knee}
+    fns = {"accel": accel, "residual": residual, "arms": arms, "gyro": gyro, "rock": rock, "clamp": clamp, "knee": knee}
     res: dict = {"trials": args.trials}
     t0 = time.time()
     for e in only:
