@@ -51,11 +51,14 @@ from collections.abc import Sequence
 
 from behaviours.team.params import TeamParams
 from robots.motion.request import MotionRequest
+from robots.motion.walk_engine import WalkParameters
 from robots.representations import Blackboard
 
 Point = tuple[float, ...]     # (x, y) robot frame, m; (x, y, extra reach) for a lying robot
-_TOP_SPEED = 0.35      # m/s: the walk engine's forward command limit (robots/motion/walk_engine.py)
-_LEFT_SPEED = 0.15     # m/s: ... its sideways limit
+_WALK = WalkParameters()
+_TOP_SPEED = _WALK.max_forward   # m/s: the walk engine's forward command limit (0.35)
+_LEFT_SPEED = _WALK.max_left     # m/s: ... its sideways limit (0.15)
+_ELLIPSOID = _WALK.command_clamp == "ellipsoid"   # ... and the shape of its command volume
 _BACK_FRACTION = 0.6   # backwards: this share of the forward limit (walk_engine._clip_request)
 _CLAMP_MARGIN = 0.9    # the step out fills this share of the walk's command volume
 _SAME_ROBOT = 0.5      # m: a teammate's reported position this near a track is that track
@@ -231,9 +234,11 @@ def _lying_backoff(robots_rel: Sequence[Point], p: TeamParams, forward: float, l
 
 def escape_speed(ux: float, uy: float, p: TeamParams) -> float:
     """The speed (m/s) of the step out of a fallen teammate's way along the robot-frame unit
-    direction (ux, uy): `guard_lying_backoff`, or less where the walk's command volume
-    ((f/F)^2 + (l/L)^2 <= 1, backwards F at 0.6 of forwards: robots/motion/walk_engine.py
-    _clip_request, WalkParameters.command_clamp) allows less, with a 10 % margin so that the
-    engine does not scale it."""
+    direction (ux, uy): `guard_lying_backoff`, or less where the walk's command volume (the
+    diamond |f|/F + |l|/L <= 1 or the ellipsoid (f/F)^2 + (l/L)^2 <= 1 of the default
+    WalkParameters.command_clamp, backwards F at 0.6 of forwards: robots/motion/walk_engine.py
+    _clip_request) allows less, with a 10 % margin so that the engine does not scale it."""
     f_limit = _TOP_SPEED if ux >= 0.0 else _BACK_FRACTION * _TOP_SPEED
-    return min(p.guard_lying_backoff, _CLAMP_MARGIN / math.hypot(ux / f_limit, uy / _LEFT_SPEED))
+    a, b = ux / f_limit, uy / _LEFT_SPEED
+    size = math.hypot(a, b) if _ELLIPSOID else abs(a) + abs(b)
+    return min(p.guard_lying_backoff, _CLAMP_MARGIN / size)

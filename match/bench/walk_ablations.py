@@ -22,7 +22,7 @@ Trials differ by the start heading and a small random joint offset at the start.
 - `rock` (seed 4.3): coronal rock on and off: falls over random requests, and the highest
   forward command (the command limit raised) walked for 8 s without falling, with its speed.
 - `clamp` (not in the seed): the combined request's limit, the ellipsoid of the rUNSWift
-  walks (the default) against the diamond this walk had before: the ground speed and turn
+  walks against this walk's diamond (the default): the ground speed and turn
   rate walked for 5 s (after 3 s of start) at four combined commands, falls over them and
   over random requests.
 - `knee` (seed 4.6.1): the 20 deg knee bend read as the stance knee angle (the default) or

@@ -54,15 +54,16 @@ class WalkParameters:
     max_forward: float = 0.35           # m/s -> about 0.27 m/s walked
     max_left: float = 0.15              # m/s -> about 0.13 m/s walked
     max_turn: float = 100.0 * DEG       # rad/s -> about 70 deg/s turned
-    # The combined request's limit: "ellipsoid", (f/F)^2 + (l/L)^2 + (t/T)^2 <= 1, as the
-    # rUNSWift walks clamp it (their behaviour adapter's and walk generators'
-    # ellipsoidClampWalk onto a walk volume; B-Human's walks likewise), or "diamond",
-    # |f|/F + |l|/L + |t|/T <= 1, this walk's clamp until 22 December. Along one axis the two
-    # are the same; a diagonal step or a step with a turn keeps up to 1/sqrt(2) of each limit
-    # instead of 1/2: on the motion bench the ellipsoid walked 0.186 m/s diagonally against
-    # 0.142 (command 0.25 forward, 0.25 left) and 0 falls in 2 x 300 s of random requests
-    # with either (docs/motion.md, "The command's limit")
-    command_clamp: str = "ellipsoid"
+    # The combined request's limit: "diamond", |f|/F + |l|/L + |t|/T <= 1, or "ellipsoid",
+    # (f/F)^2 + (l/L)^2 + (t/T)^2 <= 1, as the rUNSWift walks clamp it (their behaviour
+    # adapter's and walk generators' ellipsoidClampWalk onto a walk volume; B-Human's walks
+    # likewise). Along one axis the two are the same; the ellipsoid keeps up to 1/sqrt(2) of
+    # each limit in a combined step instead of 1/2 (bench: 0.179 m/s diagonally against
+    # 0.141, no fall either way), and in six 5v5 check matches the striker approached the
+    # ball 27 % faster and shot 33 times against 24, but the robots fell 0.184 times a
+    # robot-minute against 0.131, most of the new falls walking slowly while turning with no
+    # robot near: the diamond stays the default (docs/motion.md, "The command's limit")
+    command_clamp: str = "diamond"
     # Ramp towards the request, per step. Without the bend the 2010-2011 walk needed 2.2 s
     # to full speed (seed 4.2.1); the bend is what lets the 2012 walk ramp faster. The ramp
     # and the bend are switched separately, so that the bend's benefit is measured

@@ -15,10 +15,11 @@ import field_player_golden as golden
 @pytest.fixture(scope="module")
 def GOLDEN(tmp_path_factory):
     path = str(tmp_path_factory.mktemp("golden") / "field_player_golden.pickle.gz")
-    # seed 1: its 1200 ticks hold a fall (test_recorded_streams_are_varied). Which seeds do
-    # changes with the play: with the walk's ellipsoid clamp seeds 1, 2 and 6 of 1-7 (seed 3
-    # before it; before the shot target's opponent-at-the-ball block seed 1 too)
-    golden.save(golden.build(seed=1), path)
+    # seed 3: its 1200 ticks hold a fall (test_recorded_streams_are_varied). Which seeds do
+    # changes with the play: since the shot target's opponent-at-the-ball block and the
+    # narrowed kick aim, seed 1's hold none; with the walk's ellipsoid clamp (not the
+    # default) seeds 1, 2 and 6 of 1-7 do and seed 3 does not
+    golden.save(golden.build(seed=3), path)
     return golden.load(path)
 
 

@@ -183,19 +183,21 @@ def test_arm_stiffness_defaults_and_limp_on_arm_collision():
     assert limp and o.stiffness[I["LShoulderPitch"]] == 0.0
 
 
-def test_the_combined_request_is_clamped_to_an_ellipsoid_or_on_request_the_old_diamond():
+def test_the_combined_request_is_clamped_to_the_diamond_or_on_request_an_ellipsoid():
     p = WalkParameters()
-    eng = WalkEngine(p)
+    assert p.command_clamp == "diamond"
     diag = (p.max_forward, p.max_left, 0.0)
+    assert WalkEngine(p)._clip_request(diag, 1.0) == pytest.approx((0.5 * p.max_forward, 0.5 * p.max_left, 0.0))
+    eng = WalkEngine(WalkParameters(command_clamp="ellipsoid"))
     f, l, t = eng._clip_request(diag, 1.0)
     assert (f / p.max_forward) ** 2 + (l / p.max_left) ** 2 == pytest.approx(1.0)
     assert f == pytest.approx(p.max_forward / math.sqrt(2.0)) and t == 0.0
-    # along one axis both clamps leave the limit as it is
-    assert eng._clip_request((0.0, 0.0, 2.0 * p.max_turn), 1.0) == pytest.approx((0.0, 0.0, p.max_turn))
-    # inside the volume nothing changes; the urgency scales first
-    assert eng._clip_request((0.1, 0.05, 0.3), 1.0) == pytest.approx((0.1, 0.05, 0.3))
-    assert eng._clip_request(diag, 0.5) == pytest.approx((0.5 * p.max_forward, 0.5 * p.max_left, 0.0))
-    old = WalkEngine(WalkParameters(command_clamp="diamond"))._clip_request(diag, 1.0)
-    assert old == pytest.approx((0.5 * p.max_forward, 0.5 * p.max_left, 0.0))
+    for clamp in ("diamond", "ellipsoid"):
+        eng = WalkEngine(WalkParameters(command_clamp=clamp))
+        # along one axis both clamps leave the limit as it is
+        assert eng._clip_request((0.0, 0.0, 2.0 * p.max_turn), 1.0) == pytest.approx((0.0, 0.0, p.max_turn))
+        # inside the volume nothing changes; the urgency scales first
+        assert eng._clip_request((0.1, 0.03, 0.2), 1.0) == pytest.approx((0.1, 0.03, 0.2))
+        assert eng._clip_request(diag, 0.5) == pytest.approx((0.5 * p.max_forward, 0.5 * p.max_left, 0.0))
     with pytest.raises(ValueError, match="command_clamp: 'square' is not allowed; allowed: ellipsoid, diamond"):
         WalkParameters(command_clamp="square")
