@@ -51,8 +51,8 @@ from match.bench.output import print_result
 DT = CONTROL_DT
 WORLD_TIMESTEP = 0.0025      # s, the world's physics step
 ENTRIES = ("accel", "residual", "arms", "gyro", "rock", "clamp", "knee")
-# the clamp entry's combined commands (forward m/s, left m/s, turn rad/s), each beyond the
-# limit of both clamps along no axis: diagonal; diagonal turning; sideways turning; forward turning
+# the clamp entry's combined commands (forward m/s, left m/s, turn rad/s), each outside both
+# clamps' volumes once clipped per axis, so that each clamp scales it its own way
 CLAMP_COMMANDS = {"diagonal": (0.25, -0.25, 0.0), "diagonal_turning": (0.2, 0.15, 0.6),
                   "sideways_turning": (0.0, 0.15, 0.8), "forward_turning": (0.35, 0.0, 1.0)}
 

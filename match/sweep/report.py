@@ -73,8 +73,7 @@ def cell_stats(rows: list[dict]) -> list[dict]:
                                                         [r["score_home"] + r["score_away"] for r in reference])}
         diffs = [r["goal_diff"] for r in ok]
         entry["p_goal_diff_zero"] = sign_flip_test(diffs)
-        entry["p_vs_reference"] = (math.nan if c == cells[0] else
-                                   permutation_test(diffs, [r["goal_diff"] for r in reference]))
+        entry["p_vs_reference"] = _p_vs(c, cells, diffs, [r["goal_diff"] for r in reference])
         behaviour = {}
         for metric in BEHAVIOUR_METRICS:
             for side in SIDES:
